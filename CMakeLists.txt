@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(gimbal-demo VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(GIMBAL_WERROR "Treat compiler warnings as errors" OFF)
+option(GIMBAL_WITH_EGL "Build the EGL headless backend" ON)
+option(GIMBAL_WITH_OSMESA "Build the OSMesa headless backend (Mesa < 25.1 only)" ON)
+option(GIMBAL_WITH_GLFW "Build the GLFW window viewer" ON)
+option(GIMBAL_BUILD_TESTS "Build the tests" ON)
+option(GIMBAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Warnings apply to our targets only (generated glad code is compiled without them).
+add_library(gimbal_warnings INTERFACE)
+target_compile_options(gimbal_warnings INTERFACE -Wall -Wextra $<$<BOOL:${GIMBAL_WERROR}>:-Werror>)
+if(GIMBAL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+include(cmake/Backends.cmake)
+include(cmake/Glad.cmake)
+
+add_subdirectory(src)
+
+if(GIMBAL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,83 @@
+#include "app/state.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace gd {
+
+const char* mode_name(Mode m) {
+  switch (m) {
+    case Mode::Euler: return "euler";
+    case Mode::Quaternion: return "quaternion";
+    case Mode::Matrix: return "matrix";
+  }
+  return "?";
+}
+
+glm::mat3 DemoState::orientation() const {
+  switch (mode) {
+    case Mode::Euler: return euler_matrix(order, angles);
+    case Mode::Quaternion: return glm::mat3_cast(quat.q());
+    case Mode::Matrix: return matrix.r();
+  }
+  return glm::mat3(1.0f);
+}
+
+glm::quat DemoState::orientation_quat() const {
+  switch (mode) {
+    case Mode::Euler: return euler_quat(order, angles);
+    case Mode::Quaternion: return quat.q();
+    // A drifted matrix is no rotation; GLM's conversion reads it as if it were one.
+    case Mode::Matrix: return glm::quat_cast(matrix.r());
+  }
+  return glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+}
+
+EulerAngles DemoState::display_angles() const {
+  if (mode == Mode::Euler) return angles;
+  return matrix_to_euler(order, orthonormalise(orientation()));
+}
+
+namespace {
+// Fixed, locale-free formatting; tiny values and negative zero print as 0.
+std::string num(double v) {
+  if (std::fabs(v) < 5e-10) v = 0.0;
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+}  // namespace
+
+std::string state_json(const DemoState& s) {
+  const glm::mat3 r = s.orientation();
+  const glm::quat q = s.orientation_quat();
+  const EulerAngles a = s.display_angles();
+  const LockInfo lock = lock_info(s.order, a);
+  std::ostringstream o;
+  o << "{\"mode\": \"" << mode_name(s.mode) << "\", \"frame\": \"" << frame_name(s.frame)
+    << "\", \"order\": \"" << s.order.name() << "\", \"order_family\": \""
+    << (s.order.is_proper() ? "proper-euler" : "tait-bryan") << "\",\n";
+  o << " \"angles_deg\": [" << num(a[0]) << ", " << num(a[1]) << ", " << num(a[2]) << "],\n";
+  o << " \"matrix\": [";
+  for (int row = 0; row < 3; ++row) {
+    o << (row ? ", [" : "[") << num(r[0][row]) << ", " << num(r[1][row]) << ", " << num(r[2][row])
+      << "]";
+  }
+  o << "],\n";
+  o << " \"quaternion\": {\"w\": " << num(q.w) << ", \"x\": " << num(q.x) << ", \"y\": " << num(q.y)
+    << ", \"z\": " << num(q.z) << "}, \"quaternion_length\": " << num(glm::length(q)) << ",\n";
+  o << " \"lock\": {\"measure\": " << num(lock.measure)
+    << ", \"locked\": " << (lock.locked ? "true" : "false")
+    << ", \"near\": " << (lock.near ? "true" : "false") << ", \"lost_direction\": ["
+    << num(lock.lost.x) << ", " << num(lock.lost.y) << ", " << num(lock.lost.z) << "]},\n";
+  o << " \"orthonormality_error\": " << num(orthonormality_error(r))
+    << ", \"det\": " << num(glm::determinant(r))
+    << ", \"renormalisations\": " << s.quat.renormalisations()
+    << ", \"renormalise\": " << (s.quat.renormalise_enabled() ? "true" : "false")
+    << ", \"orthonormalise\": " << (s.matrix.orthonormalise_enabled() ? "true" : "false")
+    << ", \"exaggerate_bits\": " << s.matrix.exaggerate_bits() << "}\n";
+  return o.str();
+}
+
+}  // namespace gd

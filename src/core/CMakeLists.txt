@@ -1,0 +1,12 @@
+# Orientation math only: no GL, no GLFW, no files.
+add_library(gimbal_core STATIC
+  angles.cpp
+  axis.cpp
+  euler.cpp
+  frame.cpp
+  matrix_model.cpp
+  quaternion_math.cpp
+  quaternion_model.cpp)
+target_include_directories(gimbal_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(gimbal_core PUBLIC glm::glm PRIVATE gimbal_warnings)
+set_target_properties(gimbal_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

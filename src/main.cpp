@@ -1,0 +1,53 @@
+// gimbal-demo: read the command line, build the starting state from a script, then either print
+// the state, render it headless, or open the viewer.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "app/cli.h"
+#include "app/script.h"
+#include "app/state.h"
+
+namespace {
+
+int print_state(const gd::Options& o) {
+  const gd::Script script = gd::load_script(o.script, gd::Mode::Euler);
+  gd::DemoState state;
+  int skipped = 0;
+  gd::run_script(script, state, [&](const gd::DemoState&, const std::string&) { ++skipped; });
+  if (skipped)
+    std::fprintf(stderr, "%s: %d screenshot line(s) skipped: --print-state renders nothing\n",
+                 o.script.c_str(), skipped);
+  std::fputs(gd::state_json(state).c_str(), stdout);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // 1. Command line.
+  const gd::CliResult cli = gd::parse_cli(std::vector<std::string>(argv + 1, argv + argc));
+  if (!cli.options) {
+    std::fprintf(stderr, "gimbal-demo: %s\n", cli.error.c_str());
+    return 2;
+  }
+  const gd::Options& o = *cli.options;
+  if (o.help) {
+    std::fputs(gd::help_text().c_str(), stdout);
+    return 0;
+  }
+  if (o.version) {
+    std::printf("gimbal-demo %s\n", GIMBAL_VERSION);
+    return 0;
+  }
+  // 2. State from the script, then the chosen output.
+  try {
+    if (o.print_state) return print_state(o);
+    std::fprintf(stderr, "gimbal-demo: rendering is not built yet\n");
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gimbal-demo: %s\n", e.what());
+    return 1;
+  }
+}

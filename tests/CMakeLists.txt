@@ -1,0 +1,8 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_subdirectory(core)
+add_subdirectory(app)
+add_subdirectory(asset)
+add_subdirectory(platform)
+add_subdirectory(tools)
+add_subdirectory(golden)

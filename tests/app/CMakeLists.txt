@@ -1,0 +1,9 @@
+# Command layer, scripts, command line and state dump: no GL.
+add_executable(app_tests cli_test.cpp script_test.cpp)
+target_link_libraries(app_tests PRIVATE gimbal_app GTest::gtest_main gimbal_warnings)
+gtest_discover_tests(app_tests TEST_PREFIX "app.")
+
+# The real binary: example 3.1 through --print-state, in both frames (issue acceptance).
+add_test(NAME cli.print_state_example_3_1
+         COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:gimbal-demo> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/print_state_test.cmake)

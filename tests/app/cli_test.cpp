@@ -1,0 +1,67 @@
+#include <gtest/gtest.h>
+
+#include "app/cli.h"
+#include "app/state.h"
+
+namespace gd {
+namespace {
+
+std::string error_of(std::vector<std::string> args) {
+  const CliResult r = parse_cli(args);
+  return r.options ? "(ok)" : r.error;
+}
+
+TEST(Cli, Defaults) {
+  const CliResult r = parse_cli({});
+  ASSERT_TRUE(r.options);
+  EXPECT_EQ(r.options->width, 1280);
+  EXPECT_EQ(r.options->height, 720);
+  EXPECT_EQ(r.options->backend, "auto");
+  EXPECT_FALSE(r.options->headless);
+}
+
+TEST(Cli, Headless) {
+  const CliResult r =
+      parse_cli({"--headless", "--backend", "osmesa", "--size", "64x48", "--out", "a.png"});
+  ASSERT_TRUE(r.options) << r.error;
+  EXPECT_EQ(r.options->width, 64);
+  EXPECT_EQ(r.options->height, 48);
+  EXPECT_EQ(r.options->backend, "osmesa");
+}
+
+TEST(Cli, Errors) {
+  EXPECT_EQ(error_of({"--frobnicate"}), "unknown option '--frobnicate' (see --help)");
+  EXPECT_EQ(error_of({"--size", "0x0", "--headless", "--out", "a.png"}),
+            "--size '0x0': each side must be from 1 to 8192 pixels");
+  EXPECT_EQ(error_of({"--size", "8193x10"}), "--size '8193x10': each side must be from 1 to 8192 pixels");
+  EXPECT_EQ(error_of({"--size", "100000000x1"}), "--size '100000000x1': expected WIDTHxHEIGHT, e.g. 1280x720");
+  EXPECT_EQ(error_of({"--size", "-5x3"}), "--size '-5x3': expected WIDTHxHEIGHT, e.g. 1280x720");
+  EXPECT_EQ(error_of({"--size"}), "--size needs a value like 1280x720");
+  EXPECT_EQ(error_of({"--backend", "vulkan"}), "--backend 'vulkan': expected auto, egl or osmesa");
+  EXPECT_EQ(error_of({"--print-state"}), "--print-state needs --script FILE");
+  EXPECT_EQ(error_of({"--headless"}), "--headless needs --out FILE.png");
+  EXPECT_EQ(error_of({"--headless", "--out", "a.jpg"}), "--out 'a.jpg': the file name must end in .png");
+  EXPECT_EQ(error_of({"--out", "a.png"}), "--out is for --headless");
+  EXPECT_EQ(error_of({"--model"}), "--model needs a file name");
+}
+
+TEST(Cli, HelpListsEveryOption) {
+  const std::string h = help_text();
+  for (const char* opt : {"--headless", "--out", "--backend", "--size", "--model", "--script",
+                          "--print-state", "--version", "--help"})
+    EXPECT_NE(h.find(opt), std::string::npos) << opt;
+}
+
+TEST(StateJson, HasTheDocumentedFields) {
+  DemoState s;
+  const std::string j = state_json(s);
+  for (const char* field : {"\"mode\": \"euler\"", "\"frame\": \"global\"", "\"order\": \"YXZ\"",
+                            "\"angles_deg\": [0, 0, 0]", "\"matrix\": [[1, 0, 0], [0, 1, 0], [0, 0, 1]]",
+                            "\"quaternion\": {\"w\": 1, \"x\": 0, \"y\": 0, \"z\": 0}",
+                            "\"lock\": {\"measure\": 0, \"locked\": false",
+                            "\"orthonormality_error\": 0", "\"det\": 1", "\"renormalisations\": 0"})
+    EXPECT_NE(j.find(field), std::string::npos) << field << "\n" << j;
+}
+
+}  // namespace
+}  // namespace gd

@@ -1,0 +1,48 @@
+# Runs gimbal-demo --script S --print-state for example 3.1 in both frames and checks the JSON,
+# plus the exit statuses of a bad script (1) and a bad option (2).
+function(run_state frame out_var)
+  file(WRITE ${WORK}/ex31_${frame}.txt "mode matrix\nframe ${frame}\nrotate y -90\nrotate x 90\nrotate y 90\n")
+  execute_process(COMMAND ${DEMO} --script ${WORK}/ex31_${frame}.txt --print-state
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "print-state (${frame}) exit ${rc}: ${err}")
+  endif()
+  set(${out_var} "${out}" PARENT_SCOPE)
+endfunction()
+
+function(expect_matrix json want)
+  foreach(r 0 1 2)
+    foreach(c 0 1 2)
+      string(JSON v GET "${json}" matrix ${r} ${c})
+      list(POP_FRONT want w)
+      # Quarter turns use exact sines and cosines, so the entries print as exact integers.
+      if(NOT v MATCHES "^-?[0-9.e+-]+$")
+        message(FATAL_ERROR "matrix entry ${r},${c} is not a number: ${v}")
+      endif()
+      if(NOT "${v}" STREQUAL "${w}")
+        message(FATAL_ERROR "matrix[${r}][${c}] = ${v}, want ${w}\n${json}")
+      endif()
+    endforeach()
+  endforeach()
+  set(want "${want}" PARENT_SCOPE)
+endfunction()
+
+run_state(global g)
+expect_matrix("${g}" "0;1;0;-1;0;0;0;0;1")
+run_state(local l)
+expect_matrix("${l}" "0;-1;0;1;0;0;0;0;1")
+string(JSON f GET "${l}" frame)
+if(NOT f STREQUAL "local")
+  message(FATAL_ERROR "frame is ${f}")
+endif()
+
+file(WRITE ${WORK}/bad.txt "mode matrix\nrotate q 4\n")
+execute_process(COMMAND ${DEMO} --script ${WORK}/bad.txt --print-state
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "bad.txt:2: bad axis 'q'" OR NOT out STREQUAL "")
+  message(FATAL_ERROR "bad script: exit ${rc}, stderr '${err}', stdout '${out}'")
+endif()
+execute_process(COMMAND ${DEMO} --bogus RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "unknown option '--bogus'")
+  message(FATAL_ERROR "bad option: exit ${rc}, stderr '${err}'")
+endif()

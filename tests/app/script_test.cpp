@@ -1,0 +1,159 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "app/script.h"
+
+namespace gd {
+namespace {
+
+DemoState run(const std::string& text) {
+  DemoState s;
+  run_script(parse_script(text, "t.txt", Mode::Euler), s, nullptr);
+  return s;
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_script(text, "scene.txt", Mode::Euler);
+  } catch (const ScriptError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Script, Example31ThroughTheCommandLayer) {
+  const DemoState g = run("mode matrix\nframe global\nrotate y -90\nrotate x 90\nrotate y 90\n");
+  const glm::mat3 r = g.orientation();
+  EXPECT_NEAR(r[1][0], 1.0f, 1e-6);   // row 0 = (0 1 0)
+  EXPECT_NEAR(r[0][1], -1.0f, 1e-6);  // row 1 = (-1 0 0)
+  EXPECT_NEAR(r[2][2], 1.0f, 1e-6);
+  const DemoState l = run("mode matrix\nframe local\nrotate y -90\nrotate x 90\nrotate y 90\n");
+  EXPECT_NEAR(l.orientation()[1][0], -1.0f, 1e-6);  // row 0 = (0 -1 0)
+  EXPECT_NEAR(l.orientation()[0][1], 1.0f, 1e-6);
+}
+
+TEST(Script, CommentsBlankLinesAndEveryCommand) {
+  const DemoState s = run(
+      "# a comment\n\n  order ZYX   # trailing comment\n euler 10 20 30\nturn middle 5\n"
+      "turn outer -400\nframe local\nmode quaternion\nrotate x 1\nrepeat 10 rotate z 0.5\n"
+      "renormalise off\northonormalise on\nexaggerate 12\nview side\nview 10 20 4\nhud off\n"
+      "caption Hello   world  \nmode matrix\n");
+  EXPECT_EQ(s.order.name(), "ZYX");
+  EXPECT_EQ(s.frame, Frame::Local);
+  EXPECT_EQ(s.mode, Mode::Matrix);
+  EXPECT_FALSE(s.quat.renormalise_enabled());
+  EXPECT_TRUE(s.matrix.orthonormalise_enabled());
+  EXPECT_EQ(s.matrix.exaggerate_bits(), 12);
+  EXPECT_FALSE(s.hud);
+  EXPECT_EQ(s.caption, "Hello   world");
+  EXPECT_DOUBLE_EQ(s.camera.yaw_deg, 10.0);
+  EXPECT_DOUBLE_EQ(s.camera.distance, 4.0);
+}
+
+TEST(Script, TurnWrapsAndAdds) {
+  const DemoState s = run("euler 10 20 30\nturn middle 5\nturn outer -200\n");
+  EXPECT_DOUBLE_EQ(s.angles[0], 170.0);
+  EXPECT_DOUBLE_EQ(s.angles[1], 25.0);
+  EXPECT_DOUBLE_EQ(s.angles[2], 30.0);
+}
+
+TEST(Script, ModeSwitchKeepsOrientation) {
+  const DemoState e = run("euler 30 40 50\n");
+  const DemoState q = run("euler 30 40 50\nmode quaternion\n");
+  const DemoState m = run("euler 30 40 50\nmode matrix\nmode euler\n");
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) {
+      EXPECT_NEAR(q.orientation()[c][r], e.orientation()[c][r], 1e-6);
+      EXPECT_NEAR(m.orientation()[c][r], e.orientation()[c][r], 1e-5);
+    }
+  EXPECT_NEAR(m.angles[0], 30.0, 1e-3);
+  EXPECT_NEAR(m.angles[1], 40.0, 1e-3);
+  EXPECT_NEAR(m.angles[2], 50.0, 1e-3);
+}
+
+TEST(Script, ResetKeepsSwitches) {
+  const DemoState s = run("mode quaternion\nframe local\nrotate x 30\nreset\n");
+  EXPECT_EQ(s.frame, Frame::Local);
+  EXPECT_EQ(s.mode, Mode::Quaternion);
+  EXPECT_NEAR(s.quat.q().w, 1.0f, 0.0f);
+}
+
+TEST(Script, ErrorsNameFileLineAndProblem) {
+  EXPECT_EQ(error_of("mode euler\nspin x 3\n"),
+            "scene.txt:2: unknown command 'spin' (known: mode order frame euler turn rotate repeat "
+            "renormalise orthonormalise exaggerate reset view screenshot hud caption)");
+  EXPECT_EQ(error_of("euler 1 2 abc\n"),
+            "scene.txt:1: bad angle 'abc': expected degrees, a number up to 1e6");
+  EXPECT_EQ(error_of("euler 1 2\n"),
+            "scene.txt:1: 'euler' takes 3 arguments (euler OUTER MIDDLE INNER in degrees), got 2");
+  EXPECT_EQ(error_of("\n\nrotate x 10\n"),
+            "scene.txt:3: 'rotate' accumulates in quaternion and matrix modes; the mode here is "
+            "euler (use 'turn' or 'euler', or 'mode quaternion' first)");
+  EXPECT_EQ(error_of("mode matrix\nturn outer 3\n"),
+            "scene.txt:2: 'turn' sets the gimbal stack, which exists in euler mode; the mode here "
+            "is matrix (use 'mode euler' first)");
+  EXPECT_NE(error_of("order XYW\n").find("scene.txt:1: bad order 'XYW'"), std::string::npos);
+  EXPECT_NE(error_of("mode quaternions\n").find("scene.txt:1: bad mode"), std::string::npos);
+  EXPECT_NE(error_of("frame world\n").find("scene.txt:1: bad frame"), std::string::npos);
+  EXPECT_NE(error_of("turn side 3\n").find("bad gimbal 'side'"), std::string::npos);
+  EXPECT_NE(error_of("mode matrix\nrotate w 3\n").find("scene.txt:2: bad axis 'w'"),
+            std::string::npos);
+  EXPECT_NE(error_of("mode matrix\nrotate X 3\n").find("bad axis 'X'"), std::string::npos);
+  EXPECT_NE(error_of("mode matrix\nrepeat 0 rotate x 3\n").find("bad repeat count '0'"),
+            std::string::npos);
+  EXPECT_NE(error_of("mode matrix\nrepeat 1000000000 rotate x 3\n").find("bad repeat count"),
+            std::string::npos);
+  EXPECT_NE(error_of("mode matrix\nrepeat 3 turn outer 3\n").find("repeats only 'rotate'"),
+            std::string::npos);
+  EXPECT_NE(error_of("renormalise maybe\n").find("bad switch 'maybe'"), std::string::npos);
+  EXPECT_NE(error_of("euler nan 0 0\n").find("bad angle 'nan'"), std::string::npos);
+  EXPECT_NE(error_of("euler inf 0 0\n").find("bad angle 'inf'"), std::string::npos);
+  EXPECT_NE(error_of("euler 0x10 0 0\n").find("bad angle '0x10'"), std::string::npos);
+  EXPECT_NE(error_of("euler 1e9 0 0\n").find("bad angle '1e9'"), std::string::npos);
+  EXPECT_NE(error_of("reset now\n").find("'reset' takes 0 arguments"), std::string::npos);
+  EXPECT_NE(error_of("screenshot a.jpg\n").find("must end in .png"), std::string::npos);
+  EXPECT_NE(error_of("view sideways\n").find("bad view 'sideways'"), std::string::npos);
+  EXPECT_NE(error_of("view 0 95 3\n").find("bad view pitch '95'"), std::string::npos);
+  EXPECT_NE(error_of("exaggerate 2\n").find("bad mantissa bits '2'"), std::string::npos);
+  EXPECT_NE(error_of("euler 1 2 3\n\x01\0x\n").find("scene.txt:"), std::string::npos);
+}
+
+TEST(Script, ABadLineLaterMeansNothingRuns) {
+  // parse_script checks the whole file first; run_script never sees a partial script.
+  DemoState s;
+  EXPECT_THROW(parse_script("euler 10 20 30\nbogus\n", "s", Mode::Euler), ScriptError);
+  EXPECT_EQ(s.angles, EulerAngles(0.0));
+}
+
+TEST(Script, ScreenshotNeedsARenderer) {
+  const Script sc = parse_script("euler 1 2 3\nscreenshot a.png\n", "s.txt", Mode::Euler);
+  EXPECT_EQ(sc.screenshots(), 1);
+  DemoState s;
+  EXPECT_THROW(run_script(sc, s, nullptr), ScriptError);
+  std::vector<std::string> shots;
+  DemoState t;
+  run_script(sc, t, [&](const DemoState& st, const std::string& p) {
+    EXPECT_DOUBLE_EQ(st.angles[2], 3.0);
+    shots.push_back(p);
+  });
+  EXPECT_EQ(shots, std::vector<std::string>{"a.png"});
+}
+
+TEST(Script, LoadErrorsNameTheFile) {
+  try {
+    load_script("/nonexistent/dir/s.txt", Mode::Euler);
+    FAIL();
+  } catch (const ScriptError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/dir/s.txt: cannot open script file");
+  }
+  try {
+    load_script("/tmp", Mode::Euler);
+    FAIL();
+  } catch (const ScriptError& e) {
+    EXPECT_NE(std::string(e.what()).find("/tmp: cannot read script file"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace gd

@@ -1,0 +1,63 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "core/matrix_model.h"
+
+namespace gd {
+namespace {
+
+void drive(MatrixModel& m, int steps) {
+  for (int i = 0; i < steps; ++i) {
+    const Axis a = static_cast<Axis>(i % 3);
+    m.rotate(a, 0.37, (i / 3) % 2 ? Frame::Local : Frame::Global);
+  }
+}
+
+TEST(Matrix, DriftsWithoutReorthonormalisationAndNotWithIt) {
+  MatrixModel plain, cured;
+  cured.set_orthonormalise(true);
+  drive(plain, 1'000'000);
+  drive(cured, 1'000'000);
+  std::printf("[ figures  ] 1e6 float steps: ||R^T R - I|| without %.3g (det %.7f), with "
+              "re-orthonormalisation %.3g (det %.7f)\n",
+              plain.orthonormality_error(), plain.det(), cured.orthonormality_error(), cured.det());
+  EXPECT_GT(plain.orthonormality_error(), 1e-4f);
+  EXPECT_LT(cured.orthonormality_error(), 1e-6f);
+  EXPECT_GT(plain.orthonormality_error(), 100.0f * cured.orthonormality_error());
+  EXPECT_NEAR(cured.det(), 1.0f, 1e-6f);
+}
+
+TEST(Matrix, ExaggerationShowsDriftInAFewHundredSteps) {
+  MatrixModel m;
+  m.set_exaggerate_bits(8);
+  drive(m, 600);
+  std::printf("[ figures  ] 600 steps at 8 mantissa bits: ||R^T R - I|| %.3g, det %.4f\n",
+              m.orthonormality_error(), m.det());
+  EXPECT_GT(m.orthonormality_error(), 0.02f);
+  m.set_orthonormalise(true);
+  m.rotate(Axis::X, 0.0, Frame::Global);  // the cure snaps it back
+  EXPECT_LT(m.orthonormality_error(), 1e-2f);  // entries are still rounded to 8 bits
+}
+
+TEST(Matrix, OrthonormaliseKeepsNoseAndGivesRotation) {
+  glm::mat3 skewed(1.0f);
+  skewed[0] = glm::vec3(1.05f, 0.02f, 0.01f);
+  skewed[1] = glm::vec3(0.03f, 0.97f, -0.02f);
+  skewed[2] = glm::vec3(0.01f, 0.04f, 1.1f);
+  const glm::mat3 r = orthonormalise(skewed);
+  EXPECT_LT(orthonormality_error(r), 1e-6f);
+  EXPECT_NEAR(glm::determinant(r), 1.0f, 1e-6f);
+  EXPECT_NEAR(glm::distance(r[2], glm::normalize(skewed[2])), 0.0f, 1e-6f);
+}
+
+TEST(Matrix, RoundMantissa) {
+  EXPECT_EQ(round_mantissa(1.0f, 8), 1.0f);
+  EXPECT_EQ(round_mantissa(0.0f, 8), 0.0f);
+  EXPECT_FLOAT_EQ(round_mantissa(1.0f + 1.0f / 1024, 8), 1.0f);  // below 8-bit resolution
+  EXPECT_FLOAT_EQ(round_mantissa(1.0f + 1.0f / 64, 8), 1.0f + 1.0f / 64);
+  EXPECT_EQ(round_mantissa(0.3f, 0), 0.3f);  // off
+}
+
+}  // namespace
+}  // namespace gd
