@@ -8,6 +8,7 @@
 #include "app/cli.h"
 #include "app/script.h"
 #include "app/state.h"
+#include "headless.h"
 
 namespace {
 
@@ -44,7 +45,8 @@ int main(int argc, char** argv) {
   // 2. State from the script, then the chosen output.
   try {
     if (o.print_state) return print_state(o);
-    std::fprintf(stderr, "gimbal-demo: rendering is not built yet\n");
+    if (o.headless) return gd::run_headless(o);
+    std::fprintf(stderr, "gimbal-demo: the window viewer is not built yet; use --headless\n");
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gimbal-demo: %s\n", e.what());

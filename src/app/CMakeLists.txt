@@ -3,6 +3,8 @@
 add_library(gimbal_app STATIC
   cli.cpp
   commands.cpp
+  hud.cpp
+  scene_builder.cpp
   script.cpp
   state.cpp)
 target_include_directories(gimbal_app PUBLIC ${CMAKE_SOURCE_DIR}/src)

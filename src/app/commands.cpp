@@ -245,9 +245,9 @@ std::string mode_problem(const Command& c, Mode mode) {
 }
 
 std::optional<Camera> named_view(std::string_view name) {
-  if (name == "front") return Camera{0.0, 0.0, 3.2};
-  if (name == "side") return Camera{90.0, 0.0, 3.2};
-  if (name == "top") return Camera{0.0, 89.0, 3.2};
+  if (name == "front") return Camera{0.0, 0.0, 4.2};
+  if (name == "side") return Camera{90.0, 0.0, 4.2};
+  if (name == "top") return Camera{0.0, 89.0, 4.2};
   if (name == "three-quarter") return Camera{};
   return std::nullopt;
 }

@@ -21,7 +21,7 @@ const char* mode_name(Mode m);  // "euler", "quaternion", "matrix"
 struct Camera {
   double yaw_deg = 35.0;
   double pitch_deg = 20.0;
-  double distance = 3.2;
+  double distance = 4.2;
 };
 
 struct DemoState {
@@ -33,6 +33,7 @@ struct DemoState {
   MatrixModel matrix;
   Camera camera;
   bool hud = true;
+  float hud_scale = 1.0f;  // HUD size relative to the projector default
   std::string caption;  // one line shown on screen (presets)
 
   // The current orientation, whatever the mode.

@@ -1,0 +1,25 @@
+// Colours used everywhere (rings, axles, body axes, world axes, HUD). Axis colours come from the
+// Okabe-Ito palette so X, Y and Z stay distinguishable for colour-blind viewers; the axis letter
+// is always printed beside the colour as well.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "core/axis.h"
+
+namespace gd::palette {
+
+inline glm::vec4 axis(Axis a) {
+  switch (a) {
+    case Axis::X: return {0.835f, 0.369f, 0.000f, 1.0f};  // vermillion #D55E00
+    case Axis::Y: return {0.000f, 0.620f, 0.451f, 1.0f};  // bluish green #009E73
+    case Axis::Z: return {0.337f, 0.706f, 0.914f, 1.0f};  // sky blue #56B4E9
+  }
+  return glm::vec4(1.0f);
+}
+inline const glm::vec4 kLock{0.941f, 0.894f, 0.259f, 1.0f};  // yellow #F0E442: lock, warnings
+inline const glm::vec4 kText{0.93f, 0.93f, 0.93f, 1.0f};
+inline const glm::vec4 kDim{0.62f, 0.64f, 0.68f, 1.0f};
+inline const glm::vec4 kGrid{0.30f, 0.32f, 0.36f, 1.0f};
+
+}  // namespace gd::palette

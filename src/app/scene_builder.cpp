@@ -1,0 +1,169 @@
+#include "app/scene_builder.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "app/hud.h"
+#include "app/palette.h"
+#include "core/angles.h"
+
+namespace gd {
+
+namespace {
+
+// Columns x, y, z of a rotation that takes local +Y to `dir` (dir unit length).
+glm::mat4 align_y(const glm::vec3& dir) {
+  const glm::vec3 helper = std::fabs(dir.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+  const glm::vec3 x = glm::normalize(glm::cross(helper, dir));
+  const glm::vec3 z = glm::cross(x, dir);
+  return glm::mat4(glm::vec4(x, 0), glm::vec4(dir, 0), glm::vec4(z, 0), glm::vec4(0, 0, 0, 1));
+}
+
+// A rod along `dir` from distance `from` to `to`, of radius `radius`, under `frame`.
+DrawItem rod(const glm::mat4& frame, const glm::vec3& dir, float from, float to, float radius,
+             const glm::vec4& color) {
+  glm::mat4 m = frame * glm::translate(glm::mat4(1.0f), dir * from) * align_y(dir) *
+                glm::scale(glm::mat4(1.0f), glm::vec3(radius, to - from, radius));
+  return {MeshId::Cylinder, m, color};
+}
+
+DrawItem ball(const glm::mat4& frame, const glm::vec3& at, float radius, const glm::vec4& color) {
+  return {MeshId::Sphere,
+          frame * glm::translate(glm::mat4(1.0f), at) * glm::scale(glm::mat4(1.0f), glm::vec3(radius)),
+          color};
+}
+
+// Arrow from the origin along `dir` (not necessarily unit: a drifted matrix shows as a longer or
+// shorter, skewed arrow), shaft radius r.
+void add_arrow(FrameData& f, const glm::mat4& frame, const glm::vec3& dir, float length, float r,
+               const glm::vec4& color) {
+  const float head = 0.12f;
+  f.items.push_back(rod(frame, dir, 0.0f, length - head, r, color));
+  f.items.push_back({MeshId::Cone,
+                     frame * glm::translate(glm::mat4(1.0f), dir * (length - head)) * align_y(dir) *
+                         glm::scale(glm::mat4(1.0f), glm::vec3(r * 2.6f, head, r * 2.6f)),
+                     color});
+}
+
+glm::vec4 dim(glm::vec4 c, float k) { return {glm::vec3(c) * k, c.a}; }
+
+// Ring k lies in the plane of its own axis and the axis of the gimbal it carries; its normal in
+// its own frame is: outer a0 x a1, middle a1 x a2, inner a1 (for proper Euler orders a2 = a0,
+// so the inner ring takes the plane of a0 and the third axis). At zero angles the three rings of
+// a Tait-Bryan order are mutually perpendicular; at lock two of them are coplanar.
+glm::vec3 ring_normal(const EulerOrder& o, int k) {
+  const glm::vec3 a0 = axis_vector(o.axes[0]), a1 = axis_vector(o.axes[1]),
+                  a2 = axis_vector(o.axes[2]);
+  if (k == 0) return glm::normalize(glm::cross(a0, a1));
+  if (k == 1) return glm::normalize(glm::cross(a1, a2));
+  return a1;
+}
+
+void add_rings(FrameData& f, const DemoState& s) {
+  const EulerOrder& o = s.order;
+  const LockInfo lock = lock_info(o, s.angles);
+  static constexpr MeshId kRing[3] = {MeshId::RingOuter, MeshId::RingMiddle, MeshId::RingInner};
+  static constexpr MeshId kHalo[3] = {MeshId::HaloOuter, MeshId::HaloMiddle, MeshId::HaloInner};
+  for (int k = 0; k < 3; ++k) {
+    const glm::mat4 frame(gimbal_frame(o, s.angles, static_cast<Gimbal>(k)));
+    const glm::vec3 axis = axis_vector(o.axes[k]);
+    const glm::vec3 n = ring_normal(o, k);
+    // Torus space: X = the ring's own axle, Z = its normal.
+    const glm::mat4 basis(glm::vec4(axis, 0), glm::vec4(glm::cross(n, axis), 0), glm::vec4(n, 0),
+                          glm::vec4(0, 0, 0, 1));
+    const glm::vec4 color = palette::axis(o.axes[k]);
+    f.items.push_back({kRing[k], frame * basis, color});
+    // The locked pair (outer and inner: their axes line up) gets a yellow halo near lock.
+    if (lock.near && k != 1) f.items.push_back({kHalo[k], frame * basis, glm::vec4(glm::vec3(palette::kLock), 0.45f)});
+    // Axle: from this ring out to the ring (or, for the outer, the stand) that holds it.
+    const float inner_r = kRingRadius[k];
+    const float outer_r = k == 0 ? kRingRadius[0] + 0.28f : kRingRadius[k - 1];
+    for (float side : {1.0f, -1.0f}) {
+      f.items.push_back(rod(frame, side * axis, inner_r - 0.01f, outer_r + 0.01f, 0.014f, color));
+      f.items.push_back(ball(frame, side * axis * inner_r, 0.035f, color));
+    }
+    f.labels.push_back({glm::vec3(frame * glm::vec4(axis * (outer_r + 0.06f), 1.0f)),
+                        std::string(1, axis_letter(o.axes[k])), color, 0.0f});
+  }
+  // The stand the outer axle turns in.
+  const glm::vec3 a0 = axis_vector(o.axes[0]);
+  for (float side : {1.0f, -1.0f})
+    f.items.push_back(ball(glm::mat4(1.0f), side * a0 * (kRingRadius[0] + 0.28f), 0.05f,
+                           dim(palette::axis(o.axes[0]), 0.8f)));
+  if (lock.near) {
+    // The direction no gimbal can turn about, shown as a yellow arrow both ways.
+    add_arrow(f, glm::mat4(1.0f), lock.lost, 1.35f, 0.016f, palette::kLock);
+    add_arrow(f, glm::mat4(1.0f), -lock.lost, 1.35f, 0.016f, palette::kLock);
+    f.labels.push_back({lock.lost * 1.45f, "lost", palette::kLock, 0.0f});
+  }
+}
+
+void add_body_axes(FrameData& f, const DemoState& s) {
+  const glm::mat4 r(s.orientation());
+  for (Axis a : {Axis::X, Axis::Y, Axis::Z}) {
+    const glm::vec3 dir = axis_vector(a);
+    add_arrow(f, r, dir, 0.95f, 0.018f, palette::axis(a));
+    f.labels.push_back({glm::vec3(r * glm::vec4(dir * 1.03f, 1.0f)),
+                        std::string(1, static_cast<char>(axis_letter(a) + ('a' - 'A'))),
+                        palette::axis(a), 0.0f});
+  }
+}
+
+void add_world(FrameData& f) {
+  // World axes: thin lines through the origin, labelled at the positive end.
+  for (Axis a : {Axis::X, Axis::Y, Axis::Z}) {
+    const glm::vec3 d = axis_vector(a);
+    const glm::vec4 c = dim(palette::axis(a), 0.85f);
+    f.lines.push_back({-d * 1.7f, dim(c, 0.45f)});
+    f.lines.push_back({glm::vec3(0.0f), dim(c, 0.45f)});
+    f.lines.push_back({glm::vec3(0.0f), c});
+    f.lines.push_back({d * 1.7f, c});
+    f.labels.push_back({d * 1.78f, std::string("+") + axis_letter(a), c, 0.0f});
+  }
+  // Ground grid below everything, so up is obvious.
+  constexpr float kY = -1.45f, kHalf = 4.0f, kStep = 0.5f;
+  for (float t = -kHalf; t <= kHalf + 1e-4f; t += kStep) {
+    const glm::vec4 c = std::fabs(t) < 1e-4f ? dim(palette::kGrid, 1.5f) : palette::kGrid;
+    f.lines.push_back({{t, kY, -kHalf}, c});
+    f.lines.push_back({{t, kY, kHalf}, c});
+    f.lines.push_back({{-kHalf, kY, t}, c});
+    f.lines.push_back({{kHalf, kY, t}, c});
+  }
+}
+
+}  // namespace
+
+void camera_matrices(const DemoState& s, int width, int height, glm::mat4& view, glm::mat4& proj) {
+  const double yaw = deg_to_rad(s.camera.yaw_deg), pitch = deg_to_rad(s.camera.pitch_deg);
+  const glm::vec3 eye(static_cast<float>(s.camera.distance * std::sin(yaw) * std::cos(pitch)),
+                      static_cast<float>(s.camera.distance * std::sin(pitch)),
+                      static_cast<float>(s.camera.distance * std::cos(yaw) * std::cos(pitch)));
+  view = glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0, 1, 0));
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  proj = glm::perspective(glm::radians(38.0f), aspect, 0.05f, 50.0f);
+  // With the HUD panel on the left of a landscape frame, centre the scene in the space to its right.
+  if (s.hud && aspect > 1.2f)
+    proj = glm::translate(glm::mat4(1.0f), glm::vec3(0.42f, 0.0f, 0.0f)) * proj;
+}
+
+FrameData build_frame(const DemoState& s, int width, int height) {
+  FrameData f;
+  f.width = width;
+  f.height = height;
+  camera_matrices(s, width, height, f.view, f.proj);
+  add_world(f);
+  // The aircraft: in Euler mode its orientation is the inner ring's frame.
+  // Scaled from a largest extent of 1 to 1.1: a typical aircraft still clears the inner ring.
+  f.items.push_back({MeshId::Model, glm::mat4(s.orientation()) * glm::scale(glm::mat4(1.0f), glm::vec3(1.1f)),
+                     glm::vec4(1.0f)});
+  if (s.mode == Mode::Euler) add_rings(f, s);
+  else add_body_axes(f, s);
+  const float em = hud_em_px(height, s.hud_scale);
+  for (Label& l : f.labels) l.size_px = em * 0.9f;
+  if (s.hud) {
+    f.hud.push_back(hud_main(s, em));
+    if (!s.caption.empty()) f.hud.push_back(hud_caption(s, em * 1.1f));
+  }
+  return f;
+}
+
+}  // namespace gd

@@ -1,0 +1,14 @@
+// gimbal-demo --headless: render the scripted state with no window and write PNG files.
+#pragma once
+
+#include "app/cli.h"
+
+namespace gd {
+
+// Throws (LoadError, ScriptError, ContextError, RenderError, OutputError) with one-line messages.
+int run_headless(const Options& o);
+
+// The bundled aircraft unless --model names another file.
+std::string model_path(const Options& o);
+
+}  // namespace gd

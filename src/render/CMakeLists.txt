@@ -1,0 +1,32 @@
+# GL 3.3 core renderer: consumes FrameData and plain meshes. No GLFW, EGL or OSMesa here.
+set(GIMBAL_SHADERS
+  ${CMAKE_SOURCE_DIR}/shaders/mesh.vert ${CMAKE_SOURCE_DIR}/shaders/mesh.frag
+  ${CMAKE_SOURCE_DIR}/shaders/line.vert ${CMAKE_SOURCE_DIR}/shaders/line.frag
+  ${CMAKE_SOURCE_DIR}/shaders/hud.vert ${CMAKE_SOURCE_DIR}/shaders/hud.frag)
+set(shader_cpp ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
+# '|' separates the files: a ';' list would be split by the shell.
+string(JOIN "|" shader_arg ${GIMBAL_SHADERS})
+add_custom_command(OUTPUT ${shader_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${shader_cpp} -DSHADERS=${shader_arg}
+          -P ${CMAKE_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  DEPENDS ${GIMBAL_SHADERS} ${CMAKE_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  COMMENT "Embedding shaders" VERBATIM)
+
+add_library(gimbal_render STATIC
+  font.cpp
+  gpu_mesh.cpp
+  renderer.cpp
+  shader_program.cpp
+  shapes.cpp
+  ${shader_cpp})
+target_include_directories(gimbal_render PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(gimbal_render PUBLIC gimbal_glad glm::glm PRIVATE PkgConfig::STB gimbal_warnings)
+
+# The HUD font comes from Debian's fonts-dejavu-core.
+find_file(GIMBAL_FONT DejaVuSansMono.ttf PATHS /usr/share/fonts/truetype/dejavu
+          DOC "Monospace TrueType font for the HUD")
+if(NOT GIMBAL_FONT)
+  message(FATAL_ERROR "DejaVuSansMono.ttf not found: install fonts-dejavu-core or set GIMBAL_FONT")
+endif()
+message(STATUS "HUD font: ${GIMBAL_FONT}")
+target_compile_definitions(gimbal_render PUBLIC GIMBAL_FONT="${GIMBAL_FONT}")

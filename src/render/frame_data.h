@@ -1,0 +1,78 @@
+// One frame as plain data: what to draw, where, in which colour. Built from the demo state by
+// app/scene_builder; the renderer only reads it. No GL types here.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace gd {
+
+// Gimbal ring geometry. The model is scaled to a largest extent of 1, so an inner radius of 0.82
+// clears a typical aircraft in any orientation; each outer ring is a little larger.
+constexpr float kRingRadius[3] = {1.12f, 0.97f, 0.82f};  // outer, middle, inner
+constexpr float kRingTube = 0.027f;
+constexpr float kHaloTube = 0.055f;  // the lock highlight around a ring
+
+// Meshes the renderer owns. The model is the loaded glTF; the rest are generated shapes.
+enum class MeshId {
+  Model,
+  RingOuter, RingMiddle, RingInner,  // tori of the three gimbal radii
+  HaloOuter, HaloMiddle, HaloInner,  // fatter tori drawn behind a ring to highlight it
+  Cylinder,                          // radius 1, along +Y from 0 to 1
+  Cone,                              // base radius 1 at y=0, tip at y=1
+  Sphere,                            // radius 1
+  Count
+};
+
+struct DrawItem {
+  MeshId mesh = MeshId::Model;
+  glm::mat4 model{1.0f};
+  glm::vec4 color{1.0f};  // multiplies the mesh's own colour (white for shapes)
+};
+
+struct LineVertex {
+  glm::vec3 position;
+  glm::vec4 color;
+};
+
+// A block of HUD text lines with a panel behind it. Each line may set its own colour.
+struct HudLine {
+  std::string text;  // UTF-8; Latin-1 characters are drawn
+  glm::vec4 color{1.0f};
+};
+enum class Anchor { TopLeft, TopRight, BottomLeft, BottomCentre };
+struct HudBlock {
+  Anchor anchor = Anchor::TopLeft;
+  float size_px = 24.0f;  // font em size in pixels
+  std::vector<HudLine> lines;
+  glm::vec4 panel{0.0f, 0.0f, 0.0f, 0.55f};
+};
+
+// Text anchored to a point in the world (axis letters), drawn on top of the scene.
+struct Label {
+  glm::vec3 world;
+  std::string text;
+  glm::vec4 color{1.0f};
+  float size_px = 20.0f;
+};
+
+struct FrameData {
+  // Viewport in the bound framebuffer, GL pixels from the bottom left. A split view draws two
+  // FrameData side by side; HUD and label positions are relative to the viewport.
+  int x = 0;
+  int y = 0;
+  int width = 1280;
+  int height = 720;
+  glm::vec4 clear{0.11f, 0.12f, 0.15f, 1.0f};
+  glm::mat4 view{1.0f};
+  glm::mat4 proj{1.0f};
+  glm::vec3 light_dir{0.4f, 0.8f, 0.45f};  // towards the light, world space
+  std::vector<DrawItem> items;
+  std::vector<LineVertex> lines;  // GL_LINES pairs: grid and world axes
+  std::vector<Label> labels;
+  std::vector<HudBlock> hud;
+};
+
+}  // namespace gd

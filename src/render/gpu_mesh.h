@@ -1,0 +1,26 @@
+// A Primitive uploaded to GL: one VAO with interleaved Vertex data and 32-bit indices.
+#pragma once
+
+#include <glad/gl.h>
+
+#include "asset/model.h"
+
+namespace gd {
+
+class GpuMesh {
+ public:
+  explicit GpuMesh(const Primitive& p);
+  ~GpuMesh();
+  GpuMesh(GpuMesh&& o) noexcept;
+  GpuMesh& operator=(GpuMesh&&) = delete;
+  GpuMesh(const GpuMesh&) = delete;
+  GpuMesh& operator=(const GpuMesh&) = delete;
+
+  void draw() const;  // binds its VAO and draws its triangles
+
+ private:
+  GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;
+  GLsizei count_ = 0;
+};
+
+}  // namespace gd

@@ -1,0 +1,31 @@
+// GL 3.3 core renderer. It draws a FrameData into the framebuffer that is bound, and knows
+// nothing of windows, EGL or OSMesa: a current context with glad loaded is its precondition.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "asset/model.h"
+#include "render/frame_data.h"
+
+namespace gd {
+
+class Renderer {
+ public:
+  // Uploads the model and the generated shapes, compiles the shaders. Throws RenderError (with
+  // the info log) or std::runtime_error for an unreadable font.
+  Renderer(const Model& model, const std::string& font_path);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  void draw(const FrameData& frame);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gd

@@ -1,0 +1,76 @@
+#include "render/shader_program.h"
+
+#include <vector>
+
+namespace gd {
+
+namespace {
+
+constexpr const char* kVersion = "#version 330 core\n";
+
+std::string shader_log(GLuint shader) {
+  GLint len = 0;
+  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &len);
+  std::vector<char> log(static_cast<size_t>(len > 1 ? len : 1), '\0');
+  glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
+  return log.data();
+}
+
+GLuint compile(const std::string& name, GLenum stage, const char* source) {
+  const GLuint s = glCreateShader(stage);
+  const char* parts[2] = {kVersion, source};
+  glShaderSource(s, 2, parts, nullptr);
+  glCompileShader(s);
+  GLint ok = GL_FALSE;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    const std::string log = shader_log(s);
+    glDeleteShader(s);
+    throw RenderError("shader '" + name + (stage == GL_VERTEX_SHADER ? ".vert" : ".frag") +
+                      "' failed to compile:\n" + log);
+  }
+  return s;
+}
+
+}  // namespace
+
+ShaderProgram::ShaderProgram(const std::string& name, const char* vertex_source,
+                             const char* fragment_source)
+    : name_(name) {
+  const GLuint vs = compile(name, GL_VERTEX_SHADER, vertex_source);
+  GLuint fs = 0;
+  try {
+    fs = compile(name, GL_FRAGMENT_SHADER, fragment_source);
+  } catch (...) {
+    glDeleteShader(vs);
+    throw;
+  }
+  program_ = glCreateProgram();
+  glAttachShader(program_, vs);
+  glAttachShader(program_, fs);
+  glLinkProgram(program_);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = GL_FALSE;
+  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    GLint len = 0;
+    glGetProgramiv(program_, GL_INFO_LOG_LENGTH, &len);
+    std::vector<char> log(static_cast<size_t>(len > 1 ? len : 1), '\0');
+    glGetProgramInfoLog(program_, static_cast<GLsizei>(log.size()), nullptr, log.data());
+    glDeleteProgram(program_);
+    throw RenderError("shader program '" + name + "' failed to link:\n" + std::string(log.data()));
+  }
+}
+
+ShaderProgram::~ShaderProgram() {
+  if (program_) glDeleteProgram(program_);
+}
+
+GLint ShaderProgram::uniform(const char* name) const {
+  const GLint loc = glGetUniformLocation(program_, name);
+  if (loc < 0) throw RenderError("shader program '" + name_ + "' has no uniform '" + name + "'");
+  return loc;
+}
+
+}  // namespace gd
