@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+# Renders one golden scene with the real binary and compares it with its golden image.
+#   cmake -DDEMO=... -DCOMPARE=... -DSCENE=scenes/x.txt -DGOLDEN=images/x.png -DBACKEND=egl
+#         -DWORK=dir -DSHARED=dir -DTOLERANCE=n -DMAX_SHARE=f -DMAX_MEAN=f [-DUPDATE=ON]
+#         -P run_golden.cmake
+# A scene may start with "# golden-args: ..." for extra command-line arguments; @SHARED@ in them
+# is the shared/ folder beside the repository (the Khronos sample models).
+get_filename_component(name ${SCENE} NAME_WE)
+file(STRINGS ${SCENE} header REGEX "^# golden-args:")
+set(extra "")
+if(header)
+  string(REGEX REPLACE "^# golden-args:[ ]*" "" args "${header}")
+  string(REPLACE "@SHARED@" "${SHARED}" args "${args}")
+  separate_arguments(extra UNIX_COMMAND "${args}")
+  foreach(a IN LISTS extra)
+    if(a MATCHES "^/" AND NOT EXISTS "${a}")
+      message("SKIPPED: ${name}: ${a} is missing (the shared/ folder beside the repository)")
+      return()
+    endif()
+  endforeach()
+endif()
+
+file(MAKE_DIRECTORY ${WORK})
+set(actual ${WORK}/${name}.${BACKEND}.png)
+set(diff ${WORK}/${name}.${BACKEND}.diff.png)
+file(REMOVE ${actual} ${diff})
+execute_process(
+  COMMAND ${DEMO} --headless --backend ${BACKEND} --size 640x360 --script ${SCENE} ${extra}
+          --out ${actual}
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${name} (${BACKEND}): gimbal-demo exit ${rc}\n${out}${err}")
+endif()
+
+if(UPDATE)
+  file(COPY_FILE ${actual} ${GOLDEN})
+  message(STATUS "updated ${GOLDEN}: open it and check it shows what tests/golden/README.md says")
+  return()
+endif()
+if(NOT EXISTS ${GOLDEN})
+  message(FATAL_ERROR "${name}: no golden ${GOLDEN}; render it with the update-goldens target, "
+                      "look at it, then commit it. Actual image: ${actual}")
+endif()
+execute_process(
+  COMMAND ${COMPARE} ${actual} ${GOLDEN} ${diff} --tolerance ${TOLERANCE} --max-share ${MAX_SHARE}
+          --max-mean ${MAX_MEAN}
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${name} (${BACKEND}) differs from its golden; see the actual and diff paths above")
+endif()
