@@ -1,0 +1,24 @@
+# GL contexts behind one interface (context.h), offscreen framebuffer, readback and PNG output.
+# One file per backend; a backend that is not found is not compiled, and asking for it at run time
+# is a ContextError that says so. (A GLFW window, glfw_window.cpp, will fill the same GlContext.)
+add_library(gimbal_platform STATIC
+  headless.cpp
+  offscreen.cpp
+  png_writer.cpp
+  gl_check.cpp
+)
+target_include_directories(gimbal_platform PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(gimbal_platform
+  PUBLIC gimbal_glad
+  PRIVATE PkgConfig::STB gimbal_warnings)
+
+if(GIMBAL_HAVE_EGL)
+  target_sources(gimbal_platform PRIVATE egl_context.cpp)
+  target_link_libraries(gimbal_platform PRIVATE PkgConfig::EGL)
+  target_compile_definitions(gimbal_platform PUBLIC GIMBAL_HAVE_EGL=1)
+endif()
+if(GIMBAL_HAVE_OSMESA)
+  target_sources(gimbal_platform PRIVATE osmesa_context.cpp)
+  target_link_libraries(gimbal_platform PRIVATE PkgConfig::OSMESA)
+  target_compile_definitions(gimbal_platform PUBLIC GIMBAL_HAVE_OSMESA=1)
+endif()
