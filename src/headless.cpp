@@ -1,8 +1,10 @@
 #include "headless.h"
 
 #include <cstdlib>
+#include <stdexcept>
 
 #include "app/scene_builder.h"
+#include "app/scenes.h"
 #include "app/script.h"
 #include "asset/gltf_loader.h"
 #include "platform/context.h"
@@ -16,8 +18,15 @@ namespace gd {
 std::string model_path(const Options& o) {
   if (!o.model.empty()) return o.model;
   // GIMBAL_ASSET_DIR in the environment lets an installed or moved binary find its assets.
-  const char* dir = std::getenv("GIMBAL_ASSET_DIR");
-  return std::string(dir && *dir ? dir : GIMBAL_ASSET_DIR) + "/aircraft.glb";
+  return asset_dir(GIMBAL_ASSET_DIR) + "/aircraft.glb";
+}
+
+std::string scenes_path() { return asset_dir(GIMBAL_ASSET_DIR) + "/scenes"; }
+
+std::vector<std::string> scene_titles() {
+  std::vector<std::string> titles;
+  for (const SceneFile& f : list_scenes(scenes_path())) titles.push_back(f.title);
+  return titles;
 }
 
 int run_headless(const Options& o) {
@@ -31,12 +40,21 @@ int run_headless(const Options& o) {
   // 2. Context, framebuffer, renderer.
   const Backend backend = parse_backend(o.backend).value_or(Backend::Auto);
   const std::unique_ptr<GlContext> context = create_headless_context(backend);
+  // GIMBAL_GL_DEBUG=1: KHR_debug reports every GL error inside the call that made it, and the run
+  // stops there with the driver's message (non-zero exit) instead of at the next gl_check.
+  if (const char* debug = std::getenv("GIMBAL_GL_DEBUG"); debug && std::string(debug) == "1") {
+    if (!enable_gl_debug_output(true))
+      throw std::runtime_error("GIMBAL_GL_DEBUG=1, but this GL context has no KHR_debug");
+  }
   Offscreen target(o.width, o.height);
   Renderer renderer(model, GIMBAL_FONT);
+  Overlay overlay;
+  overlay.scenes = scene_titles();  // the help overlay lists them as the viewer does
 
   const auto render_to = [&](const DemoState& s, const std::string& path) {
     target.bind();
-    renderer.draw(build_frame(s, o.width, o.height));
+    for (const FrameData& f : build_frames(s, o.width, o.height, overlay))
+      renderer.draw(f);
     gl_check("drawing the scene");
     write_png(path, o.width, o.height, target.read_rgba());
   };

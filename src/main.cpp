@@ -1,5 +1,5 @@
 // gimbal-demo: read the command line, build the starting state from a script, then either print
-// the state, render it headless, or open the viewer.
+// the state, render it headless, or open the viewer window.
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -9,6 +9,9 @@
 #include "app/script.h"
 #include "app/state.h"
 #include "headless.h"
+#if GIMBAL_HAVE_GLFW
+#include "viewer/viewer.h"
+#endif
 
 namespace {
 
@@ -46,8 +49,14 @@ int main(int argc, char** argv) {
   try {
     if (o.print_state) return print_state(o);
     if (o.headless) return gd::run_headless(o);
-    std::fprintf(stderr, "gimbal-demo: the window viewer is not built yet; use --headless\n");
+#if GIMBAL_HAVE_GLFW
+    return gd::run_viewer(o, gd::model_path(o), gd::scenes_path());
+#else
+    std::fprintf(stderr,
+                 "gimbal-demo: this build has no window viewer (configured without GLFW); use "
+                 "--headless --out FILE.png\n");
     return 1;
+#endif
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gimbal-demo: %s\n", e.what());
     return 1;

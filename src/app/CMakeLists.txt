@@ -4,8 +4,12 @@ add_library(gimbal_app STATIC
   cli.cpp
   commands.cpp
   hud.cpp
+  keymap.cpp
+  player.cpp
   scene_builder.cpp
+  scenes.cpp
   script.cpp
+  session.cpp
   state.cpp)
 target_include_directories(gimbal_app PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(gimbal_app PUBLIC gimbal_core PRIVATE gimbal_warnings)

@@ -41,7 +41,10 @@ Options:
   --version          print the version
   -h, --help         print this help
 
-Exit status: 0 success, 1 a file, model, script or context problem, 2 bad command line.
+In the window, H or F1 lists the keys; 1 to 9 play the lecture scenes in assets/scenes/.
+
+Exit status: 0 success, 1 a file, model, script or context problem (or no display for the
+window), 2 bad command line.
 )";
 }
 

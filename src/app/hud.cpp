@@ -1,9 +1,11 @@
 #include "app/hud.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
+#include "app/keymap.h"
 #include "app/palette.h"
 #include "core/quaternion_math.h"
 
@@ -42,7 +44,7 @@ void add_orientation(HudBlock& b, const DemoState& s) {
   add(b, "   " + matrix_row(r, 2));
 }
 
-void add_euler(HudBlock& b, const DemoState& s) {
+void add_euler(HudBlock& b, const DemoState& s, bool in_split) {
   const EulerOrder& o = s.order;
   add(b, "EULER GIMBALS  " + o.name() + (o.is_proper() ? "  proper Euler" : "  Tait-Bryan"));
   const auto lower = [](Axis a) { return static_cast<char>(axis_letter(a) - 'A' + 'a'); };
@@ -69,6 +71,14 @@ void add_euler(HudBlock& b, const DemoState& s) {
         palette::kLock);
   }
   add_orientation(b, s);
+  // Lines added with the viewer: each appears only when its flag is on.
+  if (in_split && s.follow)
+    add(b, "follows the quaternion: the angles it needs", palette::kDim);
+  if (s.animation && s.animation->kind == Animation::Kind::Interpolate)
+    add(b, "lerp of the three angles  t = " + fmt("%.2f", s.animation->fraction()),
+        palette::kTrailStack);
+  if (s.trail) add(b, "trail: path of the nose", palette::kTrailStack);
+  if (!s.note.empty()) add(b, s.note, palette::kLock);
 }
 
 void add_quaternion(HudBlock& b, const DemoState& s) {
@@ -81,6 +91,9 @@ void add_quaternion(HudBlock& b, const DemoState& s) {
   add(b, std::string("renormalise ") + (s.quat.renormalise_enabled() ? "on" : "off") +
              "  count " + std::to_string(s.quat.renormalisations()),
       s.quat.renormalise_enabled() ? palette::kText : palette::kLock);
+  if (s.animation && s.animation->kind == Animation::Kind::Interpolate)
+    add(b, "slerp  t = " + fmt("%.2f", s.animation->fraction()), palette::kTrailModel);
+  if (s.trail) add(b, "trail: path of the nose", palette::kTrailModel);
 }
 
 void add_matrix(HudBlock& b, const DemoState& s) {
@@ -90,13 +103,16 @@ void add_matrix(HudBlock& b, const DemoState& s) {
       palette::kDim);
   add_orientation(b, s);
   const float err = s.matrix.orthonormality_error();
-  add(b, "||R^T R - I|| = " + fmt("%.2e", err), err > 1e-3f ? palette::kLock : palette::kText);
+  char e[32];
+  std::snprintf(e, sizeof e, "%.2e", static_cast<double>(err));  // small errors are the point
+  add(b, std::string("||R^T R - I|| = ") + e, err > 1e-3f ? palette::kLock : palette::kText);
   add(b, "det R = " + fmt("%.6f", s.matrix.det()));
   add(b, std::string("re-orthonormalise ") + (s.matrix.orthonormalise_enabled() ? "on" : "off"));
   if (s.matrix.exaggerate_bits() > 0)
     add(b, "DRIFT EXAGGERATED: " + std::to_string(s.matrix.exaggerate_bits()) +
                " mantissa bits (float: 24)",
         palette::kLock);
+  if (s.trail) add(b, "trail: path of the nose", palette::kTrailModel);
 }
 
 }  // namespace
@@ -105,23 +121,100 @@ float hud_em_px(int frame_height, float scale) {
   return 0.036f * static_cast<float>(frame_height) * scale;
 }
 
-HudBlock hud_main(const DemoState& s, float size_px) {
+HudBlock hud_main(const DemoState& s, float size_px, bool in_split) {
   HudBlock b;
   b.anchor = Anchor::TopLeft;
   b.size_px = size_px;
   switch (s.mode) {
-    case Mode::Euler: add_euler(b, s); break;
+    case Mode::Euler: add_euler(b, s, in_split); break;
     case Mode::Quaternion: add_quaternion(b, s); break;
     case Mode::Matrix: add_matrix(b, s); break;
+    case Mode::Split: break;  // two views, each built as euler or quaternion (scene_builder)
   }
   return b;
 }
 
-HudBlock hud_caption(const DemoState& s, float size_px) {
+HudBlock hud_caption(const DemoState& s, float size_px, size_t max_chars) {
   HudBlock b;
   b.anchor = Anchor::BottomCentre;
   b.size_px = size_px;
-  if (!s.caption.empty()) add(b, s.caption);
+  if (s.caption.empty()) return b;
+  if (max_chars == 0 || s.caption.size() <= max_chars) {
+    add(b, s.caption);
+    return b;
+  }
+  // Too wide for the frame: break at spaces into lines of at most max_chars (a longer word gets
+  // a line of its own).
+  std::string line;
+  size_t i = 0;
+  while (i < s.caption.size()) {
+    size_t j = s.caption.find(' ', i);
+    if (j == std::string::npos) j = s.caption.size();
+    const std::string word = s.caption.substr(i, j - i);
+    if (!line.empty() && line.size() + 1 + word.size() > max_chars) {
+      add(b, line);
+      line.clear();
+    }
+    if (!word.empty()) line += (line.empty() ? "" : " ") + word;
+    i = j + 1;
+  }
+  if (!line.empty()) add(b, line);
+  return b;
+}
+
+float hud_block_height(size_t lines, float size_px) {
+  // As the renderer lays a block out: DejaVu Sans Mono's line height is 1.164 em, the panel pads
+  // 0.45 em above and below, the margin is 0.5 em; the atlas is baked at a whole pixel size.
+  const float em = std::max(6.0f, std::round(size_px));
+  return static_cast<float>(lines) * std::ceil(1.164f * em) + 2.0f * std::round(0.45f * em) +
+         std::round(0.5f * em);
+}
+
+size_t caption_chars(int frame_width, float size_px) {
+  // DejaVu Sans Mono advances 0.602 em a character; margin and padding take about 2 em.
+  const float usable = static_cast<float>(frame_width) - 2.0f * size_px;
+  return static_cast<size_t>(std::max(10.0f, usable / (0.602f * size_px)));
+}
+
+HudBlock hud_help(const std::vector<std::string>& scenes, float size_px) {
+  HudBlock b;
+  b.anchor = Anchor::Centre;
+  b.size_px = size_px;
+  b.panel = {0.0f, 0.0f, 0.0f, 0.88f};
+  add(b, "KEYS  (H or F1 closes this)", palette::kLock);
+  size_t width = 0;
+  for (const KeyHelp& k : key_help()) {
+    char line[160];
+    std::snprintf(line, sizeof line, "%-13s %s", k.keys.c_str(), k.action.c_str());
+    add(b, line, k.keys.empty() ? palette::kDim : palette::kText);
+    width = std::max(width, std::string(line).size());
+  }
+  add(b, "");
+  if (scenes.empty()) {
+    add(b, "LECTURE SCENES: none found (assets/scenes/*.txt)", palette::kLock);
+    return b;
+  }
+  add(b, "LECTURE SCENES  (assets/scenes/*.txt, key = number)", palette::kLock);
+  // As many "N title" entries to a line as fit the width of the key table.
+  std::string line;
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    const std::string entry = std::to_string(i + 1) + " " + scenes[i];
+    if (!line.empty() && line.size() + 3 + entry.size() > width) {
+      add(b, line);
+      line.clear();
+    }
+    line += (line.empty() ? "" : "   ") + entry;
+  }
+  if (!line.empty()) add(b, line);
+  return b;
+}
+
+HudBlock hud_status(const std::vector<std::string>& lines, float size_px) {
+  HudBlock b;
+  b.anchor = Anchor::TopRight;
+  b.size_px = size_px;
+  for (size_t i = 0; i < lines.size(); ++i)
+    if (!lines[i].empty()) add(b, lines[i], i == 0 ? palette::kDim : palette::kLock);
   return b;
 }
 

@@ -21,5 +21,10 @@ inline const glm::vec4 kLock{0.941f, 0.894f, 0.259f, 1.0f};  // yellow #F0E442: 
 inline const glm::vec4 kText{0.93f, 0.93f, 0.93f, 1.0f};
 inline const glm::vec4 kDim{0.62f, 0.64f, 0.68f, 1.0f};
 inline const glm::vec4 kGrid{0.30f, 0.32f, 0.36f, 1.0f};
+// Nose trails: the Euler stack's path and the quaternion's (or matrix's) path, Okabe-Ito reddish
+// purple #CC79A7 and orange #E69F00, apart from the three axis colours and the lock yellow.
+inline const glm::vec4 kTrailStack{0.800f, 0.475f, 0.655f, 1.0f};
+inline const glm::vec4 kTrailModel{0.902f, 0.624f, 0.000f, 1.0f};
+inline const glm::vec4 kGhost{0.80f, 0.82f, 0.88f, 0.33f};  // translucent earlier orientations
 
 }  // namespace gd::palette

@@ -1,5 +1,7 @@
 #include "app/scene_builder.h"
 
+#include <algorithm>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/hud.h"
@@ -9,6 +11,12 @@
 namespace gd {
 
 namespace {
+
+// Split view: each half's camera is this much farther back, the scene is lowered by this much
+// (NDC) below the HUD, and the HUD is this much smaller than in a single view.
+constexpr double kSplitDistance = 1.6;
+constexpr float kSplitLower = 0.24f;
+constexpr float kSplitHudScale = 0.62f;
 
 // Columns x, y, z of a rotation that takes local +Y to `dir` (dir unit length).
 glm::mat4 align_y(const glm::vec3& dir) {
@@ -130,6 +138,42 @@ void add_world(FrameData& f) {
   }
 }
 
+
+// A nose trail as rods between its points (at most kMaxSegments, evenly thinned), with a ball
+// where it starts.
+void add_trail(FrameData& f, const std::vector<glm::vec3>& pts, const glm::vec4& color,
+               float radius) {
+  constexpr size_t kMaxSegments = 360;
+  if (pts.size() < 2) return;
+  const size_t stride = (pts.size() - 1 + kMaxSegments - 1) / kMaxSegments;
+  f.items.push_back(ball(glm::mat4(1.0f), pts.front(), radius * 2.2f, color));
+  glm::vec3 from = pts.front();
+  for (size_t i = stride; ; i += stride) {
+    const glm::vec3 to = pts[std::min(i, pts.size() - 1)];
+    const float len = glm::distance(from, to);
+    if (len > 1e-6f) {
+      f.items.push_back(rod(glm::translate(glm::mat4(1.0f), from), (to - from) / len, 0.0f, len,
+                            radius, color));
+      f.items.push_back(ball(glm::mat4(1.0f), to, radius, color));
+    }
+    from = to;
+    if (i >= pts.size() - 1) break;
+  }
+}
+
+void add_ghosts(FrameData& f, const DemoState& s) {
+  for (const Ghost& g : s.ghosts) {
+    const glm::mat4 at = glm::translate(glm::mat4(1.0f), g.at);
+    // Beside the aircraft a ghost is solid enough to read; over it, it stays see-through.
+    glm::vec4 color = palette::kGhost;
+    if (glm::length(g.at) > 1.0f) color.a = 0.6f;
+    f.items.push_back(
+        {MeshId::Model, at * glm::mat4(g.r) * glm::scale(glm::mat4(1.0f), glm::vec3(1.1f)), color});
+    if (!g.label.empty())
+      f.labels.push_back({g.at + glm::vec3(0.0f, -0.72f, 0.0f), g.label, palette::kText, 0.0f});
+  }
+}
+
 }  // namespace
 
 void camera_matrices(const DemoState& s, int width, int height, glm::mat4& view, glm::mat4& proj) {
@@ -145,11 +189,23 @@ void camera_matrices(const DemoState& s, int width, int height, glm::mat4& view,
     proj = glm::translate(glm::mat4(1.0f), glm::vec3(0.42f, 0.0f, 0.0f)) * proj;
 }
 
-FrameData build_frame(const DemoState& s, int width, int height) {
+namespace {
+
+// One view of the state: `s.mode` is euler, quaternion or matrix here. In a split view each half
+// sits below its own, smaller HUD.
+FrameData build_view(const DemoState& s, int width, int height, bool split) {
   FrameData f;
   f.width = width;
   f.height = height;
   camera_matrices(s, width, height, f.view, f.proj);
+  if (split) {
+    // Half-width views: farther back, and lowered by about the HUD's height.
+    DemoState far = s;
+    far.camera.distance *= kSplitDistance;
+    camera_matrices(far, width, height, f.view, f.proj);
+    if (s.hud)
+      f.proj = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, -kSplitLower, 0.0f)) * f.proj;
+  }
   add_world(f);
   // The aircraft: in Euler mode its orientation is the inner ring's frame.
   // Scaled from a largest extent of 1 to 1.1: a typical aircraft still clears the inner ring.
@@ -157,13 +213,77 @@ FrameData build_frame(const DemoState& s, int width, int height) {
                      glm::vec4(1.0f)});
   if (s.mode == Mode::Euler) add_rings(f, s);
   else add_body_axes(f, s);
-  const float em = hud_em_px(height, s.hud_scale);
+  // Added with the viewer; nothing here unless a scene or key asked for it.
+  add_ghosts(f, s);
+  const bool euler = s.mode == Mode::Euler;
+  add_trail(f, euler ? s.trail_stack : s.trail_model,
+            euler ? palette::kTrailStack : palette::kTrailModel, 0.016f);
+  // Each half of a split view shows the other half's path too, thinner and dimmer.
+  if (split)
+    add_trail(f, euler ? s.trail_model : s.trail_stack,
+              dim(euler ? palette::kTrailModel : palette::kTrailStack, 0.7f), 0.008f);
+  const float em = hud_em_px(height, s.hud_scale * (split ? kSplitHudScale : 1.0f));
   for (Label& l : f.labels) l.size_px = em * 0.9f;
   if (s.hud) {
-    f.hud.push_back(hud_main(s, em));
-    if (!s.caption.empty()) f.hud.push_back(hud_caption(s, em * 1.1f));
+    f.hud.push_back(hud_main(s, em, split));
+    if (!s.caption.empty() && !split)
+      f.hud.push_back(hud_caption(s, em * 1.1f, caption_chars(width, em * 1.1f)));
   }
   return f;
+}
+
+}  // namespace
+
+FrameData build_frame(const DemoState& s, int width, int height) {
+  return build_view(s, width, height, false);
+}
+
+std::vector<FrameData> build_frames(const DemoState& s, int width, int height,
+                                    const Overlay& overlay) {
+  std::vector<FrameData> frames;
+  const float em = hud_em_px(height, s.hud_scale);
+  // Help and the viewer's status go over everything: into the single view, or into an overlay
+  // across both halves of a split view.
+  const auto add_overlay = [&](FrameData& f, bool split) {
+    if (s.help) f.hud.push_back(hud_help(overlay.scenes, em * 0.75f));
+    if (overlay.status.empty()) return;
+    f.hud.push_back(hud_status(overlay.status, em * 0.6f));
+    if (!split) return;
+    // Top right belongs to the quaternion half's HUD: bottom left, above the caption.
+    HudBlock& b = f.hud.back();
+    b.anchor = Anchor::BottomLeft;
+    for (const HudBlock& other : f.hud)
+      if (other.anchor == Anchor::BottomCentre && !other.lines.empty())
+        b.offset.y = -hud_block_height(other.lines.size(), other.size_px);
+  };
+  if (s.mode != Mode::Split) {
+    frames.push_back(build_frame(s, width, height));
+    add_overlay(frames.back(), false);
+    return frames;
+  }
+  // Split: a dark background shows as a two-pixel divider between the halves.
+  FrameData back;
+  back.width = width;
+  back.height = height;
+  back.clear = {0.04f, 0.04f, 0.05f, 1.0f};
+  frames.push_back(back);
+  const int left_w = std::max(1, width / 2 - 1);
+  const int right_x = std::min(width - 1, width / 2 + 1);
+  DemoState view = s;
+  view.mode = Mode::Euler;
+  frames.push_back(build_view(view, left_w, height, true));
+  view.mode = Mode::Quaternion;
+  frames.push_back(build_view(view, width - right_x, height, true));
+  frames.back().x = right_x;
+  FrameData over;
+  over.width = width;
+  over.height = height;
+  over.clear_first = false;
+  if (s.hud && !s.caption.empty())
+    over.hud.push_back(hud_caption(s, em * 1.1f, caption_chars(width, em * 1.1f)));
+  add_overlay(over, true);
+  frames.push_back(over);
+  return frames;
 }
 
 }  // namespace gd

@@ -2,12 +2,29 @@
 // (quaternion and matrix modes), world axes, a ground grid, the HUD. Pure math, no GL.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "app/state.h"
 #include "render/frame_data.h"
 
 namespace gd {
 
+// One view of a single-view state (euler, quaternion or matrix mode).
 FrameData build_frame(const DemoState& s, int width, int height);
+
+// What the viewer adds that is not part of the state.
+struct Overlay {
+  std::vector<std::string> scenes;  // lecture scene titles for the help overlay, keys 1, 2, ...
+  std::vector<std::string> status;  // top right: the scene and step, then a passing message
+};
+
+// Everything to draw for a state, in order, each FrameData into its own viewport: one frame for
+// a single view (the same as build_frame, plus help and status when asked for); for split, a
+// background, the Euler half (left), the quaternion half (right) and an overlay across both
+// (caption, help, status) that does not clear.
+std::vector<FrameData> build_frames(const DemoState& s, int width, int height,
+                                    const Overlay& overlay = {});
 
 // The camera alone (used for picking and tests): view and projection for a state and size.
 void camera_matrices(const DemoState& s, int width, int height, glm::mat4& view, glm::mat4& proj);

@@ -2,7 +2,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
+
+#include "app/player.h"
 
 namespace gd {
 
@@ -34,7 +37,7 @@ Script parse_script(const std::string& text, const std::string& name, Mode start
     if (!r.command) continue;
     if (const std::string p = mode_problem(*r.command, mode); !p.empty())
       throw ScriptError(name + ":" + std::to_string(number) + ": " + p);
-    if (r.command->kind == CommandKind::Mode) mode = r.command->mode;
+    mode = mode_after(*r.command, mode);
     script.lines.push_back({number, std::move(*r.command)});
   }
   return script;
@@ -57,15 +60,11 @@ Script load_script(const std::string& path, Mode start_mode) {
 }
 
 void run_script(const Script& script, DemoState& state, const ScreenshotFn& on_screenshot) {
-  for (const ScriptLine& l : script.lines) {
-    if (l.command.kind == CommandKind::Screenshot) {
-      if (!on_screenshot)
-        throw ScriptError(script.name + ":" + std::to_string(l.line) +
-                          ": 'screenshot' needs a renderer (run with --headless or in the window)");
-      on_screenshot(state, l.command.text);
-      continue;
-    }
-    apply(state, l.command);
+  // All the time it needs, and every step taken at once: the final state of the scene.
+  Player player(script);
+  while (!player.finished(state)) {
+    player.run(state, std::numeric_limits<long long>::max(), on_screenshot);
+    if (player.paused_at_step()) player.skip(state);
   }
 }
 

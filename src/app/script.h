@@ -33,8 +33,10 @@ struct Script {
 Script parse_script(const std::string& text, const std::string& name, Mode start_mode);
 Script load_script(const std::string& path, Mode start_mode);
 
-// Runs a parsed script. on_screenshot is called for each screenshot line with the state as it is
-// at that line; a screenshot line with no callback is an error, since its image would be lost.
+// Runs a parsed script to its end, as headless does: waits and steps pass at once and every
+// animation runs all its ticks (app/player.h plays one over time). on_screenshot is called for
+// each screenshot line with the state as it is at that line; a screenshot line with no callback
+// is an error, since its image would be lost.
 using ScreenshotFn = std::function<void(const DemoState&, const std::string& path)>;
 void run_script(const Script& script, DemoState& state, const ScreenshotFn& on_screenshot);
 

@@ -11,6 +11,7 @@ const char* mode_name(Mode m) {
     case Mode::Euler: return "euler";
     case Mode::Quaternion: return "quaternion";
     case Mode::Matrix: return "matrix";
+    case Mode::Split: return "split";
   }
   return "?";
 }
@@ -18,7 +19,8 @@ const char* mode_name(Mode m) {
 glm::mat3 DemoState::orientation() const {
   switch (mode) {
     case Mode::Euler: return euler_matrix(order, angles);
-    case Mode::Quaternion: return glm::mat3_cast(quat.q());
+    case Mode::Quaternion:
+    case Mode::Split: return glm::mat3_cast(quat.q());
     case Mode::Matrix: return matrix.r();
   }
   return glm::mat3(1.0f);
@@ -27,7 +29,8 @@ glm::mat3 DemoState::orientation() const {
 glm::quat DemoState::orientation_quat() const {
   switch (mode) {
     case Mode::Euler: return euler_quat(order, angles);
-    case Mode::Quaternion: return quat.q();
+    case Mode::Quaternion:
+    case Mode::Split: return quat.q();
     // A drifted matrix is no rotation; GLM's conversion reads it as if it were one.
     case Mode::Matrix: return glm::quat_cast(matrix.r());
   }
@@ -35,7 +38,7 @@ glm::quat DemoState::orientation_quat() const {
 }
 
 EulerAngles DemoState::display_angles() const {
-  if (mode == Mode::Euler) return angles;
+  if (mode == Mode::Euler || mode == Mode::Split) return angles;
   return matrix_to_euler(order, orthonormalise(orientation()));
 }
 

@@ -2,7 +2,10 @@
 // read it.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -14,8 +17,49 @@
 
 namespace gd {
 
-enum class Mode { Euler, Quaternion, Matrix };
-const char* mode_name(Mode m);  // "euler", "quaternion", "matrix"
+// Split: the Euler stack (left) and the accumulated quaternion (right) side by side, both driven
+// by the same nudges; each keeps its own orientation.
+enum class Mode { Euler, Quaternion, Matrix, Split };
+const char* mode_name(Mode m);  // "euler", "quaternion", "matrix", "split"
+
+// Script time advances in ticks of 1/60 s, in the window as headless, so an animated scene ends
+// in the same state however fast it was drawn.
+constexpr int kTicksPerSecond = 60;
+
+// A timed command in progress; each `tick` command advances it by one tick. Sweeps and
+// interpolations are computed from their start, so the last tick gives exactly the state the
+// untimed command would have given.
+struct Animation {
+  enum class Kind {
+    Sweep,        // the stack turns `gimbal` and/or quaternion and matrix rotate about `axis`
+    Count,        // `count` rotations about `axis`, spread evenly over the ticks (matrix drift)
+    Interpolate,  // the stack's angles lerp to angles1; the quaternion slerps to quat1
+  };
+  Kind kind = Kind::Sweep;
+  int ticks = 1;  // in all
+  int done = 0;
+  std::optional<Gimbal> gimbal;
+  std::optional<Axis> axis;
+  Frame frame = Frame::Global;
+  double degrees = 0.0;
+  std::uint64_t count = 0;
+  EulerAngles angles0{0.0}, angles1{0.0};
+  QuaternionModel quat0;
+  MatrixModel matrix0;
+  glm::quat quat1{1.0f, 0.0f, 0.0f, 0.0f};
+  double fraction() const { return static_cast<double>(done) / ticks; }
+};
+
+// A copy of an earlier orientation, drawn translucent (the three-orders scene, example 3.1).
+struct Ghost {
+  glm::mat3 r{1.0f};
+  glm::vec3 at{0.0f};  // where it is drawn (world units; the aircraft sits at the origin)
+  std::string label;
+};
+constexpr size_t kMaxGhosts = 8;
+constexpr size_t kMaxTrailPoints = 20000;
+// The trail follows a point this far out along the nose axis (+Z), just ahead of the spinner.
+constexpr float kNoseTip = 0.62f;
 
 // Orbit camera around the origin. yaw 0, pitch 0 looks at the aircraft's nose from the front.
 struct Camera {
@@ -35,11 +79,20 @@ struct DemoState {
   bool hud = true;
   float hud_scale = 1.0f;  // HUD size relative to the projector default
   std::string caption;  // one line shown on screen (presets)
+  // Added for the viewer; each shows on screen only when set, so older states look the same.
+  std::string note;  // a warning under the HUD, e.g. a nudge about an axis the order lacks
+  bool help = false;  // the key overlay
+  bool follow = false;  // split: the stack follows the quaternion (the angles it would need)
+  bool trail = false;  // record the nose tip of the stack and of the accumulated model
+  std::vector<glm::vec3> trail_stack, trail_model;
+  std::vector<Ghost> ghosts;
+  std::optional<Animation> animation;
 
-  // The current orientation, whatever the mode.
+  // The current orientation, whatever the mode (split: the quaternion's).
   glm::mat3 orientation() const;
   glm::quat orientation_quat() const;
-  // The stack's angles in Euler mode; otherwise the current orientation decomposed in `order`.
+  // The stack's angles in Euler and split modes; otherwise the current orientation decomposed in
+  // `order`.
   EulerAngles display_angles() const;
 };
 

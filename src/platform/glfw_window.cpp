@@ -85,7 +85,8 @@ void GlfwWindow::swap_buffers() { glfwSwapBuffers(window_); }
 
 std::string GlfwWindow::bind() {
   glfwMakeContextCurrent(window_);
-  if (glfwGetCurrentContext() != window_) return "glfwMakeContextCurrent failed: " + glfw_last_error();
+  if (glfwGetCurrentContext() != window_)
+    return "glfwMakeContextCurrent failed: " + glfw_last_error();
   return "";
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 #define STB_TRUETYPE_IMPLEMENTATION
@@ -18,7 +19,20 @@ constexpr int kSolidRows = 4;
 std::vector<std::uint8_t> read_font_file(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw std::runtime_error(path + ": cannot open font file (install fonts-dejavu-core)");
-  std::vector<std::uint8_t> data((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  // One read of the whole file (a byte-at-a-time istreambuf_iterator copy of the 340 KB font cost
+  // a few milliseconds of every one-shot render).
+  std::vector<std::uint8_t> data;
+  f.seekg(0, std::ios::end);
+  const std::streamoff size = f.tellg();
+  if (size > 0) {
+    data.resize(static_cast<std::size_t>(size));
+    f.seekg(0, std::ios::beg);
+    f.read(reinterpret_cast<char*>(data.data()), size);
+    if (f.gcount() != size) throw std::runtime_error(path + ": cannot read font file");
+  } else if (size < 0) {  // not seekable: read it as a stream
+    f.clear();
+    data.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  }
   if (data.empty()) throw std::runtime_error(path + ": font file is empty");
   return data;
 }

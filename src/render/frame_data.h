@@ -42,12 +42,13 @@ struct HudLine {
   std::string text;  // UTF-8; Latin-1 characters are drawn
   glm::vec4 color{1.0f};
 };
-enum class Anchor { TopLeft, TopRight, BottomLeft, BottomCentre };
+enum class Anchor { TopLeft, TopRight, BottomLeft, BottomCentre, Centre };
 struct HudBlock {
   Anchor anchor = Anchor::TopLeft;
   float size_px = 24.0f;  // font em size in pixels
   std::vector<HudLine> lines;
   glm::vec4 panel{0.0f, 0.0f, 0.0f, 0.55f};
+  glm::vec2 offset{0.0f};  // pixels (y down) added to the anchored position
 };
 
 // Text anchored to a point in the world (axis letters), drawn on top of the scene.
@@ -66,6 +67,7 @@ struct FrameData {
   int width = 1280;
   int height = 720;
   glm::vec4 clear{0.11f, 0.12f, 0.15f, 1.0f};
+  bool clear_first = true;  // false: draw over what is there (an overlay across a split view)
   glm::mat4 view{1.0f};
   glm::mat4 proj{1.0f};
   glm::vec3 light_dir{0.4f, 0.8f, 0.45f};  // towards the light, world space

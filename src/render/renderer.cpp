@@ -247,7 +247,11 @@ struct Renderer::Impl {
       case Anchor::BottomCentre:
         origin = {std::round((fw - w) * 0.5f) - pad, fh - margin - h - 2 * pad};
         break;
+      case Anchor::Centre:
+        origin = {std::round((fw - w) * 0.5f) - pad, std::round((fh - h) * 0.5f) - pad};
+        break;
     }
+    origin += glm::round(b.offset);
     std::vector<HudVertex> v;
     add_rect(v, f.atlas, origin, origin + glm::vec2(w + 2 * pad, h + 2 * pad), b.panel);
     float baseline = origin.y + pad + f.atlas.ascent();
@@ -268,11 +272,13 @@ void Renderer::draw(const FrameData& frame) {
   Impl& r = *impl_;
   glViewport(frame.x, frame.y, frame.width, frame.height);
   // The scissor keeps the clear inside this viewport (the other half of a split view stays).
-  glScissor(frame.x, frame.y, frame.width, frame.height);
-  glEnable(GL_SCISSOR_TEST);
-  glClearColor(frame.clear.r, frame.clear.g, frame.clear.b, frame.clear.a);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glDisable(GL_SCISSOR_TEST);
+  if (frame.clear_first) {
+    glScissor(frame.x, frame.y, frame.width, frame.height);
+    glEnable(GL_SCISSOR_TEST);
+    glClearColor(frame.clear.r, frame.clear.g, frame.clear.b, frame.clear.a);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+  }
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);

@@ -82,7 +82,8 @@ TEST(Script, ResetKeepsSwitches) {
 TEST(Script, ErrorsNameFileLineAndProblem) {
   EXPECT_EQ(error_of("mode euler\nspin x 3\n"),
             "scene.txt:2: unknown command 'spin' (known: mode order frame euler turn rotate repeat "
-            "renormalise orthonormalise exaggerate reset view screenshot hud caption)");
+            "renormalise orthonormalise exaggerate reset view screenshot hud caption nudge help "
+            "orbit zoom trail ghost follow defaults animate interpolate wait step)");
   EXPECT_EQ(error_of("euler 1 2 abc\n"),
             "scene.txt:1: bad angle 'abc': expected degrees, a number up to 1e6");
   EXPECT_EQ(error_of("euler 1 2\n"),

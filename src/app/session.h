@@ -1,0 +1,56 @@
+// What the viewer does with a command, without the window: the demo state, the script or scene
+// being played, and the commands that act beyond the state (quit, screenshot, scenes, steps).
+// The viewer feeds it key and mouse commands and time, and draws state(); tests drive it the same
+// way with no window at all.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/player.h"
+#include "app/scenes.h"
+
+namespace gd {
+
+class Session {
+ public:
+  explicit Session(std::vector<SceneFile> scenes = {});
+
+  const DemoState& state() const { return state_; }
+  const std::vector<SceneFile>& scenes() const { return scenes_; }
+  std::vector<std::string> scene_titles() const;
+
+  // Plays a script from the current state (the --script file: it sets the starting state, and
+  // its waits, steps and animations play as in a scene).
+  void play(Script script);
+
+  struct Result {
+    bool changed = false;    // redraw
+    bool quit = false;       // close the window
+    std::string screenshot;  // non-empty: write one; "*" means the next numbered file
+    std::string message;     // show briefly (an error, a missing scene)
+  };
+  // One key or mouse command (app/keymap.h).
+  Result handle(const Command& c);
+
+  // Lets `ticks` ticks of script time pass. Script screenshot lines call `shot`. A script error
+  // stops the script and comes back as the message.
+  Result advance(long long ticks, const ScreenshotFn& shot);
+
+  // Whether time must pass for the script to go on (animation or wait): keep drawing frames.
+  bool needs_time() const { return player_.needs_time(state_); }
+
+  // One line on the scene being played, e.g. "scene 2/5 Example 3.1 | step 2/6: Space"; empty
+  // when none plays.
+  std::string status() const;
+
+ private:
+  Result start_scene(int number);
+
+  std::vector<SceneFile> scenes_;
+  DemoState state_;
+  Player player_;
+  int scene_ = 0;  // 1-based; 0 when the player holds the --script file or nothing
+};
+
+}  // namespace gd

@@ -1,0 +1,14 @@
+# The lecture viewer: a GLFW window (src/platform/glfw_window.cpp, behind the same GlContext as the
+# headless backends) and its event loop. Built only where GLFW was found (GIMBAL_HAVE_GLFW), so
+# the rest builds and the headless path works without it.
+add_library(gimbal_viewer STATIC
+  ${CMAKE_SOURCE_DIR}/src/platform/glfw_window.cpp
+  glfw_input.cpp
+  screenshot.cpp
+  viewer.cpp)
+target_include_directories(gimbal_viewer PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(gimbal_viewer
+  PUBLIC gimbal_app gimbal_platform gimbal_render gimbal_asset
+  PRIVATE PkgConfig::GLFW gimbal_warnings)
+# GLFW must not pull in a GL header: glad provides GL.
+target_compile_definitions(gimbal_viewer PRIVATE GLFW_INCLUDE_NONE PUBLIC GIMBAL_HAVE_GLFW=1)

@@ -1,0 +1,107 @@
+#include "viewer/glfw_input.h"
+
+#include <GLFW/glfw3.h>
+
+namespace gd {
+
+namespace {
+
+InputQueue* queue_of(GLFWwindow* w) {
+  return static_cast<InputQueue*>(glfwGetWindowUserPointer(w));
+}
+
+}  // namespace
+
+Key key_from_glfw(int k) {
+  if (k >= GLFW_KEY_A && k <= GLFW_KEY_Z)
+    return static_cast<Key>(static_cast<int>(Key::A) + (k - GLFW_KEY_A));
+  if (k >= GLFW_KEY_0 && k <= GLFW_KEY_9)
+    return static_cast<Key>(static_cast<int>(Key::Num0) + (k - GLFW_KEY_0));
+  if (k >= GLFW_KEY_KP_0 && k <= GLFW_KEY_KP_9)
+    return static_cast<Key>(static_cast<int>(Key::Num0) + (k - GLFW_KEY_KP_0));
+  switch (k) {
+    case GLFW_KEY_SPACE: return Key::Space;
+    case GLFW_KEY_ENTER:
+    case GLFW_KEY_KP_ENTER: return Key::Enter;
+    case GLFW_KEY_ESCAPE: return Key::Escape;
+    case GLFW_KEY_TAB: return Key::Tab;
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT: return Key::Minus;
+    case GLFW_KEY_EQUAL:  // '+' is Shift+'=' on most layouts; both make the HUD bigger
+    case GLFW_KEY_KP_ADD: return Key::Plus;
+    case GLFW_KEY_F1: return Key::F1;
+    case GLFW_KEY_HOME: return Key::Home;
+    default: return Key::Unknown;
+  }
+}
+
+Mods mods_from_glfw(int m) {
+  Mods mods;
+  mods.shift = (m & GLFW_MOD_SHIFT) != 0;
+  mods.ctrl = (m & GLFW_MOD_CONTROL) != 0;
+  mods.alt = (m & GLFW_MOD_ALT) != 0;
+  return mods;
+}
+
+InputQueue::InputQueue(GLFWwindow* window) : window_(window) {
+  glfwSetWindowUserPointer(window, this);
+  glfwSetKeyCallback(window, on_key);
+  glfwSetMouseButtonCallback(window, on_button);
+  glfwSetCursorPosCallback(window, on_cursor);
+  glfwSetScrollCallback(window, on_scroll);
+  glfwSetFramebufferSizeCallback(window, on_resize);
+  glfwSetWindowRefreshCallback(window, on_refresh);
+}
+
+InputQueue::~InputQueue() {
+  glfwSetKeyCallback(window_, nullptr);
+  glfwSetMouseButtonCallback(window_, nullptr);
+  glfwSetCursorPosCallback(window_, nullptr);
+  glfwSetScrollCallback(window_, nullptr);
+  glfwSetFramebufferSizeCallback(window_, nullptr);
+  glfwSetWindowRefreshCallback(window_, nullptr);
+  glfwSetWindowUserPointer(window_, nullptr);
+}
+
+std::vector<Command> InputQueue::take() {
+  std::vector<Command> out;
+  out.swap(queue_);
+  return out;
+}
+
+bool InputQueue::take_redraw() {
+  const bool r = redraw_;
+  redraw_ = false;
+  return r;
+}
+
+void InputQueue::on_key(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
+  if (action == GLFW_RELEASE) return;
+  const auto c = map_key(key_from_glfw(key), mods_from_glfw(mods), action == GLFW_REPEAT);
+  if (c) queue_of(w)->queue_.push_back(*c);
+}
+
+void InputQueue::on_button(GLFWwindow* w, int button, int action, int /*mods*/) {
+  if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+  InputQueue* q = queue_of(w);
+  q->dragging_ = action == GLFW_PRESS;
+  glfwGetCursorPos(w, &q->last_x_, &q->last_y_);
+}
+
+void InputQueue::on_cursor(GLFWwindow* w, double x, double y) {
+  InputQueue* q = queue_of(w);
+  if (!q->dragging_) return;
+  const double dx = x - q->last_x_, dy = y - q->last_y_;
+  q->last_x_ = x;
+  q->last_y_ = y;
+  if (dx != 0.0 || dy != 0.0) q->queue_.push_back(drag_command(dx, dy));
+}
+
+void InputQueue::on_scroll(GLFWwindow* w, double /*dx*/, double dy) {
+  if (dy != 0.0) queue_of(w)->queue_.push_back(scroll_command(dy));
+}
+
+void InputQueue::on_resize(GLFWwindow* w, int, int) { queue_of(w)->redraw_ = true; }
+void InputQueue::on_refresh(GLFWwindow* w) { queue_of(w)->redraw_ = true; }
+
+}  // namespace gd

@@ -1,0 +1,47 @@
+// GLFW events -> Commands, through app/keymap.h. The only file that knows GLFW key codes.
+#pragma once
+
+#include <vector>
+
+#include "app/commands.h"
+#include "app/keymap.h"
+
+struct GLFWwindow;
+
+namespace gd {
+
+// GLFW_KEY_* -> Key (Key::Unknown for keys the demo does not use). Keypad digits count as digits,
+// keypad +/- and '=' (the unshifted '+') as Plus/Minus.
+Key key_from_glfw(int glfw_key);
+Mods mods_from_glfw(int glfw_mods);
+
+// Installs the window's key, mouse, scroll, resize and refresh callbacks and collects what they
+// produce until take() is called. One per window; it must outlive the callbacks (the window).
+class InputQueue {
+ public:
+  explicit InputQueue(GLFWwindow* window);
+  ~InputQueue();
+  InputQueue(const InputQueue&) = delete;
+  InputQueue& operator=(const InputQueue&) = delete;
+
+  // The commands since the last call, in the order they happened.
+  std::vector<Command> take();
+  // Whether the window was resized or uncovered since the last call (redraw).
+  bool take_redraw();
+
+ private:
+  static void on_key(GLFWwindow* w, int key, int scancode, int action, int mods);
+  static void on_button(GLFWwindow* w, int button, int action, int mods);
+  static void on_cursor(GLFWwindow* w, double x, double y);
+  static void on_scroll(GLFWwindow* w, double dx, double dy);
+  static void on_resize(GLFWwindow* w, int width, int height);
+  static void on_refresh(GLFWwindow* w);
+
+  GLFWwindow* window_;
+  std::vector<Command> queue_;
+  bool redraw_ = true;
+  bool dragging_ = false;
+  double last_x_ = 0.0, last_y_ = 0.0;
+};
+
+}  // namespace gd

@@ -1,0 +1,176 @@
+#include "viewer/viewer.h"
+
+#include <GLFW/glfw3.h>
+#include <glad/gl.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "app/scene_builder.h"
+#include "app/session.h"
+#include "asset/gltf_loader.h"
+#include "platform/gl_check.h"
+#include "platform/glfw_window.h"
+#include "platform/offscreen.h"
+#include "platform/png_writer.h"
+#include "render/renderer.h"
+#include "viewer/glfw_input.h"
+#include "viewer/screenshot.h"
+
+namespace gd {
+
+namespace {
+
+constexpr double kMessageSeconds = 4.0;  // how long a passing message stays
+constexpr double kMaxFrameGap = 0.25;    // longer stalls do not make an animation jump ahead
+
+// Draws states into an offscreen framebuffer of the window's pixel size, then copies it to the
+// window: the window shows exactly the pixels a screenshot (or --headless) writes.
+class FrameTarget {
+ public:
+  FrameTarget(Renderer& renderer, int width, int height)
+      : renderer_(renderer), target_(std::max(1, width), std::max(1, height)) {}
+
+  void resize(int width, int height) {
+    if (width != target_.width() || height != target_.height()) target_.resize(width, height);
+  }
+  int width() const { return target_.width(); }
+  int height() const { return target_.height(); }
+
+  void draw(const DemoState& s, const Overlay& overlay) {
+    target_.bind();
+    for (const FrameData& f : build_frames(s, target_.width(), target_.height(), overlay))
+      renderer_.draw(f);
+  }
+  std::vector<std::uint8_t> read() const { return target_.read_rgba(); }
+
+  void present(GlfwWindow& window) {
+    // target_.bind() left it bound for reading; draw into the window's back buffer.
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, target_.width(), target_.height(), 0, 0, target_.width(),
+                      target_.height(), GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl_check("drawing a frame");
+    window.swap_buffers();
+  }
+
+ private:
+  Renderer& renderer_;
+  Offscreen target_;
+};
+
+}  // namespace
+
+int run_viewer(const Options& o, const std::string& model_path, const std::string& scenes_dir) {
+  // 1. Everything that can be wrong with the input is found before a window opens.
+  const Model model = load_model(model_path);
+  Session session(list_scenes(scenes_dir));
+  if (!o.script.empty()) session.play(load_script(o.script, Mode::Euler));
+
+  // 2. Window, renderer, the framebuffer frames are drawn into.
+  GlfwWindow window(o.width, o.height, "gimbal-demo");
+  InputQueue input(window.handle());
+  Renderer renderer(model, GIMBAL_FONT);
+  int fw = 0, fh = 0;
+  window.framebuffer_size(fw, fh);
+  FrameTarget target(renderer, fw, fh);
+  std::printf("gimbal-demo: %s; %zu lecture scenes in %s; H or F1 lists the keys\n",
+              window.description().c_str(), session.scenes().size(), scenes_dir.c_str());
+  std::fflush(stdout);
+
+  Overlay overlay;
+  overlay.scenes = session.scene_titles();
+  std::string message;
+  double message_until = 0.0;
+  const auto show = [&](const std::string& m, bool error) {
+    std::fprintf(error ? stderr : stdout, "gimbal-demo: %s\n", m.c_str());
+    std::fflush(error ? stderr : stdout);
+    message = m;
+    message_until = glfwGetTime() + kMessageSeconds;
+  };
+
+  // 3. Screenshots: the state drawn without the viewer's own status lines, read back, written.
+  int next_number = 1;
+  const auto screenshot = [&](const DemoState& s, const std::string& path) {
+    Overlay clean = overlay;
+    clean.status.clear();
+    target.draw(s, clean);
+    gl_check("drawing a screenshot");
+    std::vector<std::uint8_t> rgba = target.read();
+    // The window has no alpha channel; blending leaves translucent alpha under the HUD panels in
+    // the framebuffer. A screenshot shows what the window shows: opaque.
+    for (size_t i = 3; i < rgba.size(); i += 4) rgba[i] = 255;
+    try {
+      std::string written = path;
+      if (path == "*")
+        written = save_numbered_png(".", "gimbal-demo", target.width(), target.height(), rgba,
+                                    next_number);
+      else
+        write_png(path, target.width(), target.height(), rgba);
+      show("wrote " + written, false);
+    } catch (const OutputError& e) {
+      show(e.what(), true);  // a full disk should not end the lecture
+    }
+  };
+
+  // 4. Events -> commands -> state; time -> the script; draw only when something changed.
+  // The starting script's untimed lines run first, before any key that is already queued.
+  if (const Session::Result r = session.advance(0, screenshot); !r.message.empty())
+    show(r.message, true);
+  bool dirty = true;
+  std::string last_status;
+  double last = glfwGetTime(), pending_ticks = 0.0;
+  while (!glfwWindowShouldClose(window.handle())) {
+    for (const Command& c : input.take()) {
+      const Session::Result r = session.handle(c);
+      if (r.quit) glfwSetWindowShouldClose(window.handle(), GLFW_TRUE);
+      if (!r.screenshot.empty()) screenshot(session.state(), r.screenshot);
+      if (!r.message.empty()) show(r.message, true);
+      dirty = dirty || r.changed || !r.screenshot.empty();
+    }
+    if (glfwWindowShouldClose(window.handle())) break;
+    if (input.take_redraw()) dirty = true;
+
+    const double now = glfwGetTime();
+    const double dt = std::min(now - last, kMaxFrameGap);
+    last = now;
+    long long ticks = 0;
+    if (session.needs_time()) {
+      pending_ticks += dt * kTicksPerSecond;
+      ticks = static_cast<long long>(pending_ticks);
+      pending_ticks -= static_cast<double>(ticks);
+    } else {
+      pending_ticks = 0.0;
+    }
+    const Session::Result r = session.advance(ticks, screenshot);
+    if (!r.message.empty()) show(r.message, true);
+    dirty = dirty || r.changed;
+
+    const std::string status = session.status();
+    if (status != last_status) dirty = true;
+    last_status = status;
+    if (!message.empty() && now >= message_until) {
+      message.clear();
+      dirty = true;
+    }
+    window.framebuffer_size(fw, fh);
+    if (dirty && fw > 0 && fh > 0) {  // a minimised window has no pixels
+      target.resize(fw, fh);
+      overlay.status = {status, message};
+      if (status.empty() && message.empty()) overlay.status.clear();
+      target.draw(session.state(), overlay);
+      target.present(window);
+      dirty = false;
+    }
+
+    // An idle demo sleeps in the event queue; only animations and waits tick at 60 Hz.
+    if (session.needs_time())
+      glfwWaitEventsTimeout(1.0 / kTicksPerSecond);
+    else if (!message.empty())
+      glfwWaitEventsTimeout(std::max(0.01, message_until - now));
+    else
+      glfwWaitEvents();
+  }
+  return 0;
+}
+
+}  // namespace gd

@@ -1,0 +1,172 @@
+// Script playback over time (waits, steps, animations) and the viewer's session driven by key
+// commands, with no window.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "app/keymap.h"
+#include "app/session.h"
+
+namespace gd {
+namespace {
+
+Script script(const std::string& text) {
+  return parse_script(text, "s.txt", Mode::Euler);
+}
+
+Command key(Key k, bool shift = false) {
+  Mods m;
+  m.shift = shift;
+  return *map_key(k, m, false);
+}
+
+TEST(Player, WaitsStepsAndAnimationsTakeTheirTime) {
+  Player p(script("caption one\nwait 0.5\nanimate 1 turn outer 60\nstep\ncaption two\n"));
+  DemoState s;
+  EXPECT_EQ(p.steps_total(), 1);
+  p.run(s, 0, nullptr);
+  EXPECT_EQ(s.caption, "one");
+  EXPECT_TRUE(p.needs_time(s));  // in the wait
+  p.run(s, 30, nullptr);         // the wait is 30 ticks
+  EXPECT_TRUE(s.animation);      // the animation has started, no tick of it yet
+  p.run(s, 30, nullptr);
+  EXPECT_DOUBLE_EQ(s.angles[0], 30.0);
+  p.run(s, 1000, nullptr);
+  EXPECT_DOUBLE_EQ(s.angles[0], 60.0);
+  EXPECT_TRUE(p.paused_at_step());
+  EXPECT_FALSE(p.needs_time(s));
+  EXPECT_EQ(p.steps_done(), 1);
+  p.run(s, 1000, nullptr);
+  EXPECT_EQ(s.caption, "one");  // still waiting for the step key
+  p.skip(s);
+  p.run(s, 0, nullptr);
+  EXPECT_EQ(s.caption, "two");
+  EXPECT_TRUE(p.finished(s));
+}
+
+TEST(Player, SkipEndsAWaitOrAnAnimation) {
+  Player p(script("animate 10 turn inner 90\nwait 100\ncaption done\n"));
+  DemoState s;
+  p.run(s, 1, nullptr);
+  p.skip(s);  // the animation jumps to its end
+  EXPECT_DOUBLE_EQ(s.angles[2], 90.0);
+  p.run(s, 1, nullptr);
+  EXPECT_TRUE(p.needs_time(s));
+  p.skip(s);  // and the wait ends
+  p.run(s, 0, nullptr);
+  EXPECT_EQ(s.caption, "done");
+}
+
+TEST(Player, RunScriptGivesThePlayedEndState) {
+  const std::string text =
+      "mode split\ntrail on\ninterpolate 2 100 40 -60\nstep\nanimate 1 nudge y 30\nwait 3\n";
+  DemoState a, b;
+  run_script(script(text), a, nullptr);
+  Player p(script(text));
+  for (int i = 0; i < 1000 && !p.finished(b); ++i) {
+    p.run(b, 7, nullptr);  // any slicing of time gives the same state
+    if (p.paused_at_step()) p.skip(b);
+  }
+  EXPECT_EQ(a.angles, b.angles);
+  EXPECT_EQ(a.quat.q(), b.quat.q());
+  EXPECT_EQ(a.trail_stack.size(), b.trail_stack.size());
+}
+
+TEST(Player, AModeChangedByAKeyIsAScriptErrorNotACrash) {
+  Session session;
+  session.play(script("mode quaternion\nwait 1\nrotate x 10\n"));
+  session.advance(0, nullptr);
+  session.handle(key(Key::M, true));  // back to euler by hand, mid-script
+  const Session::Result r = session.advance(100, nullptr);
+  EXPECT_NE(r.message.find("s.txt:3: 'rotate' accumulates"), std::string::npos) << r.message;
+  EXPECT_TRUE(session.status().empty());  // the script stopped
+}
+
+class SessionScenes : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("gimbal-session-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "-" + std::to_string(reinterpret_cast<std::uintptr_t>(this)));
+    std::filesystem::create_directories(dir_);
+    write("02-second.txt", "# Second scene\ncaption second\nstep\ncaption second, later\n");
+    write("01-first.txt", "# First scene\nmode matrix\ncaption first\nanimate 1 rotate y 90\n");
+    write("notes.md", "not a scene\n");
+    write("03-broken.txt", "# Broken\nspin\n");
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  void write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(SessionScenes, ListedByFileNameWithTitles) {
+  const auto scenes = list_scenes(dir_.string());
+  ASSERT_EQ(scenes.size(), 3u);
+  EXPECT_EQ(scenes[0].title, "First scene");
+  EXPECT_EQ(scenes[1].title, "Second scene");
+  EXPECT_EQ(scenes[2].title, "Broken");
+  EXPECT_TRUE(list_scenes((dir_ / "absent").string()).empty());
+}
+
+TEST_F(SessionScenes, NumberKeysPlayAScene) {
+  Session session(list_scenes(dir_.string()));
+  // Some state first: a scene starts from the defaults, keeping the HUD size.
+  session.handle(key(Key::O));
+  session.handle(key(Key::Plus));
+  Session::Result r = session.handle(key(Key::Num1));
+  EXPECT_TRUE(r.changed);
+  EXPECT_EQ(session.state().order, default_order());
+  EXPECT_FLOAT_EQ(session.state().hud_scale, kHudScaleStep);
+  session.advance(0, nullptr);
+  EXPECT_EQ(session.state().caption, "first");
+  EXPECT_TRUE(session.needs_time());
+  EXPECT_EQ(session.status(), "scene 1/3 First scene | playing (Space skips)");
+  session.advance(60, nullptr);
+  EXPECT_FALSE(session.needs_time());
+  EXPECT_EQ(session.status(), "scene 1/3 First scene | end");
+  // L: the next scene, with its step.
+  session.handle(key(Key::L));
+  session.advance(0, nullptr);
+  EXPECT_EQ(session.state().caption, "second");
+  EXPECT_EQ(session.status(), "scene 2/3 Second scene | step 1/1: Space for the next");
+  session.handle(key(Key::Space));
+  session.advance(0, nullptr);
+  EXPECT_EQ(session.state().caption, "second, later");
+  // Shift+L back to the first; 0 leaves it, caption gone, state kept.
+  session.handle(key(Key::L, true));
+  session.advance(30, nullptr);
+  session.handle(key(Key::Num0));
+  EXPECT_TRUE(session.state().caption.empty());
+  EXPECT_FALSE(session.state().animation);
+  EXPECT_EQ(session.state().mode, Mode::Matrix);
+  EXPECT_TRUE(session.status().empty());
+}
+
+TEST_F(SessionScenes, BrokenOrMissingScenesAreMessages) {
+  Session session(list_scenes(dir_.string()));
+  Session::Result r = session.handle(key(Key::Num3));
+  EXPECT_NE(r.message.find("03-broken.txt:2: unknown command 'spin'"), std::string::npos);
+  r = session.handle(key(Key::Num7));
+  EXPECT_EQ(r.message, "no lecture scene 7 (there are 3)");
+  EXPECT_TRUE(Session().handle(key(Key::L)).message.find("no lecture scenes") == 0);
+}
+
+TEST(Session, QuitScreenshotAndStateCommands) {
+  Session session;
+  EXPECT_TRUE(session.handle(key(Key::Escape)).quit);
+  EXPECT_EQ(session.handle(key(Key::P)).screenshot, "*");
+  session.handle(key(Key::W));
+  session.handle(key(Key::W, true));
+  EXPECT_DOUBLE_EQ(session.state().angles[1], kStepDegrees + kFineStepDegrees);
+  session.handle(key(Key::M));
+  EXPECT_EQ(session.state().mode, Mode::Quaternion);
+  EXPECT_FALSE(session.handle(key(Key::Space)).changed);  // no scene: nothing to step
+  EXPECT_TRUE(session.status().empty());
+}
+
+}  // namespace
+}  // namespace gd

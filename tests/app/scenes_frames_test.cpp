@@ -1,0 +1,166 @@
+// The bundled lecture scenes (assets/scenes) and the frames a state draws as: every scene runs to
+// its end, reaches the lecture's results, and its captions fit a 1280x720 frame on one line.
+#include <gtest/gtest.h>
+
+#include "app/hud.h"
+#include "app/scene_builder.h"
+#include "app/scenes.h"
+#include "app/script.h"
+
+namespace gd {
+namespace {
+
+std::vector<SceneFile> bundled() {
+  return list_scenes(GIMBAL_SCENES_DIR);
+}
+
+DemoState run_scene(const std::string& path) {
+  DemoState s;
+  run_script(load_script(path, Mode::Euler), s, nullptr);
+  return s;
+}
+
+const SceneFile* find(const std::vector<SceneFile>& all, const std::string& title) {
+  for (const SceneFile& f : all)
+    if (f.title == title) return &f;
+  return nullptr;
+}
+
+TEST(Scenes, TheFiveLectureScenesRunToTheEnd) {
+  const auto all = bundled();
+  ASSERT_EQ(all.size(), 5u);
+  for (const char* title : {"Gimbal lock", "Example 3.1: global vs local",
+                            "Three orders, same angles", "Matrix drift", "Slerp vs Euler angles"})
+    EXPECT_TRUE(find(all, title)) << title;
+  for (const SceneFile& f : all) {
+    const Script sc = load_script(f.path, Mode::Euler);
+    int steps = 0;
+    for (const ScriptLine& l : sc.lines) steps += l.command.kind == CommandKind::Step;
+    EXPECT_GE(steps, 1) << f.path;  // each has a step for the Space key
+    const DemoState s = run_scene(f.path);
+    EXPECT_FALSE(s.animation) << f.path;
+    EXPECT_FALSE(s.caption.empty()) << f.path;  // ends on a caption that says what it shows
+  }
+}
+
+TEST(Scenes, CaptionsFitOneLineAt1280x720) {
+  const size_t fit = caption_chars(1280, hud_em_px(720, 1.0f) * 1.1f);
+  EXPECT_GE(fit, 70u);
+  for (const SceneFile& f : bundled())
+    for (const ScriptLine& l : load_script(f.path, Mode::Euler).lines)
+      if (l.command.kind == CommandKind::Caption) {
+        EXPECT_LE(l.command.text.size(), fit) << f.path << ":" << l.line << ": " << l.command.text;
+      }
+}
+
+TEST(Scenes, Example31EndsInBothLectureResults) {
+  const auto all = bundled();
+  const SceneFile* f = find(all, "Example 3.1: global vs local");
+  ASSERT_TRUE(f);
+  const DemoState s = run_scene(f->path);
+  // Local: R = Ry Rx Ry' = [0 -1 0; 1 0 0; 0 0 1] (rows).
+  const glm::mat3 r = s.orientation();
+  EXPECT_NEAR(r[1][0], -1.0f, 1e-6f);
+  EXPECT_NEAR(r[0][1], 1.0f, 1e-6f);
+  EXPECT_NEAR(r[2][2], 1.0f, 1e-6f);
+  // The ghost keeps the global result: [0 1 0; -1 0 0; 0 0 1].
+  ASSERT_EQ(s.ghosts.size(), 1u);
+  EXPECT_NEAR(s.ghosts[0].r[1][0], 1.0f, 1e-6f);
+  EXPECT_NEAR(s.ghosts[0].r[0][1], -1.0f, 1e-6f);
+}
+
+TEST(Scenes, DriftSkewsThenSnapsBack) {
+  const auto all = bundled();
+  const SceneFile* f = find(all, "Matrix drift");
+  ASSERT_TRUE(f);
+  Script sc = load_script(f->path, Mode::Euler);
+  // Up to the first step: the drifted matrix the caption describes.
+  Script head = sc;
+  for (size_t i = 0; i < sc.lines.size(); ++i)
+    if (sc.lines[i].command.kind == CommandKind::Step) {
+      head.lines.resize(i);
+      break;
+    }
+  DemoState drifted;
+  run_script(head, drifted, nullptr);
+  EXPECT_EQ(drifted.matrix.exaggerate_bits(), 0);  // plain float: no exaggeration needed
+  EXPECT_NEAR(drifted.matrix.orthonormality_error(), 0.61f, 0.01f);
+  EXPECT_NEAR(drifted.matrix.det(), 1.43f, 0.01f);
+  // Up to the third step: 8 mantissa bits (labelled), skewed as the caption says.
+  Script skew = sc;
+  int steps = 0;
+  for (size_t i = 0; i < sc.lines.size(); ++i)
+    if (sc.lines[i].command.kind == CommandKind::Step && ++steps == 3) {
+      skew.lines.resize(i);
+      break;
+    }
+  DemoState skewed;
+  run_script(skew, skewed, nullptr);
+  EXPECT_EQ(skewed.matrix.exaggerate_bits(), 8);
+  const glm::mat3& r = skewed.matrix.r();
+  const float yz = glm::degrees(std::acos(glm::dot(glm::normalize(r[1]), glm::normalize(r[2]))));
+  EXPECT_NEAR(yz, 104.0f, 0.5f);  // the caption's "y to z: 104 deg"
+  const DemoState end = run_scene(f->path);
+  EXPECT_LT(end.matrix.orthonormality_error(), 1e-5f);
+}
+
+TEST(Scenes, GimbalLockAndThreeOrders) {
+  const DemoState lock = run_scene(find(bundled(), "Gimbal lock")->path);
+  EXPECT_EQ(lock.mode, Mode::Split);
+  EXPECT_TRUE(lock.follow);
+  EXPECT_NEAR(std::fabs(lock.angles[0]), 76.5, 1.0);  // the caption's "about 75 degrees"
+  EXPECT_NEAR(std::fabs(lock.angles[2]), 75.7, 1.0);
+  const DemoState orders = run_scene(find(bundled(), "Three orders, same angles")->path);
+  ASSERT_EQ(orders.ghosts.size(), 2u);
+  const glm::mat3 zyx = orders.orientation();
+  for (const Ghost& g : orders.ghosts) EXPECT_GT(glm::length(g.r[2] - zyx[2]), 0.1f) << g.label;
+  EXPECT_GT(glm::length(orders.ghosts[0].r[2] - orders.ghosts[1].r[2]), 0.1f);
+}
+
+TEST(Frames, SingleViewIsOneFrameAndSplitIsFour) {
+  DemoState s;
+  ASSERT_EQ(build_frames(s, 1280, 720).size(), 1u);
+  EXPECT_EQ(build_frames(s, 1280, 720)[0].hud.size(), 1u);
+  s.help = true;
+  const auto with_help = build_frames(s, 1280, 720, Overlay{{"A", "B"}, {"status"}});
+  ASSERT_EQ(with_help[0].hud.size(), 3u);
+  EXPECT_EQ(with_help[0].hud[1].anchor, Anchor::Centre);
+  EXPECT_EQ(with_help[0].hud[1].lines.back().text, "1 A   2 B");
+  EXPECT_EQ(with_help[0].hud[2].anchor, Anchor::TopRight);
+  s.help = false;
+  s.mode = Mode::Split;
+  s.caption = "both";
+  const auto f = build_frames(s, 1280, 720);
+  ASSERT_EQ(f.size(), 4u);
+  EXPECT_TRUE(f[0].items.empty());
+  EXPECT_EQ(f[1].x, 0);
+  EXPECT_EQ(f[1].width, 639);
+  EXPECT_EQ(f[2].x, 641);
+  EXPECT_EQ(f[2].width, 639);
+  EXPECT_EQ(f[1].hud[0].lines[0].text.rfind("EULER GIMBALS", 0), 0u);
+  EXPECT_EQ(f[2].hud[0].lines[0].text, "ACCUMULATED QUATERNION");
+  EXPECT_FALSE(f[3].clear_first);
+  EXPECT_EQ(f[3].hud[0].lines[0].text, "both");
+}
+
+TEST(Frames, NewLinesOnlyWhenTheirFlagIsOn) {
+  DemoState s;
+  const size_t plain = build_frame(s, 640, 360).hud[0].lines.size();
+  const size_t plain_items = build_frame(s, 640, 360).items.size();
+  s.trail = true;
+  s.trail_stack = {{0, 0, 0.6f}, {0.1f, 0, 0.6f}};
+  s.note = "note";
+  s.ghosts.push_back({});
+  const FrameData f = build_frame(s, 640, 360);
+  EXPECT_EQ(f.hud[0].lines.size(), plain + 2);
+  EXPECT_EQ(f.hud[0].lines.back().text, "note");
+  EXPECT_GT(f.items.size(), plain_items + 2);
+  // A caption that does not fit is broken into lines; one that fits stays one line.
+  s.caption = std::string(100, 'x') + " " + std::string(20, 'y');
+  EXPECT_EQ(hud_caption(s, 28.0f, caption_chars(1280, 28.0f)).lines.size(), 2u);
+  s.caption = "short";
+  EXPECT_EQ(hud_caption(s, 28.0f, caption_chars(1280, 28.0f)).lines.size(), 1u);
+}
+
+}  // namespace
+}  // namespace gd

@@ -1,0 +1,36 @@
+# The viewer in a real window (GLFW): an end-to-end test under our own Xvfb with xdotool key
+# presses, the no-display message, and the viewer parts that need no display. See README.md.
+if(NOT GIMBAL_HAVE_GLFW)
+  add_test(NAME window.e2e_keys COMMAND ${CMAKE_COMMAND} -E echo
+           "SKIPPED: built without the GLFW window viewer (libglfw3-dev not found)")
+  set_tests_properties(window.e2e_keys PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:" LABELS window)
+  return()
+endif()
+
+add_executable(viewer_tests viewer_test.cpp)
+target_link_libraries(viewer_tests PRIVATE gimbal_viewer PkgConfig::GLFW GTest::gtest_main
+                      gimbal_warnings)
+target_compile_definitions(viewer_tests PRIVATE GLFW_INCLUDE_NONE)
+gtest_discover_tests(viewer_tests TEST_PREFIX "window.")
+
+add_test(NAME window.no_display COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_display.sh
+                                        $<TARGET_FILE:gimbal-demo>)
+set_tests_properties(window.no_display PROPERTIES LABELS window)
+
+# The same comparison as the headless goldens (tests/golden/CMakeLists.txt explains the numbers);
+# the window draws into the same kind of framebuffer object, with llvmpipe through GLX.
+set(tolerance ${GIMBAL_GOLDEN_TOLERANCE})
+set(max_share ${GIMBAL_GOLDEN_MAX_SHARE})
+set(max_mean ${GIMBAL_GOLDEN_MAX_MEAN})
+if(NOT DEFINED GIMBAL_GOLDEN_TOLERANCE)
+  set(tolerance 8)
+  set(max_share 0.001)
+  set(max_mean 0.1)
+endif()
+add_test(NAME window.e2e_keys
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e_keys.sh $<TARGET_FILE:gimbal-demo>
+                 $<TARGET_FILE:compare_png> ${CMAKE_CURRENT_SOURCE_DIR}/golden/split_keys.png
+                 ${CMAKE_CURRENT_BINARY_DIR}/e2e ${CMAKE_CURRENT_SOURCE_DIR}/e2e_start.txt
+                 ${tolerance} ${max_share} ${max_mean})
+# 77: Xvfb or xdotool missing (the reason is printed). Well under a minute: about 3 s here.
+set_tests_properties(window.e2e_keys PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 LABELS window)
