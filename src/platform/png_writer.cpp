@@ -13,6 +13,7 @@
 #include <cstring>
 #include <memory>
 #include <mutex>
+#include <new>
 
 // The one place stb_image_write's code is compiled. STATIC keeps its functions and its settings
 // (stbi_write_png_compression_level) private to this file: Debian's libstb, which PkgConfig::STB
@@ -66,13 +67,17 @@ struct FixedCode {
 
   FixedCode() {
     for (int s = 0; s < 288; ++s) {
-      const unsigned c = s < 144 ? 0x30u + s : s < 256 ? 0x190u + (s - 144) : s < 280 ? s - 256u : 0xC0u + (s - 280);
+      const unsigned c = s < 144   ? 0x30u + s
+                         : s < 256 ? 0x190u + (s - 144)
+                         : s < 280 ? s - 256u
+                                   : 0xC0u + (s - 280);
       const int n = s < 144 ? 8 : s < 256 ? 9 : s < 280 ? 7 : 8;
       code[s] = reverse(c, n);
       bits[s] = static_cast<std::uint8_t>(n);
     }
-    static const std::uint16_t base[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
-                                           31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
+    static const std::uint16_t base[29] = {3,  4,  5,  6,   7,   8,   9,   10,  11, 13,
+                                           15, 17, 19, 23,  27,  31,  35,  43,  51, 59,
+                                           67, 83, 99, 115, 131, 163, 195, 227, 258};
     static const std::uint8_t extra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
                                            2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
     for (int s = 0; s < 29; ++s) {
@@ -140,68 +145,102 @@ std::size_t common_length(const std::uint8_t* a, const std::uint8_t* b, std::siz
   return n;
 }
 
-// One fixed-Huffman deflate block for data[0, n): greedy LZ77, the most recent position with the
-// same 4 bytes as the only candidate. Writes at most n * 9 / 8 + 8 bytes to out.
-std::size_t deflate_fast(const std::uint8_t* data, std::size_t n, std::uint8_t* out) {
+// Adler-32 (the zlib stream's checksum), updated a span at a time.
+class Adler32 {
+ public:
+  void update(const std::uint8_t* p, std::size_t n) {
+    while (n > 0) {
+      std::size_t k = std::min<std::size_t>(n, 5552);  // the most bytes before b can overflow
+      n -= k;
+      for (; k >= 4; k -= 4, p += 4) {
+        b_ += 4 * a_ + 4u * p[0] + 3u * p[1] + 2u * p[2] + p[3];
+        a_ += 0u + p[0] + p[1] + p[2] + p[3];
+      }
+      for (; k > 0; --k) {
+        a_ += *p++;
+        b_ += a_;
+      }
+      a_ %= 65521;
+      b_ %= 65521;
+    }
+  }
+  std::uint32_t value() const { return (b_ << 16) | a_; }
+
+ private:
+  std::uint32_t a_ = 1, b_ = 0;
+};
+
+// The zlib stream's input is, per image row from the top, a filter byte (0: none) and the row's
+// bytes. Those are read straight from the bottom-up readback, without a staging copy: a copy is
+// one more buffer as large as the image, and fresh pages are what a one-shot render pays most for
+// after llvmpipe's own work (on the benchmark machine faulting in 3.7 MB took about 20 ms).
+//
+// One fixed-Huffman deflate block: greedy LZ77 with the most recent position of the same 4 bytes as
+// the only candidate. A match stays inside one image row, in the current row and in the row it
+// copies from (so the filter bytes between rows are literals); the previous pixel and the same
+// pixel one row up are both within deflate's 32 KiB window for rows up to 8191 pixels. Returns the
+// deflate bytes written to out (at most ((4 * width + 1) * height) * 9 / 8 + 8).
+std::size_t deflate_rows(const std::uint8_t* rgba_bottom_up, int width, int height,
+                         std::uint8_t* out, Adler32& adler) {
   static const FixedCode fc;
   constexpr int kHashBits = 15;
   constexpr std::size_t kWindow = 32768, kMaxMatch = 258;
-  const std::unique_ptr<std::uint32_t[]> last(new std::uint32_t[std::size_t{1} << kHashBits]());
+  struct Seen {
+    std::uint32_t stream_pos;  // position in the zlib input + 1; 0 = none yet
+    std::uint32_t pixel_pos;   // the same byte's offset in rgba_bottom_up
+  };
+  const std::unique_ptr<Seen[]> last(new Seen[std::size_t{1} << kHashBits]());
+  const std::size_t row = static_cast<std::size_t>(width) * 4;
+  const std::uint8_t zero = 0;
   BitWriter bw(out);
   bw.put(1, 1);  // BFINAL: the only block
   bw.put(1, 2);  // BTYPE 01: fixed Huffman codes
-  std::size_t i = 0;
-  while (i + 4 <= n) {
-    const std::uint32_t v = load32(data + i);
-    const std::uint32_t h = (v * 2654435761u) >> (32 - kHashBits);
-    const std::size_t cand = last[h];  // position + 1; 0 = none yet
-    last[h] = static_cast<std::uint32_t>(i + 1);
-    const std::size_t dist = i + 1 - cand;
-    if (cand == 0 || dist > kWindow || load32(data + cand - 1) != v) {
-      bw.put(fc.code[data[i]], fc.bits[data[i]]);
-      ++i;
-      continue;
+  const auto literal = [&](std::uint8_t b) { bw.put(fc.code[b], fc.bits[b]); };
+  for (int y = 0; y < height; ++y) {
+    const std::size_t row_offset = static_cast<std::size_t>(height - 1 - y) * row;
+    const std::uint8_t* const src = rgba_bottom_up + row_offset;
+    const std::size_t stream_row =
+        static_cast<std::size_t>(y) * (row + 1) + 1;  // after the filter byte
+    literal(0);                                       // filter type 0
+    adler.update(&zero, 1);
+    adler.update(src, row);
+    std::size_t x = 0;
+    while (x + 4 <= row) {
+      const std::uint32_t v = load32(src + x);
+      const std::uint32_t h = (v * 2654435761u) >> (32 - kHashBits);
+      const Seen cand = last[h];
+      const std::size_t here = stream_row + x;
+      last[h] = {static_cast<std::uint32_t>(here + 1), static_cast<std::uint32_t>(row_offset + x)};
+      const std::size_t dist = here + 1 - cand.stream_pos;
+      if (cand.stream_pos == 0 || dist > kWindow || load32(rgba_bottom_up + cand.pixel_pos) != v) {
+        literal(src[x]);
+        ++x;
+        continue;
+      }
+      const std::uint8_t* const from = rgba_bottom_up + cand.pixel_pos;
+      const std::size_t from_left = row - cand.pixel_pos % row;  // bytes to the end of its row
+      const std::size_t max = std::min({kMaxMatch, row - x, from_left});
+      const std::size_t len = 4 + common_length(from + 4, src + x + 4, max - 4);
+      const unsigned sym = fc.len_symbol[len];
+      bw.put(fc.code[sym], fc.bits[sym]);
+      if (fc.len_extra_bits[len]) bw.put(fc.len_extra[len], fc.len_extra_bits[len]);
+      // Distance symbols: 1..4 are 0..3; above, two symbols per power of two, with extra bits.
+      if (dist <= 4) {
+        bw.put(fc.dist_code[dist - 1], 5);
+      } else {
+        const auto d = static_cast<std::uint32_t>(dist - 1);
+        const int k = 31 - __builtin_clz(d);  // 2..14
+        const unsigned dsym = 2u * static_cast<unsigned>(k) + ((d >> (k - 1)) & 1u);
+        const int extra_bits = k - 1;
+        bw.put(fc.dist_code[dsym], 5);
+        bw.put(d - ((2u + (dsym & 1u)) << extra_bits), extra_bits);
+      }
+      x += len;
     }
-    const std::size_t len =
-        4 + common_length(data + cand - 1 + 4, data + i + 4, std::min(n - i, kMaxMatch) - 4);
-    const unsigned sym = fc.len_symbol[len];
-    bw.put(fc.code[sym], fc.bits[sym]);
-    if (fc.len_extra_bits[len]) bw.put(fc.len_extra[len], fc.len_extra_bits[len]);
-    // Distance symbols: 1..4 are 0..3; above, two symbols per power of two with extra bits.
-    if (dist <= 4) {
-      bw.put(fc.dist_code[dist - 1], 5);
-    } else {
-      const auto d = static_cast<std::uint32_t>(dist - 1);
-      const int k = 31 - __builtin_clz(d);  // 2..14
-      const unsigned dsym = 2u * static_cast<unsigned>(k) + ((d >> (k - 1)) & 1u);
-      const int extra_bits = k - 1;
-      bw.put(fc.dist_code[dsym], 5);
-      bw.put(d - ((2u + (dsym & 1u)) << extra_bits), extra_bits);
-    }
-    i += len;
+    for (; x < row; ++x) literal(src[x]);
   }
-  for (; i < n; ++i) bw.put(fc.code[data[i]], fc.bits[data[i]]);
   bw.put(fc.code[256], fc.bits[256]);  // end of block
   return bw.finish();
-}
-
-std::uint32_t adler32(const std::uint8_t* p, std::size_t n) {
-  std::uint32_t a = 1, b = 0;
-  while (n > 0) {
-    std::size_t k = std::min<std::size_t>(n, 5552);  // the most bytes before b can overflow
-    n -= k;
-    for (; k >= 4; k -= 4, p += 4) {
-      b += 4 * a + 4u * p[0] + 3u * p[1] + 2u * p[2] + p[3];
-      a += 0u + p[0] + p[1] + p[2] + p[3];
-    }
-    for (; k > 0; --k) {
-      a += *p++;
-      b += a;
-    }
-    a %= 65521;
-    b %= 65521;
-  }
-  return (b << 16) | a;
 }
 
 std::uint32_t crc32(const std::uint8_t* p, std::size_t n) {
@@ -226,24 +265,25 @@ void put_be32(std::uint8_t* q, std::uint32_t v) {
   q[3] = static_cast<std::uint8_t>(v);
 }
 
-std::vector<unsigned char> encode_png_fast(int width, int height,
-                                           const std::vector<std::uint8_t>& rgba_bottom_up) {
-  // The zlib stream's input: per row a filter byte (0) and the row, top row first. Readback is
-  // bottom-up, PNG is top-down: the rows are flipped here, once.
-  const std::size_t row = static_cast<std::size_t>(width) * 4;
-  const std::size_t raw_size = (row + 1) * static_cast<std::size_t>(height);
-  const std::unique_ptr<std::uint8_t[]> raw(new std::uint8_t[raw_size]);
-  for (int y = 0; y < height; ++y) {
-    std::uint8_t* o = raw.get() + static_cast<std::size_t>(y) * (row + 1);
-    o[0] = 0;
-    std::memcpy(o + 1, rgba_bottom_up.data() + static_cast<std::size_t>(height - 1 - y) * row, row);
-  }
-  // Signature, IHDR, IDAT (zlib header, deflate, Adler-32), IEND. Left uninitialised: untouched
-  // pages of the worst-case bound cost no memory.
-  const std::size_t deflate_bound = raw_size + raw_size / 8 + 16;
-  const std::size_t bound = 8 + 25 + 8 + 2 + deflate_bound + 4 + 4 + 12;
-  const std::unique_ptr<std::uint8_t[]> buf(new std::uint8_t[bound]);
-  std::uint8_t* const p = buf.get();
+// An encoded file: either encoder's bytes, without copying them into a common container.
+struct EncodedPng {
+  std::unique_ptr<unsigned char[]> buffer;  // the fast encoder's (larger than size)
+  std::vector<unsigned char> bytes;         // stb's
+  const unsigned char* data = nullptr;
+  std::size_t size = 0;
+};
+
+// An empty result (size 0) when memory runs out, as stb's encoder gives.
+EncodedPng encode_png_fast(int width, int height,
+                           const std::vector<std::uint8_t>& rgba_bottom_up) try {
+  const std::size_t raw_size =
+      (static_cast<std::size_t>(width) * 4 + 1) * static_cast<std::size_t>(height);
+  // Signature, IHDR, IDAT (zlib header, deflate, Adler-32), IEND. Left uninitialised: the untouched
+  // pages of the worst-case bound cost nothing.
+  const std::size_t bound = 8 + 25 + 8 + 2 + (raw_size + raw_size / 8 + 16) + 4 + 4 + 12;
+  EncodedPng png;
+  png.buffer.reset(new unsigned char[bound]);
+  std::uint8_t* const p = png.buffer.get();
   static const std::uint8_t signature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
   std::memcpy(p, signature, 8);
   std::uint8_t* const ihdr = p + 8;
@@ -251,17 +291,18 @@ std::vector<unsigned char> encode_png_fast(int width, int height,
   std::memcpy(ihdr + 4, "IHDR", 4);
   put_be32(ihdr + 8, static_cast<std::uint32_t>(width));
   put_be32(ihdr + 12, static_cast<std::uint32_t>(height));
-  ihdr[16] = 8;  // bits per channel
-  ihdr[17] = 6;  // RGBA
+  ihdr[16] = 8;                        // bits per channel
+  ihdr[17] = 6;                        // RGBA
   ihdr[18] = ihdr[19] = ihdr[20] = 0;  // deflate, adaptive filtering, no interlace
   put_be32(ihdr + 21, crc32(ihdr + 4, 17));
   std::uint8_t* const idat = ihdr + 25;
   std::memcpy(idat + 4, "IDAT", 4);
   std::uint8_t* const zlib = idat + 8;
-  zlib[0] = 0x78;  // deflate, 32K window
-  zlib[1] = 0x01;  // fastest, no dictionary; (0x7801 % 31 == 0)
-  const std::size_t deflated = deflate_fast(raw.get(), raw_size, zlib + 2);
-  put_be32(zlib + 2 + deflated, adler32(raw.get(), raw_size));
+  zlib[0] = 0x78;  // deflate, 32 KiB window
+  zlib[1] = 0x01;  // "fastest", no dictionary (0x7801 is a multiple of 31)
+  Adler32 adler;
+  const std::size_t deflated = deflate_rows(rgba_bottom_up.data(), width, height, zlib + 2, adler);
+  put_be32(zlib + 2 + deflated, adler.value());
   const std::size_t zlib_size = 2 + deflated + 4;
   put_be32(idat, static_cast<std::uint32_t>(zlib_size));
   put_be32(idat + 8 + zlib_size, crc32(idat + 4, 4 + zlib_size));
@@ -269,24 +310,29 @@ std::vector<unsigned char> encode_png_fast(int width, int height,
   put_be32(iend, 0);
   std::memcpy(iend + 4, "IEND", 4);
   put_be32(iend + 8, crc32(iend + 4, 4));
-  return std::vector<unsigned char>(p, iend + 12);
+  png.data = p;
+  png.size = static_cast<std::size_t>(iend + 12 - p);
+  return png;
+} catch (const std::bad_alloc&) {
+  return {};
 }
 
 // ---- Levels 0 and 2..9: stb_image_write --------------------------------------------------------
-std::vector<unsigned char> encode_png(int width, int height,
-                                      const std::vector<std::uint8_t>& rgba_bottom_up,
-                                      int compression_level) {
+EncodedPng encode_png(int width, int height, const std::vector<std::uint8_t>& rgba_bottom_up,
+                      int compression_level) {
   if (compression_level == 1) return encode_png_fast(width, height, rgba_bottom_up);
   const std::size_t row = static_cast<std::size_t>(width) * 4;
-  std::vector<unsigned char> png;
-  png.reserve(row * static_cast<std::size_t>(height) / 8);
+  EncodedPng png;
+  png.bytes.reserve(row * static_cast<std::size_t>(height) / 8);
   std::lock_guard<std::mutex> lock(stb_mutex);
   stbi_write_png_compression_level = compression_level;
   // Readback is bottom-up, PNG is top-down: stb reads the rows in reverse (no copy).
   stbi_flip_vertically_on_write(1);
-  const int ok = stbi_write_png_to_func(&append_bytes, &png, width, height, 4,
+  const int ok = stbi_write_png_to_func(&append_bytes, &png.bytes, width, height, 4,
                                         rgba_bottom_up.data(), static_cast<int>(row));
-  if (ok == 0) png.clear();
+  if (ok == 0) png.bytes.clear();
+  png.data = png.bytes.data();
+  png.size = png.bytes.size();
   return png;
 }
 
@@ -324,9 +370,8 @@ void write_png(const std::string& path, int width, int height,
     throw std::invalid_argument("write_png " + path + ": compression level " +
                                 std::to_string(compression_level) + " is not 0..9");
   }
-  const std::vector<unsigned char> png =
-      encode_png(width, height, rgba_bottom_up, compression_level);
-  if (png.empty()) cannot_write(path, "PNG encoding failed (out of memory?)");
+  const EncodedPng png = encode_png(width, height, rgba_bottom_up, compression_level);
+  if (png.size == 0) cannot_write(path, "PNG encoding failed (out of memory?)");
 
   // A temporary name in the same folder, so that rename() is atomic: PATH is never half-written.
   // No fsync: this protects against our own crash, not against losing power.
@@ -334,7 +379,7 @@ void write_png(const std::string& path, int width, int height,
       path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(temp_counter++);
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) cannot_write(path, std::strerror(errno));
-  const bool written = write_all(fd, png.data(), png.size());
+  const bool written = write_all(fd, png.data, png.size);
   int saved_errno = errno;
   const bool closed = ::close(fd) == 0;
   if (written && !closed) saved_errno = errno;

@@ -16,8 +16,9 @@ class OutputError : public std::runtime_error {
 };
 
 // Writes a width x height RGBA image given bottom-up (row 0 is the bottom, as glReadPixels gives
-// it) as a top-down PNG. compression_level is stb_image_write's zlib level (0..9; stb treats
-// anything below 5 as 5, and 1 is the fast choice for one-shot renders). The image goes to
+// it) as a top-down PNG. compression_level 1 (the default) is our own fast encoder (no row filter,
+// one fixed-Huffman deflate block: about 4 ms for 1280x720); 0 and 2..9 are stb_image_write's
+// encoder at that zlib level (stb treats anything below 5 as 5; about 65 ms for 1280x720). The image goes to
 // "PATH.tmp-PID-N" in the same folder and is renamed onto PATH, so PATH's folder must be writable.
 // Throws std::invalid_argument if the sizes do not match (rgba.size() != width * height * 4, a side
 // < 1 or > 16384), OutputError if the file cannot be written (nothing is left behind then).

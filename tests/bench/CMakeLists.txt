@@ -1,0 +1,33 @@
+# Benchmarks (issue 5, item 4). Built by default, never run as timed tests: run
+#   tests/bench/run_benchmarks.sh BUILD_DIR
+# for the figures. The only CTest entry is bench.smoke (label bench-smoke): each program runs once,
+# for one iteration, and must exit 0. It measures nothing.
+find_package(benchmark REQUIRED)
+
+set(bench_asset_dir GIMBAL_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")
+
+# Steady-state frame time against the clear + readback floor, per backend and size.
+add_executable(frame_bench frame_bench.cpp)
+target_link_libraries(frame_bench PRIVATE gimbal_app gimbal_asset gimbal_platform gimbal_render
+                      gimbal_warnings)
+target_compile_definitions(frame_bench PRIVATE ${bench_asset_dir})
+
+# The floor process for a one-shot render: context + clear + readback + PNG.
+add_executable(bench_floor_process floor_process.cpp)
+target_link_libraries(bench_floor_process PRIVATE gimbal_platform gimbal_warnings)
+
+# Wall time and peak RSS (wait4) of whole processes, interleaved, medians.
+add_executable(bench_spawn spawn.cpp)
+target_link_libraries(bench_spawn PRIVATE gimbal_warnings)
+
+# Per-step cost of quaternion and matrix accumulation (Google Benchmark).
+add_executable(accumulate_bench accumulate_bench.cpp)
+target_link_libraries(accumulate_bench PRIVATE gimbal_core benchmark::benchmark gimbal_warnings)
+
+add_test(NAME bench.smoke
+         COMMAND ${CMAKE_COMMAND} -DFRAME_BENCH=$<TARGET_FILE:frame_bench>
+                 -DFLOOR=$<TARGET_FILE:bench_floor_process> -DSPAWN=$<TARGET_FILE:bench_spawn>
+                 -DACCUMULATE=$<TARGET_FILE:accumulate_bench> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke.cmake)
+set_tests_properties(bench.smoke PROPERTIES LABELS bench-smoke SKIP_REGULAR_EXPRESSION "SKIPPED:"
+                     TIMEOUT 60)

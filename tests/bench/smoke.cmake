@@ -1,0 +1,20 @@
+cmake_minimum_required(VERSION 3.25)
+# bench.smoke: every benchmark program runs once, for one iteration, and exits 0. No figures.
+#   cmake -DFRAME_BENCH=... -DFLOOR=... -DSPAWN=... -DACCUMULATE=... -DWORK=dir -P smoke.cmake
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  set(rc ${rc} PARENT_SCOPE)
+  if(NOT rc EQUAL 0 AND NOT rc EQUAL 77)
+    message(FATAL_ERROR "${ARGN}: exit ${rc}\n${out}${err}")
+  endif()
+  if(rc EQUAL 77)
+    message("SKIPPED: ${out}${err}")  # frame_bench: no headless backend makes a context here
+  endif()
+endfunction()
+
+run(${ACCUMULATE} --benchmark_min_time=0 --benchmark_filter=Step)
+run(${FRAME_BENCH} --smoke)
+if(rc EQUAL 0)  # the floor process needs a context too
+  run(${SPAWN} --reps 1 --warmup 0
+      "floor=${FLOOR} --backend auto --size 64x36 --out ${WORK}/smoke_floor.png")
+endif()
