@@ -19,8 +19,11 @@ option(GIMBAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 add_library(gimbal_warnings INTERFACE)
 target_compile_options(gimbal_warnings INTERFACE -Wall -Wextra $<$<BOOL:${GIMBAL_WERROR}>:-Werror>)
 if(GIMBAL_SANITIZE)
+  # Every UB report is fatal; run the tests with .ci/sanitize (it sets ASAN/LSAN/UBSAN_OPTIONS and
+  # the Mesa-only suppressions in tests/sanitizers/).
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  message(STATUS "Sanitizers: AddressSanitizer + UndefinedBehaviorSanitizer (GIMBAL_SANITIZE=ON)")
 endif()
 
 find_package(glm REQUIRED)

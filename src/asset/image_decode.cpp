@@ -22,6 +22,27 @@ bool is_jpeg(const unsigned char* b, int size) {
 
 std::string label(int index) { return "image " + std::to_string(index); }
 
+// stb_image grows its IDAT buffer to each chunk's declared length before it reads the chunk, so
+// a 79-byte PNG declaring a 1.7 GB IDAT made it reserve 1.7 GB (found by tests/fuzz). Every chunk
+// up to IEND must fit in the bytes there are; then its buffers stay within the file's size.
+bool png_chunks_fit(const unsigned char* b, int size, std::string& why) {
+  std::size_t at = 8;  // after the signature
+  const auto n = static_cast<std::size_t>(size);
+  for (int chunk = 0; at + 8 <= n; ++chunk) {
+    const std::size_t length = (std::size_t{b[at]} << 24) | (std::size_t{b[at + 1]} << 16) |
+                               (std::size_t{b[at + 2]} << 8) | std::size_t{b[at + 3]};
+    const std::string type(reinterpret_cast<const char*>(b + at + 4), 4);
+    if (length > n - at - 8 || n - at - 8 - length < 4) {  // data, then a 4-byte CRC
+      why = "PNG chunk " + std::to_string(chunk) + " declares " + std::to_string(length) +
+            " bytes, more than the file holds";
+      return false;
+    }
+    if (type == "IEND") return true;
+    at += 12 + length;
+  }
+  return true;
+}
+
 // Frees stb_image's result on every path.
 struct StbPixels {
   unsigned char* p = nullptr;
@@ -44,6 +65,8 @@ bool decode_image_rgba8(tinygltf::Image* image, int image_index, std::string* er
     if (!is_png(bytes, size) && !is_jpeg(bytes, size)) {
       return report(label(image_index) + " is not a PNG or JPEG file (glTF allows only these)");
     }
+    if (std::string why; is_png(bytes, size) && !png_chunks_fit(bytes, size, why))
+      return report(label(image_index) + ": cannot decode (" + why + ")");
     int w = 0, h = 0, channels = 0;
     if (!stbi_info_from_memory(bytes, size, &w, &h, &channels)) {
       return report(label(image_index) + ": cannot read the image header (" +

@@ -40,8 +40,9 @@ foreach(scene IN LISTS scenes)
     add_test(NAME golden.${name}.${backend}
              COMMAND ${CMAKE_COMMAND} ${common} -DBACKEND=${backend}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_golden.cmake)
+    # GIMBAL_GL_DEBUG=1: a KHR_debug error anywhere in the run (destructors too) fails the test.
     set_tests_properties(golden.${name}.${backend} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:"
-                         LABELS golden)
+                         LABELS golden ENVIRONMENT GIMBAL_GL_DEBUG=1)
   endforeach()
   list(APPEND update_cmds COMMAND ${CMAKE_COMMAND} ${common} -DBACKEND=egl -DUPDATE=ON
                           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_golden.cmake)
