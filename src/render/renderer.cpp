@@ -302,7 +302,9 @@ void Renderer::draw(const FrameData& frame) {
 
   // 3. Translucent meshes (lock halos) over the opaque scene, without writing depth.
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // Colour blends by source alpha; alpha itself accumulates towards 1, so the PNG stays opaque
+  // where a translucent HUD panel or halo was drawn over the opaque scene.
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glDepthMask(GL_FALSE);
   glUseProgram(r.mesh.id());
   for (const DrawItem& item : frame.items)
