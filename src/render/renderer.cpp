@@ -286,7 +286,9 @@ void Renderer::draw(const FrameData& frame) {
   glDisable(GL_BLEND);
   const glm::mat4 vp = frame.proj * frame.view;
 
-  // 1. Opaque meshes.
+  // 1. Opaque meshes. Alpha is not written: the image stays opaque (the clear's alpha) even where
+  // a model's material has an alpha below 1.
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
   glUseProgram(r.mesh.id());
   glUniformMatrix4fv(r.mu.view_proj, 1, GL_FALSE, glm::value_ptr(vp));
   glUniform3fv(r.mu.light_dir, 1, glm::value_ptr(glm::normalize(frame.light_dir)));
@@ -301,6 +303,7 @@ void Renderer::draw(const FrameData& frame) {
   r.lines.draw(frame.lines, GL_LINES);
 
   // 3. Translucent meshes (lock halos) over the opaque scene, without writing depth.
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glEnable(GL_BLEND);
   // Colour blends by source alpha; alpha itself accumulates towards 1, so the PNG stays opaque
   // where a translucent HUD panel or halo was drawn over the opaque scene.

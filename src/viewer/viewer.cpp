@@ -95,10 +95,8 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
     clean.status.clear();
     target.draw(s, clean);
     gl_check("drawing a screenshot");
-    std::vector<std::uint8_t> rgba = target.read();
-    // The window has no alpha channel; blending leaves translucent alpha under the HUD panels in
-    // the framebuffer. A screenshot shows what the window shows: opaque.
-    for (size_t i = 3; i < rgba.size(); i += 4) rgba[i] = 255;
+    // Opaque as the window shows it: the renderer never leaves alpha below 1.
+    const std::vector<std::uint8_t> rgba = target.read();
     try {
       std::string written = path;
       if (path == "*")
