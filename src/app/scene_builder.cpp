@@ -176,16 +176,17 @@ void add_ghosts(FrameData& f, const DemoState& s) {
 
 }  // namespace
 
-void camera_matrices(const DemoState& s, int width, int height, glm::mat4& view, glm::mat4& proj) {
-  const double yaw = deg_to_rad(s.camera.yaw_deg), pitch = deg_to_rad(s.camera.pitch_deg);
-  const glm::vec3 eye(static_cast<float>(s.camera.distance * std::sin(yaw) * std::cos(pitch)),
-                      static_cast<float>(s.camera.distance * std::sin(pitch)),
-                      static_cast<float>(s.camera.distance * std::cos(yaw) * std::cos(pitch)));
+void camera_matrices(const Camera& c, bool hud, int width, int height, glm::mat4& view,
+                     glm::mat4& proj) {
+  const double yaw = deg_to_rad(c.yaw_deg), pitch = deg_to_rad(c.pitch_deg);
+  const glm::vec3 eye(static_cast<float>(c.distance * std::sin(yaw) * std::cos(pitch)),
+                      static_cast<float>(c.distance * std::sin(pitch)),
+                      static_cast<float>(c.distance * std::cos(yaw) * std::cos(pitch)));
   view = glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0, 1, 0));
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
   proj = glm::perspective(glm::radians(38.0f), aspect, 0.05f, 50.0f);
   // With the HUD panel on the left of a landscape frame, centre the scene in the space to its right.
-  if (s.hud && aspect > 1.2f)
+  if (hud && aspect > 1.2f)
     proj = glm::translate(glm::mat4(1.0f), glm::vec3(0.42f, 0.0f, 0.0f)) * proj;
 }
 
@@ -197,15 +198,12 @@ FrameData build_view(const DemoState& s, int width, int height, bool split) {
   FrameData f;
   f.width = width;
   f.height = height;
-  camera_matrices(s, width, height, f.view, f.proj);
-  if (split) {
-    // Half-width views: farther back, and lowered by about the HUD's height.
-    DemoState far = s;
-    far.camera.distance *= kSplitDistance;
-    camera_matrices(far, width, height, f.view, f.proj);
-    if (s.hud)
-      f.proj = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, -kSplitLower, 0.0f)) * f.proj;
-  }
+  // Half-width views of a split: farther back, and lowered by about the HUD's height.
+  Camera camera = s.camera;
+  if (split) camera.distance *= kSplitDistance;
+  camera_matrices(camera, s.hud, width, height, f.view, f.proj);
+  if (split && s.hud)
+    f.proj = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, -kSplitLower, 0.0f)) * f.proj;
   add_world(f);
   // The aircraft: in Euler mode its orientation is the inner ring's frame.
   // Scaled from a largest extent of 1 to 1.1: a typical aircraft still clears the inner ring.

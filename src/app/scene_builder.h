@@ -26,7 +26,9 @@ struct Overlay {
 std::vector<FrameData> build_frames(const DemoState& s, int width, int height,
                                     const Overlay& overlay = {});
 
-// The camera alone (used for picking and tests): view and projection for a state and size.
-void camera_matrices(const DemoState& s, int width, int height, glm::mat4& view, glm::mat4& proj);
+// View and projection of the orbit camera for a frame size; `hud` shifts the scene right of the
+// HUD panel.
+void camera_matrices(const Camera& camera, bool hud, int width, int height, glm::mat4& view,
+                     glm::mat4& proj);
 
 }  // namespace gd
