@@ -163,6 +163,18 @@ void check_required_extensions(const json& root) {
 }
 
 // Declared byteLength of each buffer; the caller sums them against kMaxBufferBytes.
+// A buffer's or an image's URI: allowed by the policy, and external only where files may be read.
+UriDecision check_uri_allowed(const std::string& uri, const std::string& where,
+                              const PrescanInput& in) {
+  const UriDecision d = check_uri(uri);
+  if (!d.allowed) fail(where + ": " + d.why);
+  if (d.kind == UriKind::kRelativeFile && !in.external_files_allowed) {
+    fail(where + ": external file " + quoted(d.path) +
+         " not allowed (loading from memory without a base folder)");
+  }
+  return d;
+}
+
 std::vector<std::uint64_t> check_buffers(const json& root, const PrescanInput& in) {
   const json& buffers = top_array(root, "buffers", kMaxBuffers);
   std::vector<std::uint64_t> lengths;
@@ -188,12 +200,7 @@ std::vector<std::uint64_t> check_buffers(const json& root, const PrescanInput& i
       }
       continue;
     }
-    const UriDecision d = check_uri(uri->get<std::string>());
-    if (!d.allowed) fail(where + ": " + d.why);
-    if (d.kind == UriKind::kRelativeFile && !in.external_files_allowed) {
-      fail(where + ": external file " + quoted(d.path) +
-           " not allowed (loading from memory without a base folder)");
-    }
+    const UriDecision d = check_uri_allowed(uri->get<std::string>(), where, in);
     if (d.kind == UriKind::kData) {
       // tinygltf would fail too, but with the whole base64 text in its message.
       const std::size_t holds = data_uri_decoded_size(uri->get<std::string>());
@@ -350,12 +357,7 @@ void check_images(const json& root, const PrescanInput& in, std::size_t view_cou
       }
       continue;
     }
-    const UriDecision d = check_uri(uri->get<std::string>());
-    if (!d.allowed) fail(where + ": " + d.why);
-    if (d.kind == UriKind::kRelativeFile && !in.external_files_allowed) {
-      fail(where + ": external file " + quoted(d.path) +
-           " not allowed (loading from memory without a base folder)");
-    }
+    check_uri_allowed(uri->get<std::string>(), where, in);
   }
 }
 
