@@ -1,4 +1,5 @@
 add_subdirectory(core)
+add_subdirectory(text)
 add_subdirectory(asset)
 add_subdirectory(app)
 add_subdirectory(platform)
@@ -8,7 +9,7 @@ if(GIMBAL_HAVE_GLFW)
   add_subdirectory(viewer)
 endif()
 
-add_executable(gimbal-demo main.cpp headless.cpp)
+add_executable(gimbal-demo main.cpp run_headless.cpp)
 target_link_libraries(gimbal-demo PRIVATE gimbal_app gimbal_asset gimbal_platform gimbal_render
                       gimbal_warnings)
 target_compile_definitions(gimbal-demo PRIVATE GIMBAL_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")

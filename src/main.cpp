@@ -6,9 +6,10 @@
 #include <vector>
 
 #include "app/cli.h"
+#include "app/command.h"
 #include "app/script.h"
 #include "app/state.h"
-#include "headless.h"
+#include "run_headless.h"
 #if GIMBAL_HAVE_GLFW
 #include "viewer/viewer.h"
 #endif
@@ -39,6 +40,10 @@ int main(int argc, char** argv) {
   const gd::Options& o = *cli.options;
   if (o.help) {
     std::fputs(gd::help_text().c_str(), stdout);
+    return 0;
+  }
+  if (o.commands) {
+    std::fputs(gd::verb_listing().c_str(), stdout);
     return 0;
   }
   if (o.version) {

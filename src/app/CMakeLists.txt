@@ -1,16 +1,23 @@
 # Demo state, the command layer (keys and script lines become the same Commands), scripts and
 # the command line. No GL.
 add_library(gimbal_app STATIC
+  animation.cpp
   cli.cpp
-  commands.cpp
   hud.cpp
   keymap.cpp
+  motion.cpp
   player.cpp
-  scene_builder.cpp
-  scenes.cpp
+  frame_builder.cpp
+  lecture_scenes.cpp
   script.cpp
   session.cpp
-  state.cpp)
+  state.cpp
+  verb_args.cpp
+  verb_table.cpp
+  verbs_camera.cpp
+  verbs_display.cpp
+  verbs_orientation.cpp
+  verbs_timeline.cpp)
 target_include_directories(gimbal_app PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(gimbal_app PUBLIC gimbal_core PRIVATE gimbal_warnings)
+target_link_libraries(gimbal_app PUBLIC gimbal_core gimbal_text PRIVATE gimbal_warnings)
 target_compile_definitions(gimbal_app PUBLIC GIMBAL_VERSION="${PROJECT_VERSION}")

@@ -38,6 +38,7 @@ Options:
   --model FILE       a glTF 2.0 model (.gltf or .glb) instead of the bundled aircraft
   --script FILE      a scenario script: one command per line, see README.md
   --print-state      run --script without any GL context and print one JSON object
+  --commands         list the script commands, one a line: name, arguments, what it does
   --version          print the version
   -h, --help         print this help
 
@@ -61,6 +62,8 @@ CliResult parse_cli(const std::vector<std::string>& args) {
       o.help = true;
     } else if (a == "--version") {
       o.version = true;
+    } else if (a == "--commands") {
+      o.commands = true;
     } else if (a == "--print-state") {
       o.print_state = true;
     } else if (a == "--headless") {
@@ -93,7 +96,7 @@ CliResult parse_cli(const std::vector<std::string>& args) {
       return fail("unknown option '" + a + "' (see --help)");
     }
   }
-  if (o.help || o.version) return {o, {}};
+  if (o.help || o.version || o.commands) return {o, {}};
   if (o.print_state && o.script.empty()) return fail("--print-state needs --script FILE");
   if (o.print_state && o.headless) return fail("--print-state and --headless do not go together");
   if (o.headless && o.out.empty()) return fail("--headless needs --out FILE.png");

@@ -10,6 +10,7 @@ namespace gd {
 struct Options {
   bool help = false;
   bool version = false;
+  bool commands = false;  // list the script commands
   bool print_state = false;
   bool headless = false;
   std::string backend = "auto";  // auto|egl|osmesa

@@ -36,15 +36,15 @@ std::string lock_bar(double measure) {
          std::string(static_cast<size_t>(10 - filled), '.') + "]";
 }
 
-void add_orientation(HudBlock& b, const DemoState& s) {
-  add(b, "q  " + format_quat(s.orientation_quat(), 3));
-  const glm::mat3 r = s.orientation();
+void add_orientation(HudBlock& b, const DemoState& s, Mode shown) {
+  add(b, "q  " + format_quat(s.orientation_quat_in(shown), 3));
+  const glm::mat3 r = s.orientation_in(shown);
   add(b, "R  " + matrix_row(r, 0));
   add(b, "   " + matrix_row(r, 1));
   add(b, "   " + matrix_row(r, 2));
 }
 
-void add_euler(HudBlock& b, const DemoState& s, bool in_split) {
+void add_euler(HudBlock& b, const DemoState& s) {
   const EulerOrder& o = s.order;
   add(b, "EULER GIMBALS  " + o.name() + (o.is_proper() ? "  proper Euler" : "  Tait-Bryan"));
   const auto lower = [](Axis a) { return static_cast<char>(axis_letter(a) - 'A' + 'a'); };
@@ -70,9 +70,9 @@ void add_euler(HudBlock& b, const DemoState& s, bool in_split) {
                ", " + fmt("%.2f", lock.lost.z) + ")",
         palette::kLock);
   }
-  add_orientation(b, s);
-  // Lines added with the viewer: each appears only when its flag is on.
-  if (in_split && s.follow)
+  add_orientation(b, s, Mode::Euler);
+  // Each of these appears only when its flag is on.
+  if (s.mode == Mode::Split && s.follow)
     add(b, "follows the quaternion: the angles it needs", palette::kDim);
   if (s.animation && s.animation->kind == Animation::Kind::Interpolate)
     add(b, "lerp of the three angles  t = " + fmt("%.2f", s.animation->fraction()),
@@ -81,12 +81,19 @@ void add_euler(HudBlock& b, const DemoState& s, bool in_split) {
   if (!s.note.empty()) add(b, s.note, palette::kLock);
 }
 
-void add_quaternion(HudBlock& b, const DemoState& s) {
-  add(b, "ACCUMULATED QUATERNION");
-  add(b, std::string("frame ") + frame_name(s.frame) +
-             (s.frame == Frame::Global ? "  q <- dq q  (world axes)" : "  q <- q dq  (body axes)"),
+// The title, the frame and its product rule ("q <- dq q"), and q and R.
+void add_accumulated(HudBlock& b, const DemoState& s, Mode shown, const char* title,
+                     const char* global, const char* local) {
+  add(b, title);
+  add(b, std::string("frame ") + frame_name(s.frame) + "  " +
+             (s.frame == Frame::Global ? global : local),
       palette::kDim);
-  add_orientation(b, s);
+  add_orientation(b, s, shown);
+}
+
+void add_quaternion(HudBlock& b, const DemoState& s) {
+  add_accumulated(b, s, Mode::Quaternion, "ACCUMULATED QUATERNION", "q <- dq q  (world axes)",
+                  "q <- q dq  (body axes)");
   add(b, "|q| = " + fmt("%.7f", s.quat.length()));
   add(b, std::string("renormalise ") + (s.quat.renormalise_enabled() ? "on" : "off") +
              "  count " + std::to_string(s.quat.renormalisations()),
@@ -97,11 +104,8 @@ void add_quaternion(HudBlock& b, const DemoState& s) {
 }
 
 void add_matrix(HudBlock& b, const DemoState& s) {
-  add(b, "ACCUMULATED MATRIX  float 3x3");
-  add(b, std::string("frame ") + frame_name(s.frame) +
-             (s.frame == Frame::Global ? "  R <- dR R  (world axes)" : "  R <- R dR  (body axes)"),
-      palette::kDim);
-  add_orientation(b, s);
+  add_accumulated(b, s, Mode::Matrix, "ACCUMULATED MATRIX  float 3x3", "R <- dR R  (world axes)",
+                  "R <- R dR  (body axes)");
   const float err = s.matrix.orthonormality_error();
   char e[32];
   std::snprintf(e, sizeof e, "%.2e", static_cast<double>(err));  // small errors are the point
@@ -121,29 +125,29 @@ float hud_em_px(int frame_height, float scale) {
   return 0.036f * static_cast<float>(frame_height) * scale;
 }
 
-HudBlock hud_main(const DemoState& s, float size_px, bool in_split) {
+HudBlock hud_main(const DemoState& s, Mode shown, float size_px) {
   HudBlock b;
   b.anchor = Anchor::TopLeft;
   b.size_px = size_px;
-  switch (s.mode) {
-    case Mode::Euler: add_euler(b, s, in_split); break;
+  switch (shown) {
+    case Mode::Euler: add_euler(b, s); break;
     case Mode::Quaternion: add_quaternion(b, s); break;
     case Mode::Matrix: add_matrix(b, s); break;
-    case Mode::Split: break;  // two views, each built as euler or quaternion (scene_builder)
+    case Mode::Split: break;  // two views, each built as euler or quaternion (frame_builder)
   }
   return b;
 }
 
-HudBlock hud_caption(const DemoState& s, float size_px, size_t max_chars) {
+HudBlock hud_caption(const DemoState& s, const TextMetrics& m, float max_width) {
   HudBlock b;
   b.anchor = Anchor::BottomCentre;
-  b.size_px = size_px;
+  b.size_px = m.em;
   if (s.caption.empty()) return b;
-  if (max_chars == 0 || s.caption.size() <= max_chars) {
+  if (max_width <= 0.0f || m.measure(s.caption) <= max_width) {
     add(b, s.caption);
     return b;
   }
-  // Too wide for the frame: break at spaces into lines of at most max_chars (a longer word gets
+  // Too wide for the frame: break at spaces into lines of at most max_width (a longer word gets
   // a line of its own).
   std::string line;
   size_t i = 0;
@@ -151,7 +155,7 @@ HudBlock hud_caption(const DemoState& s, float size_px, size_t max_chars) {
     size_t j = s.caption.find(' ', i);
     if (j == std::string::npos) j = s.caption.size();
     const std::string word = s.caption.substr(i, j - i);
-    if (!line.empty() && line.size() + 1 + word.size() > max_chars) {
+    if (!line.empty() && m.measure(line + " " + word) > max_width) {
       add(b, line);
       line.clear();
     }
@@ -162,18 +166,32 @@ HudBlock hud_caption(const DemoState& s, float size_px, size_t max_chars) {
   return b;
 }
 
-float hud_block_height(size_t lines, float size_px) {
-  // As the renderer lays a block out: DejaVu Sans Mono's line height is 1.164 em, the panel pads
-  // 0.45 em above and below, the margin is 0.5 em; the atlas is baked at a whole pixel size.
-  const float em = std::max(6.0f, std::round(size_px));
-  return static_cast<float>(lines) * std::ceil(1.164f * em) + 2.0f * std::round(0.45f * em) +
-         std::round(0.5f * em);
+float caption_width(int frame_width, const TextMetrics& m) {
+  // A caption may come closer to the sides than the corner panels' margin: a quarter em.
+  return static_cast<float>(frame_width) - 2.0f * (m.pad + std::round(0.25f * m.em));
 }
 
-size_t caption_chars(int frame_width, float size_px) {
-  // DejaVu Sans Mono advances 0.602 em a character; margin and padding take about 2 em.
-  const float usable = static_cast<float>(frame_width) - 2.0f * size_px;
-  return static_cast<size_t>(std::max(10.0f, usable / (0.602f * size_px)));
+void place_block(HudBlock& b, const FontFace& font, int frame_width, int frame_height) {
+  const TextMetrics m = font.metrics(b.size_px);
+  float w = 0;
+  for (const HudLine& l : b.lines) w = std::max(w, m.measure(l.text));
+  const float h = m.line_height * static_cast<float>(b.lines.size());
+  const glm::vec2 size(w + 2 * m.pad, h + 2 * m.pad);
+  const auto fw = static_cast<float>(frame_width), fh = static_cast<float>(frame_height);
+  glm::vec2 origin(0.0f);
+  switch (b.anchor) {
+    case Anchor::TopLeft: origin = {m.margin, m.margin}; break;
+    case Anchor::TopRight: origin = {fw - m.margin - size.x, m.margin}; break;
+    case Anchor::BottomLeft: origin = {m.margin, fh - m.margin - size.y}; break;
+    case Anchor::BottomCentre:
+      origin = {std::round((fw - w) * 0.5f) - m.pad, fh - m.margin - size.y};
+      break;
+    case Anchor::Centre:
+      origin = {std::round((fw - w) * 0.5f) - m.pad, std::round((fh - h) * 0.5f) - m.pad};
+      break;
+  }
+  origin += glm::round(b.offset);
+  b.rect = {origin, origin + size};
 }
 
 HudBlock hud_help(const std::vector<std::string>& scenes, float size_px) {
@@ -183,12 +201,17 @@ HudBlock hud_help(const std::vector<std::string>& scenes, float size_px) {
   b.panel = {0.0f, 0.0f, 0.0f, 0.88f};
   add(b, "KEYS  (H or F1 closes this)", palette::kLock);
   size_t width = 0;
-  for (const KeyHelp& k : key_help()) {
-    char line[160];
-    std::snprintf(line, sizeof line, "%-13s %s", k.keys.c_str(), k.action.c_str());
-    add(b, line, k.keys.empty() ? palette::kDim : palette::kText);
+  const std::vector<KeyHelp> rows = key_help();
+  size_t does = 0;
+  for (const KeyHelp& k : rows) does = std::max(does, k.does.size());
+  for (const KeyHelp& k : rows) {
+    char line[200];
+    std::snprintf(line, sizeof line, "%-13s %-*s  %s", k.keys.c_str(), static_cast<int>(does),
+                  k.does.c_str(), k.what.c_str());
+    add(b, line);
     width = std::max(width, std::string(line).size());
   }
+  add(b, "held down, " + repeating_keys() + " repeat", palette::kDim);
   add(b, "");
   if (scenes.empty()) {
     add(b, "LECTURE SCENES: none found (assets/scenes/*.txt)", palette::kLock);

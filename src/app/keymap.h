@@ -1,13 +1,15 @@
-// Keys and mouse -> Commands. The viewer translates its window system's key codes into Key; this
-// table is the only place that knows what a key does, and the help overlay and the README list
-// it. Pure: no window system here.
+// Keys and mouse -> commands. The viewer translates its window system's key codes into Key; the
+// key table here is the only place that knows what a key does: each binding is a script line
+// (run through the verb table) or a driver action, and the help overlay's key rows are derived
+// from it. Pure: no window system here.
 #pragma once
 
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
-#include "app/commands.h"
+#include "app/command.h"
 
 namespace gd {
 
@@ -17,6 +19,7 @@ enum class Key {
   Num0, Num1, Num2, Num3, Num4, Num5, Num6, Num7, Num8, Num9,
   Space, Enter, Escape, Tab, Minus, Plus, F1, Home,
 };
+std::string key_name(Key k);  // "W", "Space", "Esc", "+", ...
 
 struct Mods {
   bool shift = false;
@@ -31,20 +34,39 @@ constexpr double kFineStepDegrees = 1.0;
 constexpr double kOrbitDegreesPerPixel = 0.3;
 constexpr double kZoomPerNotch = 0.9;
 
-// The command for a key press, or nullopt when the key does nothing. `repeat` is a press the
-// keyboard repeats while the key is held: only turning keys, HUD size and nothing else repeat.
-std::optional<Command> map_key(Key key, Mods mods, bool repeat);
+// What a key or the mouse gives: a state command or a driver action.
+using Input = std::variant<Command, DriverAction>;
+
+struct KeyBinding {
+  Key key = Key::Unknown;
+  bool shift = false;    // with Shift held
+  bool repeats = false;  // a key held down repeats it
+  bool fine = false;     // a finer step of the same key without Shift (shown beside it)
+  std::string text;      // the script line, or the driver action described
+  Input input;
+  const char* group = "";  // the help row it is listed in (one row a group)
+};
+// The key table, in the order the help overlay shows it.
+const std::vector<KeyBinding>& key_bindings();
+
+// The input for a key press, or nullopt when the key does nothing. `repeat` is a press the
+// keyboard repeats while the key is held. A shifted key with no binding of its own does what the
+// key does without Shift.
+std::optional<Input> map_key(Key key, Mods mods, bool repeat);
 
 // Mouse drag by (dx, dy) screen pixels, x right and y down: orbit the camera.
 Command drag_command(double dx, double dy);
 // Wheel by `notches` (positive: away from the user): zoom in.
 Command scroll_command(double notches);
 
-// The key table, in the order the help overlay and the README show it.
+// The help overlay's key rows, one a group: "W / S", "nudge x 5 / -5", "pitch about X, ...".
 struct KeyHelp {
-  std::string keys;    // "W / S"
-  std::string action;  // "pitch: nudge x +5 / -5 (nose down / up)"
+  std::string keys;
+  std::string does;  // the commands, from the bindings
+  std::string what;  // the group's label
 };
-const std::vector<KeyHelp>& key_help();
+std::vector<KeyHelp> key_help();
+// The keys that repeat while held, for the help overlay: "W S A D Q E + -".
+std::string repeating_keys();
 
 }  // namespace gd

@@ -3,20 +3,21 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "app/animation.h"
+
 namespace gd {
 
 Player::Player(Script script) : script_(std::move(script)) {
-  for (const ScriptLine& l : script_.lines) steps_total_ += l.command.kind == CommandKind::Step;
+  for (const ScriptLine& l : script_.lines)
+    steps_total_ += l.action() && l.action()->kind == DriverAction::Kind::Step;
 }
 
 bool Player::run(DemoState& s, long long ticks, const ScreenshotFn& shot) {
   bool changed = false;
-  Command tick;
-  tick.kind = CommandKind::Tick;
   for (;;) {
     if (s.animation) {
       if (ticks <= 0) return changed;
-      apply(s, tick);
+      advance_animation(s);
       --ticks;
       changed = true;
       continue;
@@ -31,28 +32,31 @@ bool Player::run(DemoState& s, long long ticks, const ScreenshotFn& shot) {
     if (at_step_ || next_ >= script_.lines.size()) return changed;
     const ScriptLine& l = script_.lines[next_++];
     const std::string where = script_.name + ":" + std::to_string(l.line) + ": ";
-    switch (l.command.kind) {
-      case CommandKind::Screenshot:
-        if (!shot)
-          throw ScriptError(where +
-                            "'screenshot' needs a renderer (run with --headless or in the window)");
-        shot(s, l.command.text);
-        break;
-      case CommandKind::Wait:
-        wait_left_ = ticks_for(l.command.seconds);
-        break;
-      case CommandKind::Step:
-        at_step_ = true;
-        ++steps_done_;
-        break;
-      default:
-        // parse_script checked the modes; a key may have changed the mode since.
-        if (const std::string p = mode_problem(l.command, s.mode); !p.empty())
-          throw ScriptError(where + p);
-        apply(s, l.command);
-        changed = true;
-        break;
+    if (const DriverAction* a = l.action()) {
+      act(*a, s, shot, where);
+      continue;
     }
+    // parse_script checked the modes; a key may have changed the mode since.
+    if (const std::string p = apply(s, *l.command()); !p.empty()) throw ScriptError(where + p);
+    changed = true;
+  }
+}
+
+void Player::act(const DriverAction& a, const DemoState& s, const ScreenshotFn& shot,
+                 const std::string& where) {
+  switch (a.kind) {
+    case DriverAction::Kind::Screenshot:
+      if (!shot)
+        throw ScriptError(where + "'screenshot' needs a renderer (run with --headless or in the window)");
+      shot(s, a.path);
+      break;
+    case DriverAction::Kind::Wait: wait_left_ = ticks_for(a.seconds); break;
+    case DriverAction::Kind::Step:
+      at_step_ = true;
+      ++steps_done_;
+      break;
+    case DriverAction::Kind::Scene:
+    case DriverAction::Kind::Quit: break;  // keys only: a script cannot give them
   }
 }
 
@@ -62,12 +66,7 @@ void Player::skip(DemoState& s) {
     return;
   }
   wait_left_ = 0;
-  if (s.animation) {
-    Command finish;
-    finish.kind = CommandKind::Tick;
-    finish.on = true;
-    apply(s, finish);
-  }
+  finish_animation(s);
 }
 
 }  // namespace gd

@@ -34,6 +34,9 @@ class Player {
   const std::string& name() const { return script_.name; }
 
  private:
+  void act(const DriverAction& a, const DemoState& s, const ScreenshotFn& shot,
+           const std::string& where);
+
   Script script_;
   size_t next_ = 0;
   bool at_step_ = false;

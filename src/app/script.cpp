@@ -17,7 +17,8 @@ constexpr std::streamoff kMaxScriptBytes = 4 << 20;
 
 int Script::screenshots() const {
   int n = 0;
-  for (const ScriptLine& l : lines) n += l.command.kind == CommandKind::Screenshot;
+  for (const ScriptLine& l : lines)
+    n += l.action() && l.action()->kind == DriverAction::Kind::Screenshot;
   return n;
 }
 
@@ -30,15 +31,17 @@ Script parse_script(const std::string& text, const std::string& name, Mode start
   int number = 0;
   while (std::getline(in, line)) {
     ++number;
-    if (line.find('\0') != std::string::npos)
-      throw ScriptError(name + ":" + std::to_string(number) + ": not a text file (NUL byte)");
-    ParseResult r = parse_command(line);
-    if (!r.error.empty()) throw ScriptError(name + ":" + std::to_string(number) + ": " + r.error);
-    if (!r.command) continue;
-    if (const std::string p = mode_problem(*r.command, mode); !p.empty())
-      throw ScriptError(name + ":" + std::to_string(number) + ": " + p);
-    mode = mode_after(*r.command, mode);
-    script.lines.push_back({number, std::move(*r.command)});
+    const std::string where = name + ":" + std::to_string(number) + ": ";
+    if (line.find('\0') != std::string::npos) throw ScriptError(where + "not a text file (NUL byte)");
+    ParsedLine r = parse_line(line);
+    if (!r.error.empty()) throw ScriptError(where + r.error);
+    if (const Command* c = r.command()) {
+      if (const std::string p = mode_problem(*c, mode); !p.empty()) throw ScriptError(where + p);
+      mode = mode_after(*c, mode);
+      script.lines.push_back({number, *c});
+    } else if (const DriverAction* a = r.action()) {
+      script.lines.push_back({number, *a});
+    }
   }
   return script;
 }

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "app/commands.h"
+#include <variant>
+
+#include "app/command.h"
 
 namespace gd {
 
@@ -19,7 +21,9 @@ class ScriptError : public std::runtime_error {
 
 struct ScriptLine {
   int line = 0;
-  Command command;
+  std::variant<Command, DriverAction> what;
+  const Command* command() const { return std::get_if<Command>(&what); }
+  const DriverAction* action() const { return std::get_if<DriverAction>(&what); }
 };
 
 struct Script {

@@ -1,5 +1,7 @@
 #include "app/session.h"
 
+#include "app/animation.h"
+
 namespace gd {
 
 Session::Session(std::vector<SceneFile> scenes) : scenes_(std::move(scenes)) {}
@@ -26,9 +28,7 @@ Session::Result Session::start_scene(int number) {
   try {
     Script script = load_script(scenes_[static_cast<size_t>(number - 1)].path, Mode::Euler);
     // Every scene starts from the same state, whatever the lecturer did before (HUD size stays).
-    Command defaults;
-    defaults.kind = CommandKind::Defaults;
-    apply(state_, defaults);
+    start_over(state_);
     player_ = Player(std::move(script));
     scene_ = number;
     r.changed = true;
@@ -38,52 +38,51 @@ Session::Result Session::start_scene(int number) {
   return r;
 }
 
-Session::Result Session::handle(const Command& c) {
+Session::Result Session::choose_scene(const DriverAction& a) {
   Result r;
-  switch (c.kind) {
-    case CommandKind::Quit:
-      r.quit = true;
-      return r;
-    case CommandKind::Screenshot:
-      r.screenshot = c.text.empty() ? "*" : c.text;
-      return r;
-    case CommandKind::Step:
-      if (player_.empty() || player_.finished(state_)) return r;
-      player_.skip(state_);
-      r.changed = true;
-      return r;
-    case CommandKind::Scene: {
-      const int n = static_cast<int>(scenes_.size());
-      if (c.step != 0) {
-        if (n == 0) {
-          r.message = "no lecture scenes found";
-          return r;
-        }
-        return start_scene((scene_ - 1 + c.step + n) % n + 1);
-      }
-      if (c.repeat > 0) return start_scene(static_cast<int>(c.repeat));
-      // 0: leave the scene where it is; its animation ends, its caption goes.
-      player_ = Player();
-      scene_ = 0;
-      Command finish;
-      finish.kind = CommandKind::Tick;
-      finish.on = true;
-      apply(state_, finish);
-      Command caption;
-      caption.kind = CommandKind::Caption;
-      apply(state_, caption);
-      r.changed = true;
+  const int n = static_cast<int>(scenes_.size());
+  if (a.step != 0) {
+    if (n == 0) {
+      r.message = "no lecture scenes found";
       return r;
     }
-    default:
-      break;
+    return start_scene((scene_ - 1 + a.step + n) % n + 1);
   }
-  if (const std::string p = mode_problem(c, state_.mode); !p.empty()) {
-    r.message = p;
-    return r;
-  }
-  apply(state_, c);
+  if (a.scene > 0) return start_scene(a.scene);
+  // 0: leave the scene where it is; its animation ends, its caption goes.
+  player_ = Player();
+  scene_ = 0;
+  finish_animation(state_);
+  state_.caption.clear();
   r.changed = true;
+  return r;
+}
+
+Session::Result Session::handle(const Input& in) {
+  if (const DriverAction* a = std::get_if<DriverAction>(&in)) return act(*a);
+  return handle(std::get<Command>(in));
+}
+
+Session::Result Session::act(const DriverAction& a) {
+  Result r;
+  switch (a.kind) {
+    case DriverAction::Kind::Quit: r.quit = true; break;
+    case DriverAction::Kind::Screenshot: r.screenshot = a.path.empty() ? "*" : a.path; break;
+    case DriverAction::Kind::Step:
+      if (player_.empty() || player_.finished(state_)) break;
+      player_.skip(state_);
+      r.changed = true;
+      break;
+    case DriverAction::Kind::Scene: return choose_scene(a);
+    case DriverAction::Kind::Wait: break;  // scripts only: the player waits
+  }
+  return r;
+}
+
+Session::Result Session::handle(const Command& c) {
+  Result r;
+  r.message = apply(state_, c);
+  r.changed = r.message.empty();
   return r;
 }
 

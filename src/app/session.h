@@ -7,8 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "app/keymap.h"
 #include "app/player.h"
-#include "app/scenes.h"
+#include "app/lecture_scenes.h"
 
 namespace gd {
 
@@ -30,8 +31,10 @@ class Session {
     std::string screenshot;  // non-empty: write one; "*" means the next numbered file
     std::string message;     // show briefly (an error, a missing scene)
   };
-  // One key or mouse command (app/keymap.h).
+  // One key or mouse input (app/keymap.h): a state command, or an action of the viewer's.
+  Result handle(const Input& in);
   Result handle(const Command& c);
+  Result act(const DriverAction& a);
 
   // Lets `ticks` ticks of script time pass. Script screenshot lines call `shot`. A script error
   // stops the script and comes back as the message.
@@ -46,6 +49,7 @@ class Session {
 
  private:
   Result start_scene(int number);
+  Result choose_scene(const DriverAction& a);
 
   std::vector<SceneFile> scenes_;
   DemoState state_;

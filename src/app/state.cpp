@@ -16,8 +16,8 @@ const char* mode_name(Mode m) {
   return "?";
 }
 
-glm::mat3 DemoState::orientation() const {
-  switch (mode) {
+glm::mat3 DemoState::orientation_in(Mode m) const {
+  switch (m) {
     case Mode::Euler: return euler_matrix(order, angles);
     case Mode::Quaternion:
     case Mode::Split: return glm::mat3_cast(quat.q());
@@ -26,8 +26,8 @@ glm::mat3 DemoState::orientation() const {
   return glm::mat3(1.0f);
 }
 
-glm::quat DemoState::orientation_quat() const {
-  switch (mode) {
+glm::quat DemoState::orientation_quat_in(Mode m) const {
+  switch (m) {
     case Mode::Euler: return euler_quat(order, angles);
     case Mode::Quaternion:
     case Mode::Split: return quat.q();
@@ -40,6 +40,13 @@ glm::quat DemoState::orientation_quat() const {
 EulerAngles DemoState::display_angles() const {
   if (mode == Mode::Euler || mode == Mode::Split) return angles;
   return matrix_to_euler(order, orthonormalise(orientation()));
+}
+
+void start_over(DemoState& s) {
+  DemoState fresh;
+  fresh.hud = s.hud;
+  fresh.hud_scale = s.hud_scale;
+  s = std::move(fresh);
 }
 
 namespace {

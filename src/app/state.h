@@ -79,7 +79,7 @@ struct DemoState {
   bool hud = true;
   float hud_scale = 1.0f;  // HUD size relative to the projector default
   std::string caption;  // one line shown on screen (presets)
-  // Added for the viewer; each shows on screen only when set, so older states look the same.
+  // Each of these shows on screen only when set.
   std::string note;  // a warning under the HUD, e.g. a nudge about an axis the order lacks
   bool help = false;  // the key overlay
   bool follow = false;  // split: the stack follows the quaternion (the angles it would need)
@@ -89,12 +89,20 @@ struct DemoState {
   std::optional<Animation> animation;
 
   // The current orientation, whatever the mode (split: the quaternion's).
-  glm::mat3 orientation() const;
-  glm::quat orientation_quat() const;
+  glm::mat3 orientation() const { return orientation_in(mode); }
+  glm::quat orientation_quat() const { return orientation_quat_in(mode); }
+  // The orientation of one model: the stack (euler), the quaternion (quaternion, split) or the
+  // matrix. A split view shows the stack and the quaternion this way.
+  glm::mat3 orientation_in(Mode m) const;
+  glm::quat orientation_quat_in(Mode m) const;
   // The stack's angles in Euler and split modes; otherwise the current orientation decomposed in
   // `order`.
   EulerAngles display_angles() const;
 };
+
+// Everything back to the start state except the HUD's size and visibility (`defaults`, and every
+// lecture scene's start).
+void start_over(DemoState& s);
 
 // One JSON object with mode, frame, order, angles, matrix (rows), quaternion, lock, errors.
 std::string state_json(const DemoState& s);

@@ -1,8 +1,9 @@
 # GL contexts behind one interface (context.h), offscreen framebuffer, readback and PNG output.
 # One file per backend; a backend that is not found is not compiled, and asking for it at run time
-# is a ContextError that says so. (A GLFW window, glfw_window.cpp, will fill the same GlContext.)
+# is a ContextError that says so. The GLFW window (glfw_window.cpp) fills the same GlContext; it is
+# built with the viewer (src/viewer/), where GLFW is found.
 add_library(gimbal_platform STATIC
-  headless.cpp
+  context.cpp
   offscreen.cpp
   png_writer.cpp
   gl_check.cpp

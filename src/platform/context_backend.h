@@ -1,6 +1,6 @@
 // Internal to src/platform: the part every context backend shares, and what each backend file
-// provides to headless.cpp. The public API is context.h. A GLFW window (glfw_window.cpp) would
-// derive from BackendContext in the same way.
+// provides to context.cpp. The public API is context.h. The GLFW window (glfw_window.cpp) derives
+// from BackendContext too.
 #pragma once
 
 #include <memory>
@@ -48,6 +48,10 @@ class BackendContext : public GlContext {
   std::string renderer_;
   std::string version_;
 };
+
+// Loads GL through glad for `context`, which is current, and checks it is at least 3.3. Throws
+// ContextError("BACKEND: ...") with GL_VERSION and GL_RENDERER when it is older.
+void load_gl(BackendContext& context, const char* backend);
 
 // Each returns a context that is current on the calling thread (try_bind_current), with GL not yet
 // loaded, or throws ContextError("egl: ..." / "osmesa: ..."). Defined only where built in.

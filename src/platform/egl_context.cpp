@@ -13,30 +13,23 @@
 #include <vector>
 
 #include "platform/context_backend.h"
+#include "platform/enum_names.h"
 
 namespace gd::detail {
 namespace {
 
 std::string egl_error_name(EGLint code) {
-#define GD_NAME(e) \
-  { e, #e }
-  static const struct {
-    EGLint code;
-    const char* name;
-  } names[] = {
-      GD_NAME(EGL_SUCCESS),       GD_NAME(EGL_NOT_INITIALIZED),     GD_NAME(EGL_BAD_ACCESS),
-      GD_NAME(EGL_BAD_ALLOC),     GD_NAME(EGL_BAD_ATTRIBUTE),       GD_NAME(EGL_BAD_CONFIG),
-      GD_NAME(EGL_BAD_CONTEXT),   GD_NAME(EGL_BAD_CURRENT_SURFACE), GD_NAME(EGL_BAD_DISPLAY),
-      GD_NAME(EGL_BAD_MATCH),     GD_NAME(EGL_BAD_NATIVE_PIXMAP),   GD_NAME(EGL_BAD_NATIVE_WINDOW),
-      GD_NAME(EGL_BAD_PARAMETER), GD_NAME(EGL_BAD_SURFACE),         GD_NAME(EGL_CONTEXT_LOST),
+  static const EnumName names[] = {
+      GD_ENUM_NAME(EGL_SUCCESS),       GD_ENUM_NAME(EGL_NOT_INITIALIZED),
+      GD_ENUM_NAME(EGL_BAD_ACCESS),    GD_ENUM_NAME(EGL_BAD_ALLOC),
+      GD_ENUM_NAME(EGL_BAD_ATTRIBUTE), GD_ENUM_NAME(EGL_BAD_CONFIG),
+      GD_ENUM_NAME(EGL_BAD_CONTEXT),   GD_ENUM_NAME(EGL_BAD_CURRENT_SURFACE),
+      GD_ENUM_NAME(EGL_BAD_DISPLAY),   GD_ENUM_NAME(EGL_BAD_MATCH),
+      GD_ENUM_NAME(EGL_BAD_NATIVE_PIXMAP), GD_ENUM_NAME(EGL_BAD_NATIVE_WINDOW),
+      GD_ENUM_NAME(EGL_BAD_PARAMETER), GD_ENUM_NAME(EGL_BAD_SURFACE),
+      GD_ENUM_NAME(EGL_CONTEXT_LOST),
   };
-#undef GD_NAME
-  for (const auto& n : names) {
-    if (n.code == code) return n.name;
-  }
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "EGL error 0x%04X", static_cast<unsigned>(code));
-  return buf;
+  return enum_name(names, static_cast<unsigned>(code), "EGL error");
 }
 
 // "STEP failed: EGL_BAD_MATCH" with the error EGL recorded for the failed call.

@@ -1,5 +1,7 @@
 #include "platform/gl_check.h"
 
+#include "platform/enum_names.h"
+
 #include <glad/gl.h>
 
 #include <atomic>
@@ -39,25 +41,14 @@ void GLAD_API_PTR on_debug_message(GLenum /*source*/, GLenum type, GLuint /*id*/
 }  // namespace
 
 std::string gl_error_name(unsigned int error) {
-#define GD_NAME(e) \
-  { e, #e }
-  static const struct {
-    GLenum code;
-    const char* name;
-  } names[] = {
-      GD_NAME(GL_NO_ERROR),        GD_NAME(GL_INVALID_ENUM),
-      GD_NAME(GL_INVALID_VALUE),   GD_NAME(GL_INVALID_OPERATION),
-      GD_NAME(GL_OUT_OF_MEMORY),   GD_NAME(GL_INVALID_FRAMEBUFFER_OPERATION),
-      GD_NAME(GL_STACK_UNDERFLOW), GD_NAME(GL_STACK_OVERFLOW),
+  static const EnumName names[] = {
+      GD_ENUM_NAME(GL_NO_ERROR),        GD_ENUM_NAME(GL_INVALID_ENUM),
+      GD_ENUM_NAME(GL_INVALID_VALUE),   GD_ENUM_NAME(GL_INVALID_OPERATION),
+      GD_ENUM_NAME(GL_OUT_OF_MEMORY),   GD_ENUM_NAME(GL_INVALID_FRAMEBUFFER_OPERATION),
+      GD_ENUM_NAME(GL_STACK_UNDERFLOW), GD_ENUM_NAME(GL_STACK_OVERFLOW),
       {0x0507, "GL_CONTEXT_LOST"},  // GL 4.5; not in our 3.3 core headers
   };
-#undef GD_NAME
-  for (const auto& n : names) {
-    if (n.code == error) return n.name;
-  }
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "GL error 0x%04X", error);
-  return buf;
+  return enum_name(names, error, "GL error");
 }
 
 void gl_check(const char* where) {

@@ -18,11 +18,6 @@ void on_glfw_error(int /*code*/, const char* description) {
   last_error = description ? description : "unknown GLFW error";
 }
 
-std::string gl_string(GLenum name) {
-  const GLubyte* s = glGetString(name);
-  return s ? reinterpret_cast<const char*>(s) : "(null)";
-}
-
 }  // namespace
 
 std::string glfw_last_error() {
@@ -55,11 +50,9 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title)
                        "): use --headless --out FILE.png");
   }
   try {
-    make_current();  // binds and loads GL through glfwGetProcAddress
-    if (!GLAD_GL_VERSION_3_3)
-      throw ContextError("glfw: need OpenGL 3.3, got GL_VERSION \"" + gl_string(GL_VERSION) +
-                         "\" from GL_RENDERER \"" + gl_string(GL_RENDERER) + "\"");
-    set_gl_strings(gl_string(GL_RENDERER), gl_string(GL_VERSION));
+    if (const std::string why = try_bind_current(); !why.empty())
+      throw ContextError("glfw: " + why);
+    load_gl(*this, "glfw");  // through glfwGetProcAddress, as the headless contexts do theirs
     glfwSwapInterval(1);  // vsync (no effect under Xvfb: the viewer only draws on change)
   } catch (...) {
     release_if_current();

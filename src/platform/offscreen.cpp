@@ -2,10 +2,10 @@
 
 #include <glad/gl.h>
 
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 
+#include "platform/enum_names.h"
 #include "platform/gl_check.h"
 
 namespace gd {
@@ -16,29 +16,18 @@ std::string size_text(int width, int height) {
 }
 
 std::string framebuffer_status_name(GLenum status) {
-#define GD_NAME(e) \
-  { e, #e }
-  static const struct {
-    GLenum code;
-    const char* name;
-  } names[] = {
-      GD_NAME(GL_FRAMEBUFFER_COMPLETE),
-      GD_NAME(GL_FRAMEBUFFER_UNDEFINED),
-      GD_NAME(GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT),
-      GD_NAME(GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT),
-      GD_NAME(GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER),
-      GD_NAME(GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER),
-      GD_NAME(GL_FRAMEBUFFER_UNSUPPORTED),
-      GD_NAME(GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE),
-      GD_NAME(GL_FRAMEBUFFER_INCOMPLETE_LAYER_TARGETS),
+  static const EnumName names[] = {
+      GD_ENUM_NAME(GL_FRAMEBUFFER_COMPLETE),
+      GD_ENUM_NAME(GL_FRAMEBUFFER_UNDEFINED),
+      GD_ENUM_NAME(GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT),
+      GD_ENUM_NAME(GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT),
+      GD_ENUM_NAME(GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER),
+      GD_ENUM_NAME(GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER),
+      GD_ENUM_NAME(GL_FRAMEBUFFER_UNSUPPORTED),
+      GD_ENUM_NAME(GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE),
+      GD_ENUM_NAME(GL_FRAMEBUFFER_INCOMPLETE_LAYER_TARGETS),
   };
-#undef GD_NAME
-  for (const auto& n : names) {
-    if (n.code == status) return n.name;
-  }
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "framebuffer status 0x%04X", status);
-  return buf;
+  return enum_name(names, status, "framebuffer status");
 }
 
 }  // namespace
@@ -150,6 +139,22 @@ std::vector<std::uint8_t> Offscreen::read_rgba() const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(old_read_fbo));
   gl_check("glReadPixels from the offscreen framebuffer");
   return pixels;
+}
+
+}  // namespace gd
+
+namespace gd {
+
+void Offscreen::blit_to_window(int window_width, int window_height) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  // Same size: an exact copy, so the window shows the pixels a screenshot writes. Otherwise the
+  // image is scaled to fill the window.
+  const GLenum filter =
+      window_width == width_ && window_height == height_ ? GL_NEAREST : GL_LINEAR;
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, window_width, window_height,
+                    GL_COLOR_BUFFER_BIT, filter);
+  gl_check("copying the frame to the window");
 }
 
 }  // namespace gd

@@ -35,6 +35,10 @@ class Offscreen {
   // image). Leaves the read-framebuffer binding and pack state as they were.
   std::vector<std::uint8_t> read_rgba() const;
 
+  // Copies the image into the default framebuffer (a window's back buffer) of that size, scaled
+  // if the sizes differ. Leaves the default framebuffer bound for drawing.
+  void blit_to_window(int window_width, int window_height) const;
+
  private:
   void allocate(int width, int height);
   void release();

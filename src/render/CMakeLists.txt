@@ -20,13 +20,5 @@ add_library(gimbal_render STATIC
   shapes.cpp
   ${shader_cpp})
 target_include_directories(gimbal_render PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(gimbal_render PUBLIC gimbal_glad glm::glm PRIVATE PkgConfig::STB gimbal_warnings)
+target_link_libraries(gimbal_render PUBLIC gimbal_glad gimbal_text glm::glm PRIVATE PkgConfig::STB gimbal_warnings)
 
-# The HUD font comes from Debian's fonts-dejavu-core.
-find_file(GIMBAL_FONT DejaVuSansMono.ttf PATHS /usr/share/fonts/truetype/dejavu
-          DOC "Monospace TrueType font for the HUD")
-if(NOT GIMBAL_FONT)
-  message(FATAL_ERROR "DejaVuSansMono.ttf not found: install fonts-dejavu-core or set GIMBAL_FONT")
-endif()
-message(STATUS "HUD font: ${GIMBAL_FONT}")
-target_compile_definitions(gimbal_render PUBLIC GIMBAL_FONT="${GIMBAL_FONT}")

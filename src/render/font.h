@@ -1,5 +1,6 @@
-// A TrueType font baked into a coverage atlas with stb_truetype (CPU only; the renderer uploads
-// it). Deterministic: the same font file and size give the same pixels.
+// A font face baked into a coverage atlas with stb_truetype (CPU only; the renderer uploads it).
+// Deterministic: the same font file and size give the same pixels. Sizes and advances are those
+// of text/font_face.h, which the frame builder lays text out with.
 #pragma once
 
 #include <cstdint>
@@ -7,6 +8,8 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+
+#include "text/font_face.h"
 
 namespace gd {
 
@@ -17,22 +20,19 @@ struct GlyphQuad {
 
 class FontAtlas {
  public:
-  // Reads the .ttf and bakes code points 32..255 at `em_px` pixels per em. Throws
-  // std::runtime_error naming the file when it cannot be read or parsed.
-  FontAtlas(const std::vector<std::uint8_t>& ttf, const std::string& name, float em_px);
+  // Bakes the face's drawable code points at baked_em_px(em_px). Throws std::runtime_error
+  // naming the font when the atlas cannot be packed.
+  FontAtlas(const FontFace& face, float em_px);
 
   int width() const { return width_; }
   int height() const { return height_; }
   const std::vector<std::uint8_t>& pixels() const { return pixels_; }
-  float em() const { return em_; }
-  float ascent() const { return ascent_; }
-  float line_height() const { return line_height_; }
+  const TextMetrics& metrics() const { return metrics_; }
   glm::vec2 solid_uv() const;  // a texel block of full coverage, for panels
 
   // Appends quads for a UTF-8 string with its baseline starting at (x, y); returns the advance.
-  // Characters outside Latin-1 are drawn as '?'.
+  // Characters the face cannot draw are drawn as '?'.
   float layout(const std::string& utf8, float x, float y, std::vector<GlyphQuad>& out) const;
-  float measure(const std::string& utf8) const;
 
  private:
   struct Glyph {
@@ -40,14 +40,9 @@ class FontAtlas {
     float xoff, yoff, xadvance, xoff2, yoff2;
   };
   int width_ = 0, height_ = 0, packed_height_ = 0;
-  float em_ = 0, ascent_ = 0, line_height_ = 0;
+  TextMetrics metrics_;
   std::vector<std::uint8_t> pixels_;
   std::vector<Glyph> glyphs_;  // code points 32..255
 };
-
-std::vector<std::uint8_t> read_font_file(const std::string& path);  // throws naming the path
-
-// Decodes UTF-8 to code points; invalid bytes become U+FFFD.
-std::vector<std::uint32_t> decode_utf8(const std::string& s);
 
 }  // namespace gd

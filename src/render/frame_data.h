@@ -49,6 +49,9 @@ struct HudBlock {
   std::vector<HudLine> lines;
   glm::vec4 panel{0.0f, 0.0f, 0.0f, 0.55f};
   glm::vec2 offset{0.0f};  // pixels (y down) added to the anchored position
+  // Where the panel goes: left, top, right, bottom in pixels from the viewport's top left,
+  // placed by the frame builder from the anchor, the offset and the font's metrics.
+  glm::vec4 rect{0.0f};
 };
 
 // Text anchored to a point in the world (axis letters), drawn on top of the scene.

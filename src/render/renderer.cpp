@@ -106,11 +106,10 @@ struct Renderer::Impl {
     float_attrib(kAttribUv, 2, sizeof(HudVertex), offsetof(HudVertex, uv));
   }};
 
-  std::vector<std::uint8_t> font_file;
-  std::string font_path;
+  std::shared_ptr<const FontFace> face;
   std::map<int, std::unique_ptr<FontTexture>> fonts;  // by em size in whole pixels
 
-  Impl(const Model& model, const std::string& font) : font_file(read_font_file(font)), font_path(font) {
+  Impl(const Model& model, std::shared_ptr<const FontFace> font) : face(std::move(font)) {
     mu.view_proj = mesh.uniform("u_view_proj");
     mu.model = mesh.uniform("u_model");
     mu.normal_matrix = mesh.uniform("u_normal_matrix");
@@ -150,11 +149,10 @@ struct Renderer::Impl {
   }
 
   FontTexture& font(float em_px) {
-    const int key = std::max(6, static_cast<int>(std::lround(em_px)));
+    const int key = baked_em_px(em_px);
     auto it = fonts.find(key);
     if (it != fonts.end()) return *it->second;
-    auto f = std::make_unique<FontTexture>(
-        FontTexture{FontAtlas(font_file, font_path, static_cast<float>(key)), 0});
+    auto f = std::make_unique<FontTexture>(FontTexture{FontAtlas(*face, em_px), 0});
     glGenTextures(1, &f->texture);
     glBindTexture(GL_TEXTURE_2D, f->texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -219,8 +217,8 @@ struct Renderer::Impl {
       const glm::vec2 px((ndc.x + 1.0f) * 0.5f * static_cast<float>(frame.width),
                          (1.0f - ndc.y) * 0.5f * static_cast<float>(frame.height));
       FontTexture& f = font(l.size_px);
-      const float w = f.atlas.measure(l.text);
-      const float x = px.x - w * 0.5f, base = px.y + f.atlas.em() * 0.35f;
+      const float w = f.atlas.metrics().measure(l.text);
+      const float x = px.x - w * 0.5f, base = px.y + f.atlas.metrics().em * 0.35f;
       std::vector<HudVertex> v;
       // A dark shadow keeps the letter readable over rings and grid.
       add_text(v, f.atlas, l.text, x + 1.5f, base + 1.5f, {0, 0, 0, 0.85f});
@@ -229,42 +227,25 @@ struct Renderer::Impl {
     }
   }
 
-  void draw_hud_block(const FrameData& frame, const HudBlock& b) {
+  // The block's panel at the rectangle the frame builder placed it at, its lines inside.
+  void draw_hud_block(const HudBlock& b) {
     if (b.lines.empty()) return;
     FontTexture& f = font(b.size_px);
-    const float pad = std::round(f.atlas.em() * 0.45f);
-    const float lh = f.atlas.line_height();
-    float w = 0;
-    for (const HudLine& l : b.lines) w = std::max(w, f.atlas.measure(l.text));
-    const float h = lh * static_cast<float>(b.lines.size());
-    const float margin = std::round(f.atlas.em() * 0.5f);
-    const auto fw = static_cast<float>(frame.width), fh = static_cast<float>(frame.height);
-    glm::vec2 origin;
-    switch (b.anchor) {
-      case Anchor::TopLeft: origin = {margin, margin}; break;
-      case Anchor::TopRight: origin = {fw - margin - w - 2 * pad, margin}; break;
-      case Anchor::BottomLeft: origin = {margin, fh - margin - h - 2 * pad}; break;
-      case Anchor::BottomCentre:
-        origin = {std::round((fw - w) * 0.5f) - pad, fh - margin - h - 2 * pad};
-        break;
-      case Anchor::Centre:
-        origin = {std::round((fw - w) * 0.5f) - pad, std::round((fh - h) * 0.5f) - pad};
-        break;
-    }
-    origin += glm::round(b.offset);
+    const TextMetrics& m = f.atlas.metrics();
+    const glm::vec2 origin(b.rect.x, b.rect.y);
     std::vector<HudVertex> v;
-    add_rect(v, f.atlas, origin, origin + glm::vec2(w + 2 * pad, h + 2 * pad), b.panel);
-    float baseline = origin.y + pad + f.atlas.ascent();
+    add_rect(v, f.atlas, origin, glm::vec2(b.rect.z, b.rect.w), b.panel);
+    float baseline = origin.y + m.pad + m.ascent;
     for (const HudLine& l : b.lines) {
-      add_text(v, f.atlas, l.text, origin.x + pad, baseline, l.color);
-      baseline += lh;
+      add_text(v, f.atlas, l.text, origin.x + m.pad, baseline, l.color);
+      baseline += m.line_height;
     }
     draw_quads(f, v);
   }
 };
 
-Renderer::Renderer(const Model& model, const std::string& font_path)
-    : impl_(std::make_unique<Impl>(model, font_path)) {}
+Renderer::Renderer(const Model& model, std::shared_ptr<const FontFace> font)
+    : impl_(std::make_unique<Impl>(model, std::move(font))) {}
 
 Renderer::~Renderer() = default;
 
@@ -319,7 +300,7 @@ void Renderer::draw(const FrameData& frame) {
   glUniform2f(r.hud_screen, static_cast<float>(frame.width), static_cast<float>(frame.height));
   glUniform1i(r.hud_font, 0);
   r.draw_labels(frame);
-  for (const HudBlock& b : frame.hud) r.draw_hud_block(frame, b);
+  for (const HudBlock& b : frame.hud) r.draw_hud_block(b);
 
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);

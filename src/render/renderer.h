@@ -9,14 +9,15 @@
 
 #include "asset/model.h"
 #include "render/frame_data.h"
+#include "text/font_face.h"
 
 namespace gd {
 
 class Renderer {
  public:
-  // Uploads the model and the generated shapes, compiles the shaders. Throws RenderError (with
-  // the info log) or std::runtime_error for an unreadable font.
-  Renderer(const Model& model, const std::string& font_path);
+  // Uploads the model and the generated shapes, compiles the shaders; HUD text is drawn in
+  // `font`, the face the frame builder measured it with. Throws RenderError (with the info log).
+  Renderer(const Model& model, std::shared_ptr<const FontFace> font);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;

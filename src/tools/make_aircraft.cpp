@@ -67,7 +67,7 @@ constexpr double kRoughness = 0.6;
 // Positions are stored as multiples of 1/kGrid (see the header comment).
 constexpr double kGrid = 8192.0;
 
-dvec3 snapToGrid(const dvec3& p) {
+dvec3 snap_to_grid(const dvec3& p) {
   return glm::round(p * kGrid) / kGrid;
 }
 
@@ -80,10 +80,10 @@ class Primitive {
  public:
   // Adds triangle (a, b, c) with its face normal, wound counter-clockwise as seen from the side
   // that `outward` points to (glTF front faces are counter-clockwise).
-  void addTriangle(dvec3 a, dvec3 b, dvec3 c, const dvec3& outward) {
-    a = snapToGrid(a);
-    b = snapToGrid(b);
-    c = snapToGrid(c);
+  void add_triangle(dvec3 a, dvec3 b, dvec3 c, const dvec3& outward) {
+    a = snap_to_grid(a);
+    b = snap_to_grid(b);
+    c = snap_to_grid(c);
     dvec3 n = glm::cross(b - a, c - a);
     const double len = std::sqrt(glm::dot(n, n));
     if (!(len > 1e-10)) throw std::runtime_error("degenerate triangle");
@@ -92,7 +92,7 @@ class Primitive {
       std::swap(b, c);
       n = -n;
     }
-    for (const dvec3& p : {a, b, c}) indices_.push_back(vertexIndex({glm::vec3(p), glm::vec3(n)}));
+    for (const dvec3& p : {a, b, c}) indices_.push_back(vertex_index({glm::vec3(p), glm::vec3(n)}));
   }
 
   const std::vector<Vertex>& vertices() const { return vertices_; }
@@ -100,7 +100,7 @@ class Primitive {
 
  private:
   // Vertices are shared only where position and normal are both equal (within one flat face).
-  uint16_t vertexIndex(const Vertex& v) {
+  uint16_t vertex_index(const Vertex& v) {
     const std::array<float, 6> key = {v.position.x, v.position.y, v.position.z,
                                       v.normal.x,   v.normal.y,   v.normal.z};
     const auto found = lookup_.find(key);
@@ -120,10 +120,10 @@ class Primitive {
 using Model = std::array<Primitive, kMaterialCount>;
 
 // Quad a-b-c-d (in order around its edge) as two triangles facing `outward`.
-void addQuad(Primitive& prim, const dvec3& a, const dvec3& b, const dvec3& c, const dvec3& d,
+void add_quad(Primitive& prim, const dvec3& a, const dvec3& b, const dvec3& c, const dvec3& d,
              const dvec3& outward) {
-  prim.addTriangle(a, b, c, outward);
-  prim.addTriangle(a, c, d, outward);
+  prim.add_triangle(a, b, c, outward);
+  prim.add_triangle(a, c, d, outward);
 }
 
 // -------------------------------------------------------------------------------------------------
@@ -148,7 +148,7 @@ void loft(Model& model, const std::vector<Section>& sections, bool closed,
     for (size_t e = 0; e < edges; ++e) {
       const size_t f = (e + 1) % n;
       const dvec3 &a = s0.points[e], &b = s0.points[f], &c = s1.points[f], &d = s1.points[e];
-      addQuad(model[material(s, e)], a, b, c, d, 0.25 * (a + b + c + d) - axis);
+      add_quad(model[material(s, e)], a, b, c, d, 0.25 * (a + b + c + d) - axis);
     }
   }
 }
@@ -158,7 +158,7 @@ void cap(Model& model, const Section& section, const dvec3& outward,
          const std::function<Material(size_t edge)>& material) {
   const size_t n = section.points.size();
   for (size_t e = 0; e < n; ++e) {
-    model[material(e)].addTriangle(section.centre, section.points[e], section.points[(e + 1) % n],
+    model[material(e)].add_triangle(section.centre, section.points[e], section.points[(e + 1) % n],
                                    outward);
   }
 }
@@ -166,16 +166,16 @@ void cap(Model& model, const Section& section, const dvec3& outward,
 // Ellipse in the plane z = const. Closed: `segments` points all round, starting at +X and going
 // towards +Y, so points 0..segments/2 are the upper half. Open (canopy): segments+1 points over the
 // upper half.
-Section ellipseSection(double z, double halfWidth, double halfHeight, double centreY, int segments,
-                       bool upperHalfOnly) {
+Section ellipse_section(double z, double half_width, double half_height, double centre_y, int segments,
+                       bool upper_half_only) {
   Section section;
-  section.centre = {0.0, centreY, z};
-  const int count = upperHalfOnly ? segments + 1 : segments;
-  const double step = (upperHalfOnly ? kPi : 2.0 * kPi) / segments;
+  section.centre = {0.0, centre_y, z};
+  const int count = upper_half_only ? segments + 1 : segments;
+  const double step = (upper_half_only ? kPi : 2.0 * kPi) / segments;
   for (int k = 0; k < count; ++k) {
     const double angle = k * step;
     section.points.push_back(
-        {halfWidth * std::cos(angle), centreY + halfHeight * std::sin(angle), z});
+        {half_width * std::cos(angle), centre_y + half_height * std::sin(angle), z});
   }
   return section;
 }
@@ -185,12 +185,12 @@ Section ellipseSection(double z, double halfWidth, double halfHeight, double cen
 // side.
 struct Aerofoil {
   std::vector<dvec2> points;
-  std::vector<bool> upperEdge;  // edge e (point e to e+1) belongs to the upper side
+  std::vector<bool> upper_edge;  // edge e (point e to e+1) belongs to the upper side
 };
 
 // A cambered wing section and a symmetric one for the tail surfaces. The trailing edge keeps a
 // small thickness so no face is degenerate.
-const Aerofoil& wingAerofoil() {
+const Aerofoil& wing_aerofoil() {
   static const Aerofoil a = {{{0.0, 0.0},
                               {0.08, 0.45},
                               {0.35, 0.55},
@@ -201,21 +201,21 @@ const Aerofoil& wingAerofoil() {
                              {true, true, true, true, false, false, false}};
   return a;
 }
-const Aerofoil& tailAerofoil() {
+const Aerofoil& tail_aerofoil() {
   static const Aerofoil a = {
       {{0.0, 0.0}, {0.1, 0.5}, {0.4, 0.5}, {1.0, 0.08}, {1.0, -0.08}, {0.4, -0.5}, {0.1, -0.5}},
       {true, true, true, true, false, false, false}};
   return a;
 }
 
-// Places an aerofoil with its leading edge at `leadingEdge`, the chord running to -Z (backwards)
-// and the thickness along `thicknessAxis` (+Y for wings, +X for the fin).
-Section aerofoilSection(const Aerofoil& aerofoil, const dvec3& leadingEdge, double chord,
-                        double thickness, const dvec3& thicknessAxis) {
+// Places an aerofoil with its leading edge at `leading_edge`, the chord running to -Z (backwards)
+// and the thickness along `thickness_axis` (+Y for wings, +X for the fin).
+Section aerofoil_section(const Aerofoil& aerofoil, const dvec3& leading_edge, double chord,
+                        double thickness, const dvec3& thickness_axis) {
   Section section;
   section.centre = dvec3(0.0);
   for (const dvec2& p : aerofoil.points) {
-    const dvec3 q = leadingEdge + dvec3(0.0, 0.0, -p.x * chord) + thicknessAxis * (p.y * thickness);
+    const dvec3 q = leading_edge + dvec3(0.0, 0.0, -p.x * chord) + thickness_axis * (p.y * thickness);
     section.points.push_back(q);
     section.centre += q;
   }
@@ -227,7 +227,7 @@ const dvec3 kUnitX(1.0, 0.0, 0.0);
 const dvec3 kUnitY(0.0, 1.0, 0.0);
 const dvec3 kUnitZ(0.0, 0.0, 1.0);
 
-Material upperOrLower(bool upper) {
+Material upper_or_lower(bool upper) {
   return upper ? kUpper : kLower;
 }
 
@@ -236,9 +236,9 @@ Material upperOrLower(bool upper) {
 
 constexpr int kFuselageSegments = 16;  // must be even: the upper half is light, the lower half dark
 
-void addFuselage(Model& model) {
+void add_fuselage(Model& model) {
   struct Station {
-    double z, halfWidth, halfHeight, centreY;
+    double z, half_width, half_height, centre_y;
   };
   // Nose (behind the spinner) to tail; the tail cone rises so the tail surfaces sit high.
   const Station stations[] = {
@@ -249,20 +249,20 @@ void addFuselage(Model& model) {
   std::vector<Section> sections;
   for (const Station& s : stations) {
     sections.push_back(
-        ellipseSection(s.z, s.halfWidth, s.halfHeight, s.centreY, kFuselageSegments, false));
+        ellipse_section(s.z, s.half_width, s.half_height, s.centre_y, kFuselageSegments, false));
   }
-  const auto byHalf = [](size_t edge) { return upperOrLower(edge < kFuselageSegments / 2); };
-  loft(model, sections, true, [&](size_t, size_t edge) { return byHalf(edge); });
-  cap(model, sections.front(), kUnitZ, byHalf);
-  cap(model, sections.back(), -kUnitZ, byHalf);
+  const auto by_half = [](size_t edge) { return upper_or_lower(edge < kFuselageSegments / 2); };
+  loft(model, sections, true, [&](size_t, size_t edge) { return by_half(edge); });
+  cap(model, sections.front(), kUnitZ, by_half);
+  cap(model, sections.back(), -kUnitZ, by_half);
 }
 
 // Bubble canopy: upper halves of ellipses whose ends sink into the fuselage, so it needs no end
 // caps and no bottom.
-void addCanopy(Model& model) {
+void add_canopy(Model& model) {
   constexpr double kBaseY = 0.045;  // below the fuselage surface everywhere along the canopy
   struct Station {
-    double z, halfWidth, height;
+    double z, half_width, height;
   };
   const Station stations[] = {
       {0.17, 0.030, 0.045},  {0.10, 0.052, 0.095},  {-0.02, 0.055, 0.100},
@@ -270,7 +270,7 @@ void addCanopy(Model& model) {
   };
   std::vector<Section> sections;
   for (const Station& s : stations) {
-    sections.push_back(ellipseSection(s.z, s.halfWidth, s.height, kBaseY, 8, true));
+    sections.push_back(ellipse_section(s.z, s.half_width, s.height, kBaseY, 8, true));
   }
   loft(model, sections, false, [](size_t, size_t) { return kCanopy; });
 }
@@ -278,55 +278,55 @@ void addCanopy(Model& model) {
 // Low wing with dihedral, tapered, one piece from tip to tip through the fuselage. The outer 0.06
 // of each wing is the navigation light colour: red on the left wing (+X), green on the right wing
 // (-X).
-void addWings(Model& model) {
+void add_wings(Model& model) {
   constexpr double kHalfSpan = 0.55;
   constexpr double kLightStart = 0.49;
-  const auto sectionAt = [&](double x) {
+  const auto section_at = [&](double x) {
     const double u = std::abs(x) / kHalfSpan;  // 0 at the root, 1 at the tip
     const double chord = 0.28 + (0.15 - 0.28) * u;
-    const double leadingZ = 0.20 + (0.15 - 0.20) * u;
+    const double leading_z = 0.20 + (0.15 - 0.20) * u;
     const double y = -0.045 + 0.05 * u;  // about 5 degrees of dihedral
     const double thickness = 0.045 + (0.025 - 0.045) * u;
-    return aerofoilSection(wingAerofoil(), {x, y, leadingZ}, chord, thickness, kUnitY);
+    return aerofoil_section(wing_aerofoil(), {x, y, leading_z}, chord, thickness, kUnitY);
   };
-  const std::vector<Section> sections = {sectionAt(kHalfSpan), sectionAt(kLightStart),
-                                         sectionAt(0.0), sectionAt(-kLightStart),
-                                         sectionAt(-kHalfSpan)};
-  const size_t lastSpan = sections.size() - 2;
+  const std::vector<Section> sections = {section_at(kHalfSpan), section_at(kLightStart),
+                                         section_at(0.0), section_at(-kLightStart),
+                                         section_at(-kHalfSpan)};
+  const size_t last_span = sections.size() - 2;
   loft(model, sections, true, [&](size_t span, size_t edge) {
     if (span == 0) return kNavRed;
-    if (span == lastSpan) return kNavGreen;
-    return upperOrLower(wingAerofoil().upperEdge[edge]);
+    if (span == last_span) return kNavGreen;
+    return upper_or_lower(wing_aerofoil().upper_edge[edge]);
   });
   cap(model, sections.front(), kUnitX, [](size_t) { return kNavRed; });
   cap(model, sections.back(), -kUnitX, [](size_t) { return kNavGreen; });
 }
 
 // Horizontal stabiliser, through the tail cone.
-void addTailplane(Model& model) {
+void add_tailplane(Model& model) {
   constexpr double kHalfSpan = 0.21;
-  const auto sectionAt = [&](double x) {
+  const auto section_at = [&](double x) {
     const double u = std::abs(x) / kHalfSpan;
     const double chord = 0.14 + (0.08 - 0.14) * u;
-    const double leadingZ = -0.34 + (-0.40 + 0.34) * u;  // trailing edge stays at z = -0.48
+    const double leading_z = -0.34 + (-0.40 + 0.34) * u;  // trailing edge stays at z = -0.48
     const double thickness = 0.018 + (0.010 - 0.018) * u;
-    return aerofoilSection(tailAerofoil(), {x, 0.03, leadingZ}, chord, thickness, kUnitY);
+    return aerofoil_section(tail_aerofoil(), {x, 0.03, leading_z}, chord, thickness, kUnitY);
   };
-  const std::vector<Section> sections = {sectionAt(kHalfSpan), sectionAt(0.0),
-                                         sectionAt(-kHalfSpan)};
+  const std::vector<Section> sections = {section_at(kHalfSpan), section_at(0.0),
+                                         section_at(-kHalfSpan)};
   loft(model, sections, true,
-       [](size_t, size_t edge) { return upperOrLower(tailAerofoil().upperEdge[edge]); });
+       [](size_t, size_t edge) { return upper_or_lower(tail_aerofoil().upper_edge[edge]); });
   cap(model, sections.front(), kUnitX, [](size_t) { return kUpper; });
   cap(model, sections.back(), -kUnitX, [](size_t) { return kUpper; });
 }
 
 // Vertical fin, rising from inside the tail cone; its trailing edge reaches just past the tail so
 // the two do not share a plane.
-void addFin(Model& model) {
+void add_fin(Model& model) {
   constexpr double kRootY = 0.02;
   constexpr double kTipY = 0.24;
-  const Section root = aerofoilSection(tailAerofoil(), {0.0, kRootY, -0.30}, 0.21, 0.022, kUnitX);
-  const Section tip = aerofoilSection(tailAerofoil(), {0.0, kTipY, -0.43}, 0.08, 0.012, kUnitX);
+  const Section root = aerofoil_section(tail_aerofoil(), {0.0, kRootY, -0.30}, 0.21, 0.022, kUnitX);
+  const Section tip = aerofoil_section(tail_aerofoil(), {0.0, kTipY, -0.43}, 0.08, 0.012, kUnitX);
   loft(model, {root, tip}, true, [](size_t, size_t) { return kUpper; });
   cap(model, tip, kUnitY, [](size_t) { return kUpper; });
   // The root is inside the tail cone except for a sliver behind it.
@@ -334,20 +334,20 @@ void addFin(Model& model) {
 }
 
 // Spinner (a rounded cone on the nose) and three blades, all yellow.
-void addPropeller(Model& model) {
+void add_propeller(Model& model) {
   constexpr int kSegments = 12;
   constexpr double kApexZ = 0.52;
   Primitive& yellow = model[kPropeller];
   // The spinner's base sits just behind the fuselage's nose cap, so it needs no back.
-  const Section base = ellipseSection(0.395, 0.060, 0.060, 0.0, kSegments, false);
-  const Section middle = ellipseSection(0.460, 0.048, 0.048, 0.0, kSegments, false);
+  const Section base = ellipse_section(0.395, 0.060, 0.060, 0.0, kSegments, false);
+  const Section middle = ellipse_section(0.460, 0.048, 0.048, 0.0, kSegments, false);
   loft(model, {base, middle}, true, [](size_t, size_t) { return kPropeller; });
   const dvec3 apex = {0.0, 0.0, kApexZ};
   const dvec3 inside = {0.0, 0.0, 0.44};  // on the axis, behind the cone
   for (size_t e = 0; e < middle.points.size(); ++e) {
     const dvec3& a = middle.points[e];
     const dvec3& b = middle.points[(e + 1) % middle.points.size()];
-    yellow.addTriangle(a, b, apex, (a + b + apex) / 3.0 - inside);
+    yellow.add_triangle(a, b, apex, (a + b + apex) / 3.0 - inside);
   }
 
   // Each blade is a tapered box from inside the spinner outwards, turned 25 degrees about its own
@@ -377,7 +377,7 @@ void addPropeller(Model& model) {
     }
     const dvec3 centre = dvec3(0.0, 0.0, kHubZ) + radial * (0.5 * (kRootRadius + kTipRadius));
     const auto face = [&](const dvec3& a, const dvec3& b, const dvec3& cc, const dvec3& d) {
-      addQuad(yellow, a, b, cc, d, 0.25 * (a + b + cc + d) - centre);
+      add_quad(yellow, a, b, cc, d, 0.25 * (a + b + cc + d) - centre);
     };
     for (int end = 0; end < 2; ++end) face(c[end][0][0], c[end][1][0], c[end][1][1], c[end][0][1]);
     for (int sw = 0; sw < 2; ++sw) face(c[0][sw][0], c[1][sw][0], c[1][sw][1], c[0][sw][1]);
@@ -385,14 +385,14 @@ void addPropeller(Model& model) {
   }
 }
 
-Model buildAircraft() {
+Model build_aircraft() {
   Model model;
-  addFuselage(model);
-  addCanopy(model);
-  addWings(model);
-  addTailplane(model);
-  addFin(model);
-  addPropeller(model);
+  add_fuselage(model);
+  add_canopy(model);
+  add_wings(model);
+  add_tailplane(model);
+  add_fin(model);
+  add_propeller(model);
   return model;
 }
 
@@ -413,7 +413,7 @@ class ByteWriter {
     std::memcpy(&bits, &v, sizeof bits);
     u32(bits);
   }
-  void padTo4(uint8_t fill) {
+  void pad_to4(uint8_t fill) {
     while (bytes.size() % 4 != 0) bytes.push_back(fill);
   }
   std::vector<uint8_t> bytes;
@@ -428,9 +428,9 @@ constexpr uint32_t kTriangles = 4;
 using Json = nlohmann::ordered_json;
 
 // Appends one bufferView (4-byte aligned) holding what `write` puts into `bin`; returns its index.
-size_t addBufferView(Json& gltf, ByteWriter& bin, uint32_t target,
+size_t add_buffer_view(Json& gltf, ByteWriter& bin, uint32_t target,
                      const std::function<void(ByteWriter&)>& write) {
-  bin.padTo4(0);
+  bin.pad_to4(0);
   const size_t offset = bin.bytes.size();
   write(bin);
   gltf["bufferViews"].push_back({{"buffer", 0},
@@ -440,9 +440,9 @@ size_t addBufferView(Json& gltf, ByteWriter& bin, uint32_t target,
   return gltf["bufferViews"].size() - 1;
 }
 
-size_t addVec3Accessor(Json& gltf, ByteWriter& bin, const std::vector<Vertex>& vertices,
+size_t add_vec3_accessor(Json& gltf, ByteWriter& bin, const std::vector<Vertex>& vertices,
                        bool normals) {
-  const size_t view = addBufferView(gltf, bin, kArrayBuffer, [&](ByteWriter& w) {
+  const size_t view = add_buffer_view(gltf, bin, kArrayBuffer, [&](ByteWriter& w) {
     for (const Vertex& v : vertices) {
       const glm::vec3& p = normals ? v.normal : v.position;
       w.f32(p.x);
@@ -467,8 +467,8 @@ size_t addVec3Accessor(Json& gltf, ByteWriter& bin, const std::vector<Vertex>& v
   return gltf["accessors"].size() - 1;
 }
 
-size_t addIndexAccessor(Json& gltf, ByteWriter& bin, const std::vector<uint16_t>& indices) {
-  const size_t view = addBufferView(gltf, bin, kElementArrayBuffer, [&](ByteWriter& w) {
+size_t add_index_accessor(Json& gltf, ByteWriter& bin, const std::vector<uint16_t>& indices) {
+  const size_t view = add_buffer_view(gltf, bin, kElementArrayBuffer, [&](ByteWriter& w) {
     for (uint16_t i : indices) w.u16(i);
   });
   gltf["accessors"].push_back({{"bufferView", view},
@@ -478,7 +478,7 @@ size_t addIndexAccessor(Json& gltf, ByteWriter& bin, const std::vector<uint16_t>
   return gltf["accessors"].size() - 1;
 }
 
-std::vector<uint8_t> toGlb(const Model& model) {
+std::vector<uint8_t> to_glb(const Model& model) {
   Json gltf;
   gltf["asset"] = {{"generator", "gimbal-demo make_aircraft"}, {"version", "2.0"}};
   gltf["scene"] = 0;
@@ -491,9 +491,9 @@ std::vector<uint8_t> toGlb(const Model& model) {
     const Primitive& prim = model[m];
     if (prim.indices().empty())
       throw std::runtime_error("no triangles for material " + std::to_string(m));
-    const size_t position = addVec3Accessor(gltf, bin, prim.vertices(), false);
-    const size_t normal = addVec3Accessor(gltf, bin, prim.vertices(), true);
-    const size_t indices = addIndexAccessor(gltf, bin, prim.indices());
+    const size_t position = add_vec3_accessor(gltf, bin, prim.vertices(), false);
+    const size_t normal = add_vec3_accessor(gltf, bin, prim.vertices(), true);
+    const size_t indices = add_index_accessor(gltf, bin, prim.indices());
     primitives.push_back({{"attributes", {{"POSITION", position}, {"NORMAL", normal}}},
                           {"indices", indices},
                           {"material", m},
@@ -505,14 +505,14 @@ std::vector<uint8_t> toGlb(const Model& model) {
                                    {"metallicFactor", 0.0},
                                    {"roughnessFactor", kRoughness}}}});
   }
-  bin.padTo4(0);
+  bin.pad_to4(0);
   gltf["meshes"] = Json::array({{{"name", "aircraft"}, {"primitives", primitives}}});
   gltf["buffers"] = Json::array({{{"byteLength", bin.bytes.size()}}});
 
   // GLB container: 12-byte header, JSON chunk padded with spaces, BIN chunk padded with zeros.
   ByteWriter json;
   for (char ch : gltf.dump()) json.bytes.push_back(static_cast<uint8_t>(ch));
-  json.padTo4(' ');
+  json.pad_to4(' ');
   ByteWriter glb;
   const size_t total = 12 + 8 + json.bytes.size() + 8 + bin.bytes.size();
   glb.u32(0x46546C67);  // "glTF"
@@ -527,7 +527,7 @@ std::vector<uint8_t> toGlb(const Model& model) {
   return glb.bytes;
 }
 
-size_t triangleCount(const Model& model) {
+size_t triangle_count(const Model& model) {
   size_t count = 0;
   for (const Primitive& prim : model) count += prim.indices().size() / 3;
   return count;
@@ -541,8 +541,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const Model model = buildAircraft();
-    const std::vector<uint8_t> glb = toGlb(model);
+    const Model model = build_aircraft();
+    const std::vector<uint8_t> glb = to_glb(model);
     std::ofstream out(argv[1], std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(glb.data()), static_cast<std::streamsize>(glb.size()));
     out.close();
@@ -551,7 +551,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     std::printf("make_aircraft: wrote %s (%zu triangles, %zu bytes)\n", argv[1],
-                triangleCount(model), glb.size());
+                triangle_count(model), glb.size());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "make_aircraft: %s\n", e.what());
     return 1;

@@ -63,8 +63,8 @@ InputQueue::~InputQueue() {
   glfwSetWindowUserPointer(window_, nullptr);
 }
 
-std::vector<Command> InputQueue::take() {
-  std::vector<Command> out;
+std::vector<Input> InputQueue::take() {
+  std::vector<Input> out;
   out.swap(queue_);
   return out;
 }

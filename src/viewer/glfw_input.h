@@ -1,9 +1,8 @@
-// GLFW events -> Commands, through app/keymap.h. The only file that knows GLFW key codes.
+// GLFW events -> inputs (commands and driver actions), through app/keymap.h. The only file that knows GLFW key codes.
 #pragma once
 
 #include <vector>
 
-#include "app/commands.h"
 #include "app/keymap.h"
 
 struct GLFWwindow;
@@ -25,7 +24,7 @@ class InputQueue {
   InputQueue& operator=(const InputQueue&) = delete;
 
   // The commands since the last call, in the order they happened.
-  std::vector<Command> take();
+  std::vector<Input> take();
   // Whether the window was resized or uncovered since the last call (redraw).
   bool take_redraw();
 
@@ -38,7 +37,7 @@ class InputQueue {
   static void on_refresh(GLFWwindow* w);
 
   GLFWwindow* window_;
-  std::vector<Command> queue_;
+  std::vector<Input> queue_;
   bool redraw_ = true;
   bool dragging_ = false;
   double last_x_ = 0.0, last_y_ = 0.0;

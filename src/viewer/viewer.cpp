@@ -1,12 +1,11 @@
 #include "viewer/viewer.h"
 
 #include <GLFW/glfw3.h>
-#include <glad/gl.h>
 
 #include <algorithm>
 #include <cstdio>
 
-#include "app/scene_builder.h"
+#include "app/frame_builder.h"
 #include "app/session.h"
 #include "asset/gltf_loader.h"
 #include "platform/gl_check.h"
@@ -28,8 +27,8 @@ constexpr double kMaxFrameGap = 0.25;    // longer stalls do not make an animati
 // window: the window shows exactly the pixels a screenshot (or --headless) writes.
 class FrameTarget {
  public:
-  FrameTarget(Renderer& renderer, int width, int height)
-      : renderer_(renderer), target_(std::max(1, width), std::max(1, height)) {}
+  FrameTarget(Renderer& renderer, const FontFace& font, int width, int height)
+      : renderer_(renderer), font_(font), target_(std::max(1, width), std::max(1, height)) {}
 
   void resize(int width, int height) {
     if (width != target_.width() || height != target_.height()) target_.resize(width, height);
@@ -39,22 +38,19 @@ class FrameTarget {
 
   void draw(const DemoState& s, const Overlay& overlay) {
     target_.bind();
-    for (const FrameData& f : build_frames(s, target_.width(), target_.height(), overlay))
+    for (const FrameData& f : build_frames(s, font_, target_.width(), target_.height(), overlay))
       renderer_.draw(f);
   }
   std::vector<std::uint8_t> read() const { return target_.read_rgba(); }
 
   void present(GlfwWindow& window) {
-    // target_.bind() left it bound for reading; draw into the window's back buffer.
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, target_.width(), target_.height(), 0, 0, target_.width(),
-                      target_.height(), GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    gl_check("drawing a frame");
+    target_.blit_to_window(target_.width(), target_.height());
     window.swap_buffers();
   }
 
  private:
   Renderer& renderer_;
+  const FontFace& font_;
   Offscreen target_;
 };
 
@@ -69,10 +65,11 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
   // 2. Window, renderer, the framebuffer frames are drawn into.
   GlfwWindow window(o.width, o.height, "gimbal-demo");
   InputQueue input(window.handle());
-  Renderer renderer(model, GIMBAL_FONT);
+  const std::shared_ptr<const FontFace> font = hud_font();
+  Renderer renderer(model, font);
   int fw = 0, fh = 0;
   window.framebuffer_size(fw, fh);
-  FrameTarget target(renderer, fw, fh);
+  FrameTarget target(renderer, *font, fw, fh);
   std::printf("gimbal-demo: %s; %zu lecture scenes in %s; H or F1 lists the keys\n",
               window.description().c_str(), session.scenes().size(), scenes_dir.c_str());
   std::fflush(stdout);
@@ -118,8 +115,8 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
   std::string last_status;
   double last = glfwGetTime(), pending_ticks = 0.0;
   while (!glfwWindowShouldClose(window.handle())) {
-    for (const Command& c : input.take()) {
-      const Session::Result r = session.handle(c);
+    for (const Input& in : input.take()) {
+      const Session::Result r = session.handle(in);
       if (r.quit) glfwSetWindowShouldClose(window.handle(), GLFW_TRUE);
       if (!r.screenshot.empty()) screenshot(session.state(), r.screenshot);
       if (!r.message.empty()) show(r.message, true);

@@ -5,7 +5,19 @@ target_link_libraries(app_tests PRIVATE gimbal_app GTest::gtest_main gimbal_warn
 target_compile_definitions(app_tests PRIVATE GIMBAL_SCENES_DIR="${CMAKE_SOURCE_DIR}/assets/scenes")
 gtest_discover_tests(app_tests TEST_PREFIX "app.")
 
-# The real binary: example 3.1 through --print-state, in both frames (issue acceptance).
+# The real binary: example 3.1 through --print-state, in both frames.
 add_test(NAME cli.print_state_example_3_1
          COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:gimbal-demo> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/print_state_test.cmake)
+
+# README's command table against the verb table (and the target that rewrites it).
+add_executable(readme_commands readme_commands.cpp)
+target_link_libraries(readme_commands PRIVATE gimbal_app gimbal_warnings)
+add_test(NAME app.readme_commands_up_to_date
+         COMMAND readme_commands --check ${CMAKE_SOURCE_DIR}/README.md)
+add_custom_target(update-readme-commands
+                  COMMAND readme_commands --update ${CMAKE_SOURCE_DIR}/README.md
+                  DEPENDS readme_commands COMMENT "Writing README's command table" VERBATIM)
+add_test(NAME cli.commands_lists_every_verb
+         COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:gimbal-demo> -DREADME=${CMAKE_SOURCE_DIR}/README.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/commands_listing_test.cmake)

@@ -1,20 +1,33 @@
-// The key table: what each key does, repeat and fine steps, and that the help overlay lists
-// nothing the keymap does not do.
+// The key table: what each key does, repeat and fine steps, and that the help overlay's key rows
+// come from the bindings themselves.
 #include <gtest/gtest.h>
 
 #include <set>
 
 #include "app/keymap.h"
+#include "app/verb_args.h"
 
 namespace gd {
 namespace {
 
-Command key(Key k, bool shift = false, bool repeat = false) {
+Input press(Key k, bool shift = false, bool repeat = false) {
   Mods m;
   m.shift = shift;
-  const auto c = map_key(k, m, repeat);
-  EXPECT_TRUE(c) << static_cast<int>(k);
-  return c ? *c : Command{};
+  const auto in = map_key(k, m, repeat);
+  EXPECT_TRUE(in) << key_name(k);
+  return in ? *in : Input{};
+}
+
+Command command(Key k, bool shift = false) {
+  const Input in = press(k, shift);
+  EXPECT_TRUE(std::holds_alternative<Command>(in)) << key_name(k);
+  return std::holds_alternative<Command>(in) ? std::get<Command>(in) : Command{};
+}
+
+DriverAction action(Key k, bool shift = false) {
+  const Input in = press(k, shift);
+  EXPECT_TRUE(std::holds_alternative<DriverAction>(in)) << key_name(k);
+  return std::holds_alternative<DriverAction>(in) ? std::get<DriverAction>(in) : DriverAction{};
 }
 
 TEST(Keymap, TurningKeysNudgeInFixedAndFineSteps) {
@@ -25,21 +38,21 @@ TEST(Keymap, TurningKeysNudgeInFixedAndFineSteps) {
   } turns[] = {{Key::W, Axis::X, 1},  {Key::S, Axis::X, -1}, {Key::A, Axis::Y, 1},
                {Key::D, Axis::Y, -1}, {Key::Q, Axis::Z, -1}, {Key::E, Axis::Z, 1}};
   for (const auto& t : turns) {
-    const Command c = key(t.k);
-    EXPECT_EQ(c.kind, CommandKind::Nudge);
+    const Command c = command(t.k);
+    EXPECT_STREQ(c.name(), "nudge");
     EXPECT_EQ(c.axis, t.axis);
     EXPECT_DOUBLE_EQ(c.degrees, t.sign * kStepDegrees);
-    EXPECT_DOUBLE_EQ(key(t.k, true).degrees, t.sign * kFineStepDegrees);
+    EXPECT_DOUBLE_EQ(command(t.k, true).degrees, t.sign * kFineStepDegrees);
     // Held down, a turning key repeats.
-    EXPECT_EQ(key(t.k, false, true).kind, CommandKind::Nudge);
+    EXPECT_STREQ(std::get<Command>(press(t.k, false, true)).name(), "nudge");
   }
 }
 
 TEST(Keymap, TogglesDoNotRepeat) {
   for (Key k : {Key::M, Key::G, Key::O, Key::R, Key::N, Key::B, Key::F, Key::T, Key::C, Key::P,
                 Key::H, Key::F1, Key::Space, Key::L, Key::Num1, Key::Escape}) {
-    EXPECT_TRUE(map_key(k, {}, false)) << static_cast<int>(k);
-    EXPECT_FALSE(map_key(k, {}, true)) << static_cast<int>(k);
+    EXPECT_TRUE(map_key(k, {}, false)) << key_name(k);
+    EXPECT_FALSE(map_key(k, {}, true)) << key_name(k);
   }
   EXPECT_TRUE(map_key(Key::Plus, {}, true));  // HUD size repeats
   EXPECT_FALSE(map_key(Key::Unknown, {}, false));
@@ -47,59 +60,92 @@ TEST(Keymap, TogglesDoNotRepeat) {
 }
 
 TEST(Keymap, EachKeyMakesItsCommand) {
-  EXPECT_EQ(key(Key::M).kind, CommandKind::Mode);
-  EXPECT_EQ(key(Key::M).step, 1);
-  EXPECT_EQ(key(Key::M, true).step, -1);
-  EXPECT_EQ(key(Key::G).kind, CommandKind::Frame);
-  EXPECT_EQ(key(Key::G).op, SwitchOp::Toggle);
-  EXPECT_EQ(key(Key::O).kind, CommandKind::Order);
-  EXPECT_EQ(key(Key::O, true).step, -1);
-  EXPECT_EQ(key(Key::R).kind, CommandKind::Reset);
-  EXPECT_EQ(key(Key::N).kind, CommandKind::Renormalise);
-  EXPECT_EQ(key(Key::B).kind, CommandKind::Orthonormalise);
-  EXPECT_EQ(key(Key::F).kind, CommandKind::Follow);
-  EXPECT_EQ(key(Key::T).kind, CommandKind::Trail);
-  EXPECT_EQ(key(Key::Plus).kind, CommandKind::HudScale);
-  EXPECT_EQ(key(Key::Minus).step, -1);
-  EXPECT_EQ(key(Key::P).kind, CommandKind::Screenshot);
-  EXPECT_TRUE(key(Key::P).text.empty());  // the viewer numbers it
-  EXPECT_EQ(key(Key::C).kind, CommandKind::View);
-  EXPECT_DOUBLE_EQ(key(Key::Home).camera.distance, Camera{}.distance);
-  EXPECT_EQ(key(Key::H).kind, CommandKind::Help);
-  EXPECT_EQ(key(Key::F1).kind, CommandKind::Help);
-  EXPECT_EQ(key(Key::Space).kind, CommandKind::Step);
-  EXPECT_EQ(key(Key::Enter).kind, CommandKind::Step);
-  EXPECT_EQ(key(Key::L).step, 1);
-  EXPECT_EQ(key(Key::L, true).step, -1);
-  EXPECT_EQ(key(Key::Num0).repeat, 0u);
-  EXPECT_EQ(key(Key::Num9).repeat, 9u);
-  EXPECT_EQ(key(Key::Escape).kind, CommandKind::Quit);
+  EXPECT_STREQ(command(Key::M).name(), "mode");
+  EXPECT_EQ(command(Key::M).step, 1);
+  EXPECT_EQ(command(Key::M, true).step, -1);
+  EXPECT_STREQ(command(Key::G).name(), "frame");
+  EXPECT_EQ(command(Key::G).sw, Switch::Toggle);
+  EXPECT_STREQ(command(Key::O).name(), "order");
+  EXPECT_EQ(command(Key::O, true).step, -1);
+  EXPECT_STREQ(command(Key::R).name(), "reset");
+  EXPECT_STREQ(command(Key::R, true).name(), "reset");  // no Shift+R of its own
+  EXPECT_STREQ(command(Key::N).name(), "renormalise");
+  EXPECT_STREQ(command(Key::B).name(), "orthonormalise");
+  EXPECT_STREQ(command(Key::F).name(), "follow");
+  EXPECT_STREQ(command(Key::T).name(), "trail");
+  EXPECT_STREQ(command(Key::Plus).name(), "hud");
+  EXPECT_EQ(command(Key::Plus).step, 1);
+  EXPECT_EQ(command(Key::Minus).step, -1);
+  EXPECT_EQ(action(Key::P).kind, DriverAction::Kind::Screenshot);
+  EXPECT_TRUE(action(Key::P).path.empty());  // the viewer numbers it
+  EXPECT_STREQ(command(Key::C).name(), "view");
+  EXPECT_DOUBLE_EQ(command(Key::Home).vec.z, Camera{}.distance);
+  EXPECT_STREQ(command(Key::H).name(), "help");
+  EXPECT_STREQ(command(Key::F1).name(), "help");
+  EXPECT_EQ(action(Key::Space).kind, DriverAction::Kind::Step);
+  EXPECT_EQ(action(Key::Enter).kind, DriverAction::Kind::Step);
+  EXPECT_EQ(action(Key::L).step, 1);
+  EXPECT_EQ(action(Key::L, true).step, -1);
+  EXPECT_EQ(action(Key::Num0).scene, 0);
+  EXPECT_EQ(action(Key::Num9).scene, 9);
+  EXPECT_EQ(action(Key::Escape).kind, DriverAction::Kind::Quit);
+}
+
+TEST(Keymap, EveryBindingIsItsScriptLine) {
+  // A binding's text is the script line it runs (or its driver action described): parsing the
+  // text again gives the same command.
+  for (const KeyBinding& b : key_bindings()) {
+    if (const Command* c = std::get_if<Command>(&b.input)) {
+      const ParsedLine p = parse_line(b.text);
+      ASSERT_TRUE(p.command()) << b.text << ": " << p.error;
+      EXPECT_EQ(p.command()->verb, c->verb) << b.text;
+    } else {
+      EXPECT_EQ(b.text, describe(std::get<DriverAction>(b.input)));
+    }
+  }
 }
 
 TEST(Keymap, MouseOrbitsAndZooms) {
   const Command d = drag_command(100, -20);
-  EXPECT_EQ(d.kind, CommandKind::Orbit);
-  EXPECT_DOUBLE_EQ(d.camera.yaw_deg, -30.0);
-  EXPECT_DOUBLE_EQ(d.camera.pitch_deg, -6.0);
+  EXPECT_STREQ(d.name(), "orbit");
+  EXPECT_DOUBLE_EQ(d.vec.x, -30.0);
+  EXPECT_DOUBLE_EQ(d.vec.y, -6.0);
   const Command z = scroll_command(1);
-  EXPECT_EQ(z.kind, CommandKind::Zoom);
+  EXPECT_STREQ(z.name(), "zoom");
   EXPECT_DOUBLE_EQ(z.factor, kZoomPerNotch);
   EXPECT_GT(scroll_command(-2).factor, 1.0);
 }
 
-TEST(Keymap, HelpTableNamesEveryKeyGroupOnce) {
+TEST(Keymap, HelpRowsAreDerivedFromTheBindings) {
   std::set<std::string> seen;
+  size_t does = 0, what = 0;
   for (const KeyHelp& k : key_help()) {
-    EXPECT_LE(k.keys.size(), 13u) << k.keys;      // the help overlay's key column
-    EXPECT_LE(k.action.size(), 52u) << k.action;  // fits 1280x720 at the default HUD size
-    if (!k.keys.empty()) {
-      EXPECT_TRUE(seen.insert(k.keys).second) << k.keys;
-    }
+    does = std::max(does, k.does.size());
+    what = std::max(what, k.what.size());
+  }
+  // The overlay's three columns fit a 4:3 screen at the default HUD size.
+  EXPECT_LE(14 + does + 2 + what, 76u);
+  for (const KeyHelp& k : key_help()) {
+    EXPECT_LE(k.keys.size(), 13u) << k.keys;  // the help overlay's key column
+    EXPECT_TRUE(seen.insert(k.keys).second) << k.keys;
   }
   for (const char* must :
        {"W / S", "A / D", "Q / E", "M / Shift+M", "G", "O / Shift+O", "R", "N", "B", "+ / -", "P",
-        "drag / wheel", "C or Home", "1 .. 9", "Space", "H or F1", "Esc"})
+        "drag / wheel", "C / Home", "1 .. 9", "0", "Space / Enter", "H / F1", "Esc"})
     EXPECT_TRUE(seen.count(must)) << must;
+  // The step sizes shown are the bindings' own: change a step and the help follows.
+  const auto row = [](const std::string& keys) {
+    for (const KeyHelp& k : key_help())
+      if (k.keys == keys) return k.does;
+    return std::string();
+  };
+  char turn[64];
+  std::snprintf(turn, sizeof turn, "nudge x %g / %g, Shift %g / %g", kStepDegrees, -kStepDegrees,
+                kFineStepDegrees, -kFineStepDegrees);
+  EXPECT_EQ(row("W / S"), turn);
+  EXPECT_EQ(row("M / Shift+M"), "mode next / previous");
+  EXPECT_EQ(row("1 .. 9"), "scene 1 .. 9");
+  EXPECT_EQ(row("P"), "screenshot (numbered)");
 }
 
 }  // namespace

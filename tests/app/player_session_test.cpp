@@ -16,7 +16,7 @@ Script script(const std::string& text) {
   return parse_script(text, "s.txt", Mode::Euler);
 }
 
-Command key(Key k, bool shift = false) {
+Input key(Key k, bool shift = false) {
   Mods m;
   m.shift = shift;
   return *map_key(k, m, false);

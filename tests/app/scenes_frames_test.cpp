@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "app/hud.h"
-#include "app/scene_builder.h"
-#include "app/scenes.h"
+#include "app/frame_builder.h"
+#include "app/lecture_scenes.h"
 #include "app/script.h"
 
 namespace gd {
@@ -35,7 +35,7 @@ TEST(Scenes, TheFiveLectureScenesRunToTheEnd) {
   for (const SceneFile& f : all) {
     const Script sc = load_script(f.path, Mode::Euler);
     int steps = 0;
-    for (const ScriptLine& l : sc.lines) steps += l.command.kind == CommandKind::Step;
+    for (const ScriptLine& l : sc.lines) steps += (l.action() && l.action()->kind == DriverAction::Kind::Step);
     EXPECT_GE(steps, 1) << f.path;  // each has a step for the Space key
     const DemoState s = run_scene(f.path);
     EXPECT_FALSE(s.animation) << f.path;
@@ -44,12 +44,14 @@ TEST(Scenes, TheFiveLectureScenesRunToTheEnd) {
 }
 
 TEST(Scenes, CaptionsFitOneLineAt1280x720) {
-  const size_t fit = caption_chars(1280, hud_em_px(720, 1.0f) * 1.1f);
-  EXPECT_GE(fit, 70u);
+  const TextMetrics m = hud_font()->metrics(hud_em_px(720, 1.0f) * 1.1f);
+  const float fit = caption_width(1280, m);
+  EXPECT_GE(fit, m.measure(std::string(70, 'x')));
   for (const SceneFile& f : bundled())
     for (const ScriptLine& l : load_script(f.path, Mode::Euler).lines)
-      if (l.command.kind == CommandKind::Caption) {
-        EXPECT_LE(l.command.text.size(), fit) << f.path << ":" << l.line << ": " << l.command.text;
+      if (l.command() && std::string_view(l.command()->name()) == "caption") {
+        EXPECT_LE(m.measure(l.command()->text), fit) << f.path << ":" << l.line << ": "
+                                                      << l.command()->text;
       }
 }
 
@@ -77,7 +79,7 @@ TEST(Scenes, DriftSkewsThenSnapsBack) {
   // Up to the first step: the drifted matrix the caption describes.
   Script head = sc;
   for (size_t i = 0; i < sc.lines.size(); ++i)
-    if (sc.lines[i].command.kind == CommandKind::Step) {
+    if ((sc.lines[i].action() && sc.lines[i].action()->kind == DriverAction::Kind::Step)) {
       head.lines.resize(i);
       break;
     }
@@ -90,7 +92,7 @@ TEST(Scenes, DriftSkewsThenSnapsBack) {
   Script skew = sc;
   int steps = 0;
   for (size_t i = 0; i < sc.lines.size(); ++i)
-    if (sc.lines[i].command.kind == CommandKind::Step && ++steps == 3) {
+    if ((sc.lines[i].action() && sc.lines[i].action()->kind == DriverAction::Kind::Step) && ++steps == 3) {
       skew.lines.resize(i);
       break;
     }
@@ -119,10 +121,10 @@ TEST(Scenes, GimbalLockAndThreeOrders) {
 
 TEST(Frames, SingleViewIsOneFrameAndSplitIsFour) {
   DemoState s;
-  ASSERT_EQ(build_frames(s, 1280, 720).size(), 1u);
-  EXPECT_EQ(build_frames(s, 1280, 720)[0].hud.size(), 1u);
+  ASSERT_EQ(build_frames(s, *hud_font(), 1280, 720).size(), 1u);
+  EXPECT_EQ(build_frames(s, *hud_font(), 1280, 720)[0].hud.size(), 1u);
   s.help = true;
-  const auto with_help = build_frames(s, 1280, 720, Overlay{{"A", "B"}, {"status"}});
+  const auto with_help = build_frames(s, *hud_font(), 1280, 720, Overlay{{"A", "B"}, {"status"}});
   ASSERT_EQ(with_help[0].hud.size(), 3u);
   EXPECT_EQ(with_help[0].hud[1].anchor, Anchor::Centre);
   EXPECT_EQ(with_help[0].hud[1].lines.back().text, "1 A   2 B");
@@ -130,7 +132,7 @@ TEST(Frames, SingleViewIsOneFrameAndSplitIsFour) {
   s.help = false;
   s.mode = Mode::Split;
   s.caption = "both";
-  const auto f = build_frames(s, 1280, 720);
+  const auto f = build_frames(s, *hud_font(), 1280, 720);
   ASSERT_EQ(f.size(), 4u);
   EXPECT_TRUE(f[0].items.empty());
   EXPECT_EQ(f[1].x, 0);
@@ -145,21 +147,22 @@ TEST(Frames, SingleViewIsOneFrameAndSplitIsFour) {
 
 TEST(Frames, NewLinesOnlyWhenTheirFlagIsOn) {
   DemoState s;
-  const size_t plain = build_frame(s, 640, 360).hud[0].lines.size();
-  const size_t plain_items = build_frame(s, 640, 360).items.size();
+  const size_t plain = build_frame(s, *hud_font(), 640, 360).hud[0].lines.size();
+  const size_t plain_items = build_frame(s, *hud_font(), 640, 360).items.size();
   s.trail = true;
   s.trail_stack = {{0, 0, 0.6f}, {0.1f, 0, 0.6f}};
   s.note = "note";
   s.ghosts.push_back({});
-  const FrameData f = build_frame(s, 640, 360);
+  const FrameData f = build_frame(s, *hud_font(), 640, 360);
   EXPECT_EQ(f.hud[0].lines.size(), plain + 2);
   EXPECT_EQ(f.hud[0].lines.back().text, "note");
   EXPECT_GT(f.items.size(), plain_items + 2);
   // A caption that does not fit is broken into lines; one that fits stays one line.
   s.caption = std::string(100, 'x') + " " + std::string(20, 'y');
-  EXPECT_EQ(hud_caption(s, 28.0f, caption_chars(1280, 28.0f)).lines.size(), 2u);
+  const TextMetrics m = hud_font()->metrics(28.0f);
+  EXPECT_EQ(hud_caption(s, m, caption_width(1280, m)).lines.size(), 2u);
   s.caption = "short";
-  EXPECT_EQ(hud_caption(s, 28.0f, caption_chars(1280, 28.0f)).lines.size(), 1u);
+  EXPECT_EQ(hud_caption(s, m, caption_width(1280, m)).lines.size(), 1u);
 }
 
 }  // namespace

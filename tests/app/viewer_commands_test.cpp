@@ -2,22 +2,22 @@
 // exactly where the untimed command would.
 #include <gtest/gtest.h>
 
-#include "app/commands.h"
+#include "app/animation.h"
+#include "app/command.h"
+#include "app/motion.h"
 #include "app/script.h"
 
 namespace gd {
 namespace {
 
 Command parse(const std::string& line) {
-  ParseResult r = parse_command(line);
+  const ParsedLine r = parse_line(line);
   EXPECT_TRUE(r.error.empty()) << line << ": " << r.error;
-  EXPECT_TRUE(r.command) << line;
-  return r.command ? *r.command : Command{};
+  EXPECT_TRUE(r.command()) << line;
+  return r.command() ? *r.command() : Command{};
 }
 
-std::string error_of(const std::string& line) {
-  return parse_command(line).error;
-}
+std::string error_of(const std::string& line) { return parse_line(line).error; }
 
 DemoState run(const std::string& text) {
   DemoState s;
@@ -222,9 +222,7 @@ TEST(Animate, TicksAndAKeyFinishesIt) {
   apply(s, parse("animate 1 turn outer 60"));
   ASSERT_TRUE(s.animation);
   EXPECT_EQ(s.animation->ticks, kTicksPerSecond);
-  Command tick;
-  tick.kind = CommandKind::Tick;
-  for (int i = 0; i < 30; ++i) apply(s, tick);
+  for (int i = 0; i < 30; ++i) advance_animation(s);
   EXPECT_DOUBLE_EQ(s.angles[0], 30.0);
   // A turning key during the animation: the animation jumps to its end first.
   apply(s, parse("nudge x 5"));
@@ -242,16 +240,14 @@ TEST(Interpolate, LerpsTheAnglesAndSlerpsTheQuaternion) {
   DemoState s;
   apply(s, parse("mode split"));
   apply(s, parse("interpolate 1 160 50 160"));
-  Command tick;
-  tick.kind = CommandKind::Tick;
-  for (int i = 0; i < 30; ++i) apply(s, tick);
+  for (int i = 0; i < 30; ++i) advance_animation(s);
   EXPECT_NEAR(s.angles[0], 80.0, 1e-9);  // halfway, angle by angle
   EXPECT_NEAR(s.angles[1], 25.0, 1e-9);
   EXPECT_NEAR(s.quat.length(), 1.0f, 1e-6f);
   const glm::quat end = euler_quat(s.order, EulerAngles(160.0, 50.0, 160.0));
   EXPECT_NEAR(std::fabs(glm::dot(s.quat.q(), glm::slerp(glm::quat(1, 0, 0, 0), end, 0.5f))), 1.0f,
               1e-6f);
-  for (int i = 0; i < 30; ++i) apply(s, tick);
+  for (int i = 0; i < 30; ++i) advance_animation(s);
   EXPECT_FALSE(s.animation);
   EXPECT_EQ(s.quat.q(), end);
   EXPECT_EQ(s.angles, EulerAngles(160.0, 50.0, 160.0));
@@ -261,13 +257,16 @@ TEST(Parse, NewCommandsAndTheirErrors) {
   EXPECT_EQ(parse("mode split").mode, Mode::Split);
   EXPECT_EQ(parse("mode next").step, 1);
   EXPECT_EQ(parse("order previous").step, -1);
-  EXPECT_EQ(parse("hud bigger").kind, CommandKind::HudScale);
-  EXPECT_EQ(parse("wait 2").kind, CommandKind::Wait);
-  EXPECT_EQ(parse("step").kind, CommandKind::Step);
+  EXPECT_EQ(parse("hud bigger").step, 1);
+  EXPECT_EQ(parse_line("wait 2").action()->kind, DriverAction::Kind::Wait);
+  EXPECT_DOUBLE_EQ(parse_line("wait 2").action()->seconds, 2.0);
+  EXPECT_EQ(parse_line("step").action()->kind, DriverAction::Kind::Step);
+  EXPECT_EQ(parse_line("screenshot a.png").action()->path, "a.png");
   const Command a = parse("animate 2.5 repeat 1000 rotate y 0.05");
-  EXPECT_EQ(a.kind, CommandKind::Animate);
-  EXPECT_EQ(a.inner, CommandKind::Rotate);
-  EXPECT_EQ(a.repeat, 1000u);
+  EXPECT_STREQ(a.name(), "animate");
+  ASSERT_TRUE(a.inner);
+  EXPECT_STREQ(a.inner->name(), "rotate");
+  EXPECT_EQ(a.inner->count, 1000u);
   EXPECT_DOUBLE_EQ(a.seconds, 2.5);
   EXPECT_NE(error_of("nudge w 3").find("bad axis 'w'"), std::string::npos);
   EXPECT_NE(error_of("nudge x").find("'nudge' takes 2 arguments"), std::string::npos);

@@ -1,4 +1,4 @@
-# The bad-input table (issue 5, item 3): cases.txt is the table, badinput.cpp runs it against the
+# The bad-input table: cases.txt is the table, badinput.cpp runs it against the
 # real gimbal-demo binary and prints it as markdown. One CTest per row, badinput.NAME (label
 # badinput); a row that needs a GL context skips where none can be made. TABLE.md is generated:
 #   cmake --build BUILD --target update-badinput-table

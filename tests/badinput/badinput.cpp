@@ -1,4 +1,4 @@
-// The bad-input table runner (issue 5, item 3). cases.txt holds the table; this program both runs
+// The bad-input table runner. cases.txt holds the table; this program both runs
 // its rows against the real gimbal-demo binary and prints it as markdown (TABLE.md):
 //
 //   badinput --demo BIN --inputs DIR --work DIR --row NAME cases.txt   run one row (CTest)

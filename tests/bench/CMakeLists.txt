@@ -1,4 +1,4 @@
-# Benchmarks (issue 5, item 4). Built by default, never run as timed tests: run
+# Benchmarks. Built by default, never run as timed tests: run
 #   tests/bench/run_benchmarks.sh BUILD_DIR
 # for the figures. The only CTest entry is bench.smoke (label bench-smoke): each program runs once,
 # for one iteration, and must exit 0. It measures nothing.

@@ -35,7 +35,7 @@
 
 #include <unistd.h>
 
-#include "app/scene_builder.h"
+#include "app/frame_builder.h"
 #include "app/script.h"
 #include "app/state.h"
 #include "asset/gltf_loader.h"
@@ -161,7 +161,7 @@ std::vector<std::uint8_t> floor_frame(const gd::Offscreen& target) {
 std::vector<std::uint8_t> scene_frame(gd::Renderer& renderer, const gd::Offscreen& target,
                                       const gd::DemoState& state) {
   target.bind();
-  renderer.draw(gd::build_frame(state, target.width(), target.height()));
+  renderer.draw(gd::build_frame(state, *gd::hud_font(), target.width(), target.height()));
   std::vector<std::uint8_t> pixels = target.read_rgba();
   gd::gl_check("a scene frame (draw + readback)");
   return pixels;
@@ -228,7 +228,7 @@ void oneshot_phases(gd::Backend backend, const Args& args) {
   const gd::Model model = gd::load_model(asset_path());
   mark("model");
   gd::Offscreen target(size.width, size.height);
-  gd::Renderer renderer(model, GIMBAL_FONT);
+  gd::Renderer renderer(model, gd::hud_font());
   gd::gl_check("creating the renderer");
   mark("renderer");
   const gd::DemoState state;
@@ -266,7 +266,7 @@ void oneshot_phases(gd::Backend backend, const Args& args) {
 // The scene frame with parts of the FrameData left out; each variant timed like the scene.
 void breakdown(gd::Renderer& renderer, const gd::Offscreen& target, const Scene& scene,
                const Args& args, const char* bname) {
-  const gd::FrameData full = gd::build_frame(scene.state, target.width(), target.height());
+  const gd::FrameData full = gd::build_frame(scene.state, *gd::hud_font(), target.width(), target.height());
   struct Variant {
     const char* name;
     gd::FrameData frame;
@@ -333,7 +333,7 @@ bool bench_backend(gd::Backend backend, const Args& args, const gd::Model& model
   std::printf("@gl %s %s\n", bname, desc.c_str());
   gd::gl_check("creating the context");
 
-  gd::Renderer renderer(model, GIMBAL_FONT);
+  gd::Renderer renderer(model, gd::hud_font());
   gd::gl_check("creating the renderer");
   std::printf("  %-10s %-8s %12s %12s %8s %8s %12s %12s %8s\n", "size", "scene", "frame ms",
               "floor ms", "ratio", "drawn", "frame CPU", "floor CPU", "ratio");

@@ -1,4 +1,4 @@
-# Fuzz targets (issue 5, item 1). Each target is one entry point, LLVMFuzzerTestOneInput:
+# Fuzz targets. Each target is one entry point, LLVMFuzzerTestOneInput:
 #   fuzz_gltf    the glTF loader on .gltf (JSON) input, load_model_from_memory, no folder
 #   fuzz_glb     the same on .glb input (inputs starting with the GLB magic)
 #   fuzz_script  the scenario-script parser (parse_script), and running what parses

@@ -10,7 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/scene_builder.h"
+#include "app/frame_builder.h"
+#include "app/animation.h"
 #include "app/script.h"
 #include "app/state.h"
 #include "fuzz_check.h"
@@ -36,10 +37,13 @@ void check_script_error(const std::string& what) {
 std::uint64_t work(const gd::Script& s) {
   std::uint64_t n = 0;
   for (const gd::ScriptLine& l : s.lines) {
-    const gd::Command& c = l.command;
-    n += 1 + c.repeat;
-    if (c.kind == gd::CommandKind::Animate || c.kind == gd::CommandKind::Interpolate)
-      n += static_cast<std::uint64_t>(gd::ticks_for(c.seconds));
+    const gd::Command* c = l.command();
+    if (!c) {
+      n += 1;
+      continue;
+    }
+    n += 1 + (c->inner ? c->inner->count : c->count);
+    if (c->seconds > 0) n += static_cast<std::uint64_t>(gd::ticks_for(c->seconds));
   }
   return n;
 }
@@ -69,7 +73,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     gd::run_script(script, state, [&](const gd::DemoState& s, const std::string&) {
       ++shots;
-      (void)gd::build_frames(s, 320, 180);
+      (void)gd::build_frames(s, *gd::hud_font(), 320, 180);
     });
   } catch (const gd::ScriptError& e) {
     check_script_error(e.what());  // a run-time mode problem: still a proper message
@@ -80,7 +84,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   gd::Overlay overlay;
   overlay.scenes = {"one", "two"};
   overlay.status = {"scene 1/2", "step 1 of 3"};
-  (void)gd::build_frames(state, 640, 360, overlay);
-  (void)gd::build_frames(state, 1, 8192, overlay);
+  (void)gd::build_frames(state, *gd::hud_font(), 640, 360, overlay);
+  (void)gd::build_frames(state, *gd::hud_font(), 1, 8192, overlay);
   return 0;
 }

@@ -1,10 +1,10 @@
-#include "headless.h"
+#include "run_headless.h"
 
 #include <cstdlib>
 #include <stdexcept>
 
-#include "app/scene_builder.h"
-#include "app/scenes.h"
+#include "app/frame_builder.h"
+#include "app/lecture_scenes.h"
 #include "app/script.h"
 #include "asset/gltf_loader.h"
 #include "platform/context.h"
@@ -47,13 +47,14 @@ int run_headless(const Options& o) {
       throw std::runtime_error("GIMBAL_GL_DEBUG=1, but this GL context has no KHR_debug");
   }
   Offscreen target(o.width, o.height);
-  Renderer renderer(model, GIMBAL_FONT);
+  const std::shared_ptr<const FontFace> font = hud_font();
+  Renderer renderer(model, font);
   Overlay overlay;
   overlay.scenes = scene_titles();  // the help overlay lists them as the viewer does
 
   const auto render_to = [&](const DemoState& s, const std::string& path) {
     target.bind();
-    for (const FrameData& f : build_frames(s, o.width, o.height, overlay))
+    for (const FrameData& f : build_frames(s, *font, o.width, o.height, overlay))
       renderer.draw(f);
     gl_check("drawing the scene");
     write_png(path, o.width, o.height, target.read_rgba());

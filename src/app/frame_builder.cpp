@@ -1,4 +1,4 @@
-#include "app/scene_builder.h"
+#include "app/frame_builder.h"
 
 #include <algorithm>
 
@@ -105,8 +105,8 @@ void add_rings(FrameData& f, const DemoState& s) {
   }
 }
 
-void add_body_axes(FrameData& f, const DemoState& s) {
-  const glm::mat4 r(s.orientation());
+void add_body_axes(FrameData& f, const glm::mat3& orientation) {
+  const glm::mat4 r(orientation);
   for (Axis a : {Axis::X, Axis::Y, Axis::Z}) {
     const glm::vec3 dir = axis_vector(a);
     add_arrow(f, r, dir, 0.95f, 0.018f, palette::axis(a));
@@ -192,9 +192,19 @@ void camera_matrices(const Camera& c, bool hud, int width, int height, glm::mat4
 
 namespace {
 
-// One view of the state: `s.mode` is euler, quaternion or matrix here. In a split view each half
-// sits below its own, smaller HUD.
-FrameData build_view(const DemoState& s, int width, int height, bool split) {
+HudBlock caption_block(const DemoState& s, const FontFace& font, float em, int width) {
+  const TextMetrics m = font.metrics(em * 1.1f);
+  return hud_caption(s, m, caption_width(width, m));
+}
+
+void place_blocks(FrameData& f, const FontFace& font) {
+  for (HudBlock& b : f.hud) place_block(b, font, f.width, f.height);
+}
+
+// One view of the state, showing the model `shown` (euler, quaternion or matrix). In a split view
+// each half sits below its own, smaller HUD.
+FrameData build_view(const DemoState& s, Mode shown, const FontFace& font, int width, int height) {
+  const bool split = s.mode == Mode::Split;
   FrameData f;
   f.width = width;
   f.height = height;
@@ -207,13 +217,15 @@ FrameData build_view(const DemoState& s, int width, int height, bool split) {
   add_world(f);
   // The aircraft: in Euler mode its orientation is the inner ring's frame.
   // Scaled from a largest extent of 1 to 1.1: a typical aircraft still clears the inner ring.
-  f.items.push_back({MeshId::Model, glm::mat4(s.orientation()) * glm::scale(glm::mat4(1.0f), glm::vec3(1.1f)),
+  const glm::mat3 orientation = s.orientation_in(shown);
+  f.items.push_back({MeshId::Model,
+                     glm::mat4(orientation) * glm::scale(glm::mat4(1.0f), glm::vec3(1.1f)),
                      glm::vec4(1.0f)});
-  if (s.mode == Mode::Euler) add_rings(f, s);
-  else add_body_axes(f, s);
-  // Added with the viewer; nothing here unless a scene or key asked for it.
+  if (shown == Mode::Euler) add_rings(f, s);
+  else add_body_axes(f, orientation);
+  // Nothing here unless a scene or key asked for it.
   add_ghosts(f, s);
-  const bool euler = s.mode == Mode::Euler;
+  const bool euler = shown == Mode::Euler;
   add_trail(f, euler ? s.trail_stack : s.trail_model,
             euler ? palette::kTrailStack : palette::kTrailModel, 0.016f);
   // Each half of a split view shows the other half's path too, thinner and dimmer.
@@ -223,21 +235,23 @@ FrameData build_view(const DemoState& s, int width, int height, bool split) {
   const float em = hud_em_px(height, s.hud_scale * (split ? kSplitHudScale : 1.0f));
   for (Label& l : f.labels) l.size_px = em * 0.9f;
   if (s.hud) {
-    f.hud.push_back(hud_main(s, em, split));
-    if (!s.caption.empty() && !split)
-      f.hud.push_back(hud_caption(s, em * 1.1f, caption_chars(width, em * 1.1f)));
+    f.hud.push_back(hud_main(s, shown, em));
+    if (!s.caption.empty() && !split) f.hud.push_back(caption_block(s, font, em, width));
   }
   return f;
 }
 
+
 }  // namespace
 
-FrameData build_frame(const DemoState& s, int width, int height) {
-  return build_view(s, width, height, false);
+FrameData build_frame(const DemoState& s, const FontFace& font, int width, int height) {
+  FrameData f = build_view(s, s.mode, font, width, height);
+  place_blocks(f, font);
+  return f;
 }
 
-std::vector<FrameData> build_frames(const DemoState& s, int width, int height,
-                                    const Overlay& overlay) {
+std::vector<FrameData> build_frames(const DemoState& s, const FontFace& font, int width,
+                                    int height, const Overlay& overlay) {
   std::vector<FrameData> frames;
   const float em = hud_em_px(height, s.hud_scale);
   // Help and the viewer's status go over everything: into the single view, or into an overlay
@@ -250,13 +264,16 @@ std::vector<FrameData> build_frames(const DemoState& s, int width, int height,
     // Top right belongs to the quaternion half's HUD: bottom left, above the caption.
     HudBlock& b = f.hud.back();
     b.anchor = Anchor::BottomLeft;
-    for (const HudBlock& other : f.hud)
-      if (other.anchor == Anchor::BottomCentre && !other.lines.empty())
-        b.offset.y = -hud_block_height(other.lines.size(), other.size_px);
+    for (const HudBlock& other : f.hud) {
+      if (other.anchor != Anchor::BottomCentre || other.lines.empty()) continue;
+      const TextMetrics m = font.metrics(other.size_px);
+      b.offset.y = -(m.panel_height(other.lines.size()) + m.margin);
+    }
   };
   if (s.mode != Mode::Split) {
-    frames.push_back(build_frame(s, width, height));
+    frames.push_back(build_view(s, s.mode, font, width, height));
     add_overlay(frames.back(), false);
+    place_blocks(frames.back(), font);
     return frames;
   }
   // Split: a dark background shows as a two-pixel divider between the halves.
@@ -267,20 +284,17 @@ std::vector<FrameData> build_frames(const DemoState& s, int width, int height,
   frames.push_back(back);
   const int left_w = std::max(1, width / 2 - 1);
   const int right_x = std::min(width - 1, width / 2 + 1);
-  DemoState view = s;
-  view.mode = Mode::Euler;
-  frames.push_back(build_view(view, left_w, height, true));
-  view.mode = Mode::Quaternion;
-  frames.push_back(build_view(view, width - right_x, height, true));
+  frames.push_back(build_view(s, Mode::Euler, font, left_w, height));
+  frames.push_back(build_view(s, Mode::Quaternion, font, width - right_x, height));
   frames.back().x = right_x;
   FrameData over;
   over.width = width;
   over.height = height;
   over.clear_first = false;
-  if (s.hud && !s.caption.empty())
-    over.hud.push_back(hud_caption(s, em * 1.1f, caption_chars(width, em * 1.1f)));
+  if (s.hud && !s.caption.empty()) over.hud.push_back(caption_block(s, font, em, width));
   add_overlay(over, true);
   frames.push_back(over);
+  for (FrameData& f : frames) place_blocks(f, font);
   return frames;
 }
 

@@ -1,4 +1,4 @@
-#include "app/scenes.h"
+#include "app/lecture_scenes.h"
 
 #include <algorithm>
 #include <cstdlib>

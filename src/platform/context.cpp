@@ -50,22 +50,6 @@ std::string gl_string(GLenum name) {
   return s ? reinterpret_cast<const char*>(s) : "(null)";
 }
 
-// Loads GL for the current context and checks it is at least 3.3.
-void load_gl(BackendContext& context, const char* backend) {
-  const int version = load_glad(context.proc_address());
-  if (version == 0) {
-    throw ContextError(std::string(backend) +
-                       ": gladLoadGL failed (no GL_VERSION from the current context)");
-  }
-  const std::string renderer = gl_string(GL_RENDERER);
-  const std::string gl_version = gl_string(GL_VERSION);
-  if (GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 33) {
-    throw ContextError(std::string(backend) + ": need OpenGL 3.3, got GL_VERSION \"" + gl_version +
-                       "\" from GL_RENDERER \"" + renderer + "\"");
-  }
-  context.set_gl_strings(renderer, gl_version);
-}
-
 std::unique_ptr<BackendContext> create(Backend backend) {
   std::unique_ptr<BackendContext> context;
   if (backend == Backend::Egl) {
@@ -88,6 +72,21 @@ std::unique_ptr<BackendContext> create(Backend backend) {
 }
 
 }  // namespace
+
+void load_gl(BackendContext& context, const char* backend) {
+  const int version = load_glad(context.proc_address());
+  if (version == 0) {
+    throw ContextError(std::string(backend) +
+                       ": gladLoadGL failed (no GL_VERSION from the current context)");
+  }
+  const std::string renderer = gl_string(GL_RENDERER);
+  const std::string gl_version = gl_string(GL_VERSION);
+  if (GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 33) {
+    throw ContextError(std::string(backend) + ": need OpenGL 3.3, got GL_VERSION \"" + gl_version +
+                       "\" from GL_RENDERER \"" + renderer + "\"");
+  }
+  context.set_gl_strings(renderer, gl_version);
+}
 
 std::string BackendContext::description() const {
   return label_ + ": " + renderer_ + ", OpenGL " + version_;

@@ -7,11 +7,12 @@
 
 #include "app/state.h"
 #include "render/frame_data.h"
+#include "text/font_face.h"
 
 namespace gd {
 
-// One view of a single-view state (euler, quaternion or matrix mode).
-FrameData build_frame(const DemoState& s, int width, int height);
+// One view of a single-view state (euler, quaternion or matrix mode). `font` measures the HUD.
+FrameData build_frame(const DemoState& s, const FontFace& font, int width, int height);
 
 // What the viewer adds that is not part of the state.
 struct Overlay {
@@ -23,8 +24,8 @@ struct Overlay {
 // a single view (the same as build_frame, plus help and status when asked for); for split, a
 // background, the Euler half (left), the quaternion half (right) and an overlay across both
 // (caption, help, status) that does not clear.
-std::vector<FrameData> build_frames(const DemoState& s, int width, int height,
-                                    const Overlay& overlay = {});
+std::vector<FrameData> build_frames(const DemoState& s, const FontFace& font, int width,
+                                    int height, const Overlay& overlay = {});
 
 // View and projection of the orbit camera for a frame size; `hud` shifts the scene right of the
 // HUD panel.

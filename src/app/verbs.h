@@ -1,0 +1,16 @@
+// Internal to the command layer: the verb rows of each topic, in table order. Each topic file
+// holds its rows next to the parse and apply functions they name; app/verb_table.cpp joins them.
+#pragma once
+
+#include <vector>
+
+#include "app/command.h"
+
+namespace gd::verbs {
+
+const std::vector<Verb>& orientation();  // mode, order, frame, euler, turn, rotate, nudge, ...
+const std::vector<Verb>& camera();       // view, orbit, zoom
+const std::vector<Verb>& display();      // hud, caption, help, trail, ghost
+const std::vector<Verb>& timeline();     // defaults, animate, interpolate, and the driver verbs
+
+}  // namespace gd::verbs

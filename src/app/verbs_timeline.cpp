@@ -1,0 +1,93 @@
+// Verbs about time and the course of a scene: timed commands, starting over, and the driver
+// verbs (wait, step, screenshot) that the player or the viewer act on.
+#include "app/animation.h"
+#include "app/verb_args.h"
+#include "app/verbs.h"
+
+namespace gd::verbs {
+
+namespace {
+
+std::string parse_defaults(const Verb::Words& a, std::string_view, Command&) {
+  return expect_args("defaults", 0, a, "defaults");
+}
+
+void apply_defaults(DemoState& s, const Command&) { start_over(s); }
+
+Mode euler_mode(const Command&, Mode) { return Mode::Euler; }
+
+std::string parse_animate(const Verb::Words& a, std::string_view line, Command& c) {
+  if (a.size() < 2)
+    return "'animate' needs a duration and a command: animate SECONDS turn|nudge|rotate ... or "
+           "animate SECONDS repeat N rotate ...";
+  const std::string_view inner = a[1];
+  if (inner != "turn" && inner != "nudge" && inner != "rotate" && inner != "repeat")
+    return "'animate' spreads only turn, nudge, rotate and repeat over time, not " +
+           quoted(inner);
+  // The rest is a command of its own: the same checks and messages.
+  ParsedLine rest = parse_line(line.substr(static_cast<size_t>(inner.data() - line.data())));
+  if (!rest.error.empty()) return rest.error;
+  c.inner = std::make_shared<const Command>(*rest.command());
+  return parse_seconds(a[0], "animate", c.seconds);
+}
+
+void apply_animate(DemoState& s, const Command& c) { start_sweep(s, *c.inner, c.seconds); }
+
+std::string parse_interpolate(const Verb::Words& a, std::string_view, Command& c) {
+  if (auto e = expect_args("interpolate", 4, a, "interpolate SECONDS OUTER MIDDLE INNER");
+      !e.empty())
+    return e;
+  if (auto e = parse_angles(a, 1, c.vec); !e.empty()) return e;
+  return parse_seconds(a[0], "interpolate", c.seconds);
+}
+
+void apply_interpolate(DemoState& s, const Command& c) {
+  start_interpolation(s, c.vec, c.seconds);
+}
+
+std::string parse_wait(const Verb::Words& a, std::string_view, DriverAction& d) {
+  if (auto e = expect_args("wait", 1, a, "wait SECONDS"); !e.empty()) return e;
+  d.kind = DriverAction::Kind::Wait;
+  return parse_seconds(a[0], "wait", d.seconds);
+}
+
+std::string parse_step(const Verb::Words& a, std::string_view, DriverAction& d) {
+  d.kind = DriverAction::Kind::Step;
+  return expect_args("step", 0, a, "step");
+}
+
+std::string parse_screenshot(const Verb::Words& a, std::string_view, DriverAction& d) {
+  if (auto e = expect_args("screenshot", 1, a, "screenshot NAME.png"); !e.empty()) return e;
+  const std::string_view p = a[0];
+  if (p.size() < 5 || p.substr(p.size() - 4) != ".png")
+    return "bad screenshot name " + quoted(p) + ": must end in .png";
+  d.kind = DriverAction::Kind::Screenshot;
+  d.path = std::string(p);
+  return {};
+}
+
+}  // namespace
+
+const std::vector<Verb>& timeline() {
+  static const std::vector<Verb> rows = {
+      state_verb("defaults", "", "everything back to the start state except HUD size and "
+                 "visibility", parse_defaults, apply_defaults)
+          .moving()
+          .changes_mode(euler_mode),
+      state_verb("animate", "SECONDS turn|nudge|rotate|repeat ...",
+                 "spread a turn, nudge or [repeat N] rotate over time", parse_animate,
+                 apply_animate)
+          .moving(),
+      state_verb("interpolate", "SECONDS OUTER MIDDLE INNER",
+                 "to those angles over time: the stack lerps its angles, the quaternion slerps",
+                 parse_interpolate, apply_interpolate)
+          .moving(),
+      driver_verb("wait", "SECONDS", "viewer: pause for a time; headless: no pause", parse_wait),
+      driver_verb("step", "", "viewer: wait for Space; headless: no pause", parse_step),
+      driver_verb("screenshot", "NAME.png",
+                  "write the current frame (relative to the current folder)", parse_screenshot),
+  };
+  return rows;
+}
+
+}  // namespace gd::verbs
