@@ -4,9 +4,10 @@
 
 namespace gd {
 
+// Double precision: float callers round once where they store the value.
 struct SinCos {
-  float s;
-  float c;
+  double s;
+  double c;
 };
 
 SinCos sincos_deg(double degrees);

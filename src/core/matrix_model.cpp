@@ -23,12 +23,22 @@ void MatrixModel::rotate(const glm::mat3& dr, Frame frame) {
 float MatrixModel::orthonormality_error() const { return gd::orthonormality_error(r_); }
 float MatrixModel::det() const { return glm::determinant(r_); }
 
-float orthonormality_error(const glm::mat3& r) {
-  const glm::mat3 e = glm::transpose(r) * r - glm::mat3(1.0f);
-  float sum = 0.0f;
+namespace {
+template <typename T>
+T frobenius_error(const glm::mat<3, 3, T>& r) {
+  const glm::mat<3, 3, T> e = glm::transpose(r) * r - glm::mat<3, 3, T>(T(1));
+  T sum = T(0);
   for (int c = 0; c < 3; ++c)
     for (int k = 0; k < 3; ++k) sum += e[c][k] * e[c][k];
   return std::sqrt(sum);
+}
+}  // namespace
+
+float orthonormality_error(const glm::mat3& r) {
+  return frobenius_error(r);
+}
+double orthonormality_error(const glm::dmat3& r) {
+  return frobenius_error(r);
 }
 
 glm::mat3 orthonormalise(const glm::mat3& r) {

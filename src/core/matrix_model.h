@@ -44,6 +44,7 @@ class MatrixModel {
 };
 
 float orthonormality_error(const glm::mat3& r);
+double orthonormality_error(const glm::dmat3& r);
 // Gram-Schmidt on the columns, starting from the third (the nose axis, +Z) so the direction the
 // aircraft points in is kept exactly and the others are made perpendicular to it.
 glm::mat3 orthonormalise(const glm::mat3& r);
