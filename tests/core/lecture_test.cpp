@@ -4,6 +4,7 @@
 #include <glm/gtx/string_cast.hpp>
 
 #include "core/axis.h"
+#include "core/axis_angle.h"
 #include "core/matrix_model.h"
 #include "core/quaternion_math.h"
 #include "core/quaternion_model.h"
@@ -73,6 +74,15 @@ TEST(Lecture, Example31QuaternionAgreesWithMatrix) {
       m.rotate(axis, deg, f);
     }
     expect_mat_near(glm::mat3_cast(q.q()), m.r());
+    // As axis and angle: 90 degrees about -z (global), about +z (local).
+    const double z = f == Frame::Global ? -1.0 : 1.0;
+    for (const AxisAngle& aa : {axis_angle(glm::dmat3(m.r())), axis_angle(glm::dquat(q.q()))}) {
+      EXPECT_NEAR(aa.axis.x, 0.0, 1e-7);
+      EXPECT_NEAR(aa.axis.y, 0.0, 1e-7);
+      EXPECT_NEAR(aa.axis.z, z, 1e-7);
+      EXPECT_NEAR(aa.degrees, 90.0, 1e-5);  // the float q's rounding, in degrees
+    }
+    EXPECT_EQ(axis_angle(glm::dmat3(m.r())).degrees, 90.0);  // the matrix is exact
   }
 }
 
