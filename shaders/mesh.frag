@@ -17,6 +17,8 @@ void main() {
   if (u_textured) base *= texture(u_texture, v_uv);
   float diffuse = max(dot(n, u_light_dir), 0.0);
   float sky = 0.5 + 0.5 * n.y;  // a little more light from above than below
-  vec3 lit = base.rgb * (0.28 + 0.14 * sky + 0.62 * diffuse);
+  // A fill from below keeps an underside readable on a projector (the belly, nose-up or rolled).
+  float fill = max(-n.y, 0.0);
+  vec3 lit = base.rgb * (0.42 + 0.10 * sky + 0.55 * diffuse + 0.25 * fill);
   o_color = vec4(lit, base.a);
 }

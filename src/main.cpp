@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "app/cli.h"
+#include "app/frame_builder.h"
+#include "app/layout.h"
 #include "app/command.h"
 #include "app/script.h"
 #include "app/state.h"
@@ -25,6 +27,19 @@ int print_state(const gd::Options& o) {
     std::fprintf(stderr, "%s: %d screenshot line(s) skipped: --print-state renders nothing\n",
                  o.script.c_str(), skipped);
   std::fputs(gd::state_json(state).c_str(), stdout);
+  return 0;
+}
+
+int print_layout(const gd::Options& o) {
+  gd::DemoState state;
+  if (!o.script.empty()) {
+    const gd::Script script = gd::load_script(o.script, gd::Mode::Euler);
+    gd::run_script(script, state, [](const gd::DemoState&, const std::string&) {});
+  }
+  gd::Overlay overlay;
+  overlay.scenes = gd::scene_titles();
+  const auto frames = gd::build_frames(state, *gd::hud_font(), o.width, o.height, overlay);
+  std::fputs(gd::layout_json(gd::screen_layout(frames, o.width, o.height)).c_str(), stdout);
   return 0;
 }
 
@@ -53,6 +68,7 @@ int main(int argc, char** argv) {
   // 2. State from the script, then the chosen output.
   try {
     if (o.print_state) return print_state(o);
+    if (o.print_layout) return print_layout(o);
     if (o.headless) return gd::run_headless(o);
 #if GIMBAL_HAVE_GLFW
     return gd::run_viewer(o, gd::model_path(o), gd::scenes_path());

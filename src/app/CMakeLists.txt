@@ -4,10 +4,13 @@ add_library(gimbal_app STATIC
   animation.cpp
   cli.cpp
   hud.cpp
+  hud_text.cpp
   keymap.cpp
   motion.cpp
   player.cpp
+  scene_geometry.cpp
   frame_builder.cpp
+  layout.cpp
   lecture_scenes.cpp
   script.cpp
   session.cpp

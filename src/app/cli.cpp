@@ -28,6 +28,7 @@ Usage:
   gimbal-demo [--model FILE] [--script FILE]                 open the viewer window
   gimbal-demo --headless --out FILE.png [--backend B] [--size WxH] [--model FILE] [--script FILE]
   gimbal-demo --script FILE --print-state                    run a script, print the state as JSON
+  gimbal-demo [--headless] --print-layout [--size WxH] [--script FILE]   print the layout as JSON
 
 Options:
   --headless         render without a window (EGL or OSMesa) and write PNG files
@@ -38,6 +39,8 @@ Options:
   --model FILE       a glTF 2.0 model (.gltf or .glb) instead of the bundled aircraft
   --script FILE      a scenario script: one command per line, see README.md
   --print-state      run --script without any GL context and print one JSON object
+  --print-layout     run --script (if any) and print where everything goes at --size, as JSON:
+                     panels and items, pixel rectangles [left, top, right, bottom]
   --commands         list the script commands, one a line: name, arguments, what it does
   --version          print the version
   -h, --help         print this help
@@ -66,6 +69,8 @@ CliResult parse_cli(const std::vector<std::string>& args) {
       o.commands = true;
     } else if (a == "--print-state") {
       o.print_state = true;
+    } else if (a == "--print-layout") {
+      o.print_layout = true;
     } else if (a == "--headless") {
       o.headless = true;
     } else if (a == "--backend") {
@@ -99,7 +104,9 @@ CliResult parse_cli(const std::vector<std::string>& args) {
   if (o.help || o.version || o.commands) return {o, {}};
   if (o.print_state && o.script.empty()) return fail("--print-state needs --script FILE");
   if (o.print_state && o.headless) return fail("--print-state and --headless do not go together");
-  if (o.headless && o.out.empty()) return fail("--headless needs --out FILE.png");
+  if (o.print_layout && (o.print_state || !o.out.empty()))
+    return fail("--print-layout goes with --size and --script only");
+  if (o.headless && o.out.empty() && !o.print_layout) return fail("--headless needs --out FILE.png");
   if (!o.out.empty() && !o.headless) return fail("--out is for --headless");
   if (!o.out.empty() && (o.out.size() < 5 || o.out.substr(o.out.size() - 4) != ".png"))
     return fail("--out '" + o.out + "': the file name must end in .png");

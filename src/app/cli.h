@@ -12,6 +12,7 @@ struct Options {
   bool version = false;
   bool commands = false;  // list the script commands
   bool print_state = false;
+  bool print_layout = false;
   bool headless = false;
   std::string backend = "auto";  // auto|egl|osmesa
   int width = 1280;

@@ -51,7 +51,7 @@ struct DriverAction {
   std::string path;     // screenshot; empty: the viewer numbers it
   double seconds = 0.0;  // wait
   int scene = 0;        // scene: 1-based number, 0 leaves the scene
-  int step = 0;         // scene: +1 / -1 next / previous instead of a number
+  int step = 0;         // scene: +1 / -1 next / previous instead of a number; step: -1 back
 };
 std::string describe(const DriverAction& a);  // "quit", "scene 3", ... (help rows)
 
@@ -64,12 +64,15 @@ constexpr ModeSet kAllModes = 0xfu;
 // modifiers below, so that a row reads as one sentence.
 struct Verb {
   using Words = std::vector<std::string_view>;
-  // Fills `c` from the words after the verb's name (`line` is the whole line, comment removed,
-  // for verbs that take the rest of it as text); returns the problem, or "" when it parsed.
+  // Fills `c` from the words after the verb's name, up to a comment (`rest` is all of the line
+  // after the name, comment included, for verbs that take text verbatim); returns the problem,
+  // or "" when it parsed.
   using ParseFn = std::string (*)(const Words& args, std::string_view line, Command& c);
   using DriverParseFn = std::string (*)(const Words& args, std::string_view line, DriverAction& a);
   using ApplyFn = void (*)(DemoState& s, const Command& c);
   using NextModeFn = Mode (*)(const Command& c, Mode current);
+  using CheckFn = std::string (*)(const DemoState& s, const Command& c);
+  using SaysFn = std::string (*)(const DemoState& s);
 
   const char* name = "";
   const char* usage = "";  // the argument grammar, e.g. "x|y|z DEGREES"
@@ -82,8 +85,12 @@ struct Verb {
   const char* mode_why = "";   // "accumulates in quaternion and matrix modes"
   const char* mode_hint = "";  // "use 'mode euler' first"
   NextModeFn next_mode = nullptr;  // for verbs that change the mode (script checks follow it)
+  CheckFn check = nullptr;  // what else the state must allow (e.g. room for one more ghost)
+  SaysFn says = nullptr;    // the new setting in words, shown briefly when a key changes it
 
   Verb moving() const;
+  Verb checked(CheckFn f) const;
+  Verb saying(SaysFn f) const;
   Verb only_in(ModeSet m, const char* why, const char* hint) const;
   Verb changes_mode(NextModeFn f) const;
 };
@@ -112,8 +119,12 @@ std::string mode_problem(const Command& c, Mode mode);
 Mode mode_after(const Command& c, Mode current);
 
 // Runs a command. A command that moves the orientation first ends a running animation (a key
-// press skips to its end). Returns mode_problem() and changes nothing when the mode forbids it.
+// press skips to its end). Returns the problem (mode_problem(), or the verb's own check) and
+// changes nothing when there is one.
 std::string apply(DemoState& s, const Command& c);
+// What the verb says about the setting it changed ("frame: local - used by quaternion and
+// matrix modes"), or "" for a verb that says nothing.
+std::string feedback(const DemoState& s, const Command& c);
 
 // Caps that keep a typo from hanging the demo or the CI job.
 constexpr std::uint64_t kMaxRepeat = 100'000'000;

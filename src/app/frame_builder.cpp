@@ -5,278 +5,300 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/hud.h"
+#include "app/layout.h"
 #include "app/palette.h"
+#include "app/scene_geometry.h"
 #include "core/angles.h"
 
 namespace gd {
 
 namespace {
 
-// Split view: each half's camera is this much farther back, the scene is lowered by this much
-// (NDC) below the HUD, and the HUD is this much smaller than in a single view.
-constexpr double kSplitDistance = 1.6;
-constexpr float kSplitLower = 0.24f;
+constexpr float kFovDeg = 38.0f;
+// The stage is framed as the camera sees it from this distance; a camera nearer than that (the
+// mouse wheel, a scripted view) shows it larger, one farther away smaller.
+constexpr double kFramingDistance = 4.2;
+// The main HUD panel's widest share of its view before its text shrinks (then goes compact).
+constexpr float kHudShare = 0.45f, kSplitHudShare = 0.62f;
 constexpr float kSplitHudScale = 0.62f;
+// The smallest room, as a share of a view's shorter side, that the stage is drawn in.
+constexpr float kLeastStage = 0.25f;
 
-// Columns x, y, z of a rotation that takes local +Y to `dir` (dir unit length).
-glm::mat4 align_y(const glm::vec3& dir) {
-  const glm::vec3 helper = std::fabs(dir.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
-  const glm::vec3 x = glm::normalize(glm::cross(helper, dir));
-  const glm::vec3 z = glm::cross(x, dir);
-  return glm::mat4(glm::vec4(x, 0), glm::vec4(dir, 0), glm::vec4(z, 0), glm::vec4(0, 0, 0, 1));
-}
-
-// A rod along `dir` from distance `from` to `to`, of radius `radius`, under `frame`.
-DrawItem rod(const glm::mat4& frame, const glm::vec3& dir, float from, float to, float radius,
-             const glm::vec4& color) {
-  glm::mat4 m = frame * glm::translate(glm::mat4(1.0f), dir * from) * align_y(dir) *
-                glm::scale(glm::mat4(1.0f), glm::vec3(radius, to - from, radius));
-  return {MeshId::Cylinder, m, color};
-}
-
-DrawItem ball(const glm::mat4& frame, const glm::vec3& at, float radius, const glm::vec4& color) {
-  return {MeshId::Sphere,
-          frame * glm::translate(glm::mat4(1.0f), at) * glm::scale(glm::mat4(1.0f), glm::vec3(radius)),
-          color};
-}
-
-// Arrow from the origin along `dir` (not necessarily unit: a drifted matrix shows as a longer or
-// shorter, skewed arrow), shaft radius r.
-void add_arrow(FrameData& f, const glm::mat4& frame, const glm::vec3& dir, float length, float r,
-               const glm::vec4& color) {
-  const float head = 0.12f;
-  f.items.push_back(rod(frame, dir, 0.0f, length - head, r, color));
-  f.items.push_back({MeshId::Cone,
-                     frame * glm::translate(glm::mat4(1.0f), dir * (length - head)) * align_y(dir) *
-                         glm::scale(glm::mat4(1.0f), glm::vec3(r * 2.6f, head, r * 2.6f)),
-                     color});
-}
-
-glm::vec4 dim(glm::vec4 c, float k) { return {glm::vec3(c) * k, c.a}; }
-
-// Ring k lies in the plane of its own axis and the axis of the gimbal it carries; its normal in
-// its own frame is: outer a0 x a1, middle a1 x a2, inner a1 (for proper Euler orders a2 = a0,
-// so the inner ring takes the plane of a0 and the third axis). At zero angles the three rings of
-// a Tait-Bryan order are mutually perpendicular; at lock two of them are coplanar.
-glm::vec3 ring_normal(const EulerOrder& o, int k) {
-  const glm::vec3 a0 = axis_vector(o.axes[0]), a1 = axis_vector(o.axes[1]),
-                  a2 = axis_vector(o.axes[2]);
-  if (k == 0) return glm::normalize(glm::cross(a0, a1));
-  if (k == 1) return glm::normalize(glm::cross(a1, a2));
-  return a1;
-}
-
-void add_rings(FrameData& f, const DemoState& s) {
-  const EulerOrder& o = s.order;
-  const LockInfo lock = lock_info(o, s.angles);
-  static constexpr MeshId kRing[3] = {MeshId::RingOuter, MeshId::RingMiddle, MeshId::RingInner};
-  static constexpr MeshId kHalo[3] = {MeshId::HaloOuter, MeshId::HaloMiddle, MeshId::HaloInner};
-  for (int k = 0; k < 3; ++k) {
-    const glm::mat4 frame(gimbal_frame(o, s.angles, static_cast<Gimbal>(k)));
-    const glm::vec3 axis = axis_vector(o.axes[k]);
-    const glm::vec3 n = ring_normal(o, k);
-    // Torus space: X = the ring's own axle, Z = its normal.
-    const glm::mat4 basis(glm::vec4(axis, 0), glm::vec4(glm::cross(n, axis), 0), glm::vec4(n, 0),
-                          glm::vec4(0, 0, 0, 1));
-    const glm::vec4 color = palette::axis(o.axes[k]);
-    f.items.push_back({kRing[k], frame * basis, color});
-    // The locked pair (outer and inner: their axes line up) gets a yellow halo near lock.
-    if (lock.near && k != 1) f.items.push_back({kHalo[k], frame * basis, glm::vec4(glm::vec3(palette::kLock), 0.45f)});
-    // Axle: from this ring out to the ring (or, for the outer, the stand) that holds it.
-    const float inner_r = kRingRadius[k];
-    const float outer_r = k == 0 ? kRingRadius[0] + 0.28f : kRingRadius[k - 1];
-    for (float side : {1.0f, -1.0f}) {
-      f.items.push_back(rod(frame, side * axis, inner_r - 0.01f, outer_r + 0.01f, 0.014f, color));
-      f.items.push_back(ball(frame, side * axis * inner_r, 0.035f, color));
-    }
-    f.labels.push_back({glm::vec3(frame * glm::vec4(axis * (outer_r + 0.06f), 1.0f)),
-                        std::string(1, axis_letter(o.axes[k])), color, 0.0f});
-  }
-  // The stand the outer axle turns in.
-  const glm::vec3 a0 = axis_vector(o.axes[0]);
-  for (float side : {1.0f, -1.0f})
-    f.items.push_back(ball(glm::mat4(1.0f), side * a0 * (kRingRadius[0] + 0.28f), 0.05f,
-                           dim(palette::axis(o.axes[0]), 0.8f)));
-  if (lock.near) {
-    // The direction no gimbal can turn about, shown as a yellow arrow both ways.
-    add_arrow(f, glm::mat4(1.0f), lock.lost, 1.35f, 0.016f, palette::kLock);
-    add_arrow(f, glm::mat4(1.0f), -lock.lost, 1.35f, 0.016f, palette::kLock);
-    f.labels.push_back({lock.lost * 1.45f, "lost", palette::kLock, 0.0f});
-  }
-}
-
-void add_body_axes(FrameData& f, const glm::mat3& orientation) {
-  const glm::mat4 r(orientation);
-  for (Axis a : {Axis::X, Axis::Y, Axis::Z}) {
-    const glm::vec3 dir = axis_vector(a);
-    add_arrow(f, r, dir, 0.95f, 0.018f, palette::axis(a));
-    f.labels.push_back({glm::vec3(r * glm::vec4(dir * 1.03f, 1.0f)),
-                        std::string(1, static_cast<char>(axis_letter(a) + ('a' - 'A'))),
-                        palette::axis(a), 0.0f});
-  }
-}
-
-void add_world(FrameData& f) {
-  // World axes: thin lines through the origin, labelled at the positive end.
-  for (Axis a : {Axis::X, Axis::Y, Axis::Z}) {
-    const glm::vec3 d = axis_vector(a);
-    const glm::vec4 c = dim(palette::axis(a), 0.85f);
-    f.lines.push_back({-d * 1.7f, dim(c, 0.45f)});
-    f.lines.push_back({glm::vec3(0.0f), dim(c, 0.45f)});
-    f.lines.push_back({glm::vec3(0.0f), c});
-    f.lines.push_back({d * 1.7f, c});
-    f.labels.push_back({d * 1.78f, std::string("+") + axis_letter(a), c, 0.0f});
-  }
-  // Ground grid below everything, so up is obvious.
-  constexpr float kY = -1.45f, kHalf = 4.0f, kStep = 0.5f;
-  for (float t = -kHalf; t <= kHalf + 1e-4f; t += kStep) {
-    const glm::vec4 c = std::fabs(t) < 1e-4f ? dim(palette::kGrid, 1.5f) : palette::kGrid;
-    f.lines.push_back({{t, kY, -kHalf}, c});
-    f.lines.push_back({{t, kY, kHalf}, c});
-    f.lines.push_back({{-kHalf, kY, t}, c});
-    f.lines.push_back({{kHalf, kY, t}, c});
-  }
-}
-
-
-// A nose trail as rods between its points (at most kMaxSegments, evenly thinned), with a ball
-// where it starts.
-void add_trail(FrameData& f, const std::vector<glm::vec3>& pts, const glm::vec4& color,
-               float radius) {
-  constexpr size_t kMaxSegments = 360;
-  if (pts.size() < 2) return;
-  const size_t stride = (pts.size() - 1 + kMaxSegments - 1) / kMaxSegments;
-  f.items.push_back(ball(glm::mat4(1.0f), pts.front(), radius * 2.2f, color));
-  glm::vec3 from = pts.front();
-  for (size_t i = stride; ; i += stride) {
-    const glm::vec3 to = pts[std::min(i, pts.size() - 1)];
-    const float len = glm::distance(from, to);
-    if (len > 1e-6f) {
-      f.items.push_back(rod(glm::translate(glm::mat4(1.0f), from), (to - from) / len, 0.0f, len,
-                            radius, color));
-      f.items.push_back(ball(glm::mat4(1.0f), to, radius, color));
-    }
-    from = to;
-    if (i >= pts.size() - 1) break;
-  }
-}
-
-void add_ghosts(FrameData& f, const DemoState& s) {
-  for (const Ghost& g : s.ghosts) {
-    const glm::mat4 at = glm::translate(glm::mat4(1.0f), g.at);
-    // Beside the aircraft a ghost is solid enough to read; over it, it stays see-through.
-    glm::vec4 color = palette::kGhost;
-    if (glm::length(g.at) > 1.0f) color.a = 0.6f;
-    f.items.push_back(
-        {MeshId::Model, at * glm::mat4(g.r) * glm::scale(glm::mat4(1.0f), glm::vec3(1.1f)), color});
-    if (!g.label.empty())
-      f.labels.push_back({g.at + glm::vec3(0.0f, -0.72f, 0.0f), g.label, palette::kText, 0.0f});
-  }
-}
-
-}  // namespace
-
-void camera_matrices(const Camera& c, bool hud, int width, int height, glm::mat4& view,
-                     glm::mat4& proj) {
+glm::mat4 view_matrix(const Camera& c, double distance) {
   const double yaw = deg_to_rad(c.yaw_deg), pitch = deg_to_rad(c.pitch_deg);
-  const glm::vec3 eye(static_cast<float>(c.distance * std::sin(yaw) * std::cos(pitch)),
-                      static_cast<float>(c.distance * std::sin(pitch)),
-                      static_cast<float>(c.distance * std::cos(yaw) * std::cos(pitch)));
-  view = glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0, 1, 0));
-  const float aspect = static_cast<float>(width) / static_cast<float>(height);
-  proj = glm::perspective(glm::radians(38.0f), aspect, 0.05f, 50.0f);
-  // With the HUD panel on the left of a landscape frame, centre the scene in the space to its right.
-  if (hud && aspect > 1.2f)
-    proj = glm::translate(glm::mat4(1.0f), glm::vec3(0.42f, 0.0f, 0.0f)) * proj;
+  const glm::vec3 eye(static_cast<float>(distance * std::sin(yaw) * std::cos(pitch)),
+                      static_cast<float>(distance * std::sin(pitch)),
+                      static_cast<float>(distance * std::cos(yaw) * std::cos(pitch)));
+  return glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0, 1, 0));
 }
 
-namespace {
+// Text sizes for the window's height and the user's HUD scale, none under the legible minimum.
+struct TextSizes {
+  float main, caption, label, status, help, min;
+};
 
-HudBlock caption_block(const DemoState& s, const FontFace& font, float em, int width) {
-  const TextMetrics m = font.metrics(em * 1.1f);
-  return hud_caption(s, m, caption_width(width, m));
+TextSizes text_sizes(const DemoState& s, const FontFace& font, int height) {
+  const float em = hud_em_px(height, s.hud_scale), min = min_text_em(font, height);
+  const auto at_least = [&](float v) { return std::max(v, min); };
+  return {at_least(em), at_least(em * 1.1f), at_least(em * 0.9f), min, at_least(em * 0.75f), min};
 }
 
-void place_blocks(FrameData& f, const FontFace& font) {
-  for (HudBlock& b : f.hud) place_block(b, font, f.width, f.height);
+Rect rect_of(const HudBlock& b) { return Rect::of(b.rect); }
+
+// A block at em `size`, made smaller (down to `min`) until its panel fits `max_w` x `max_h`.
+template <typename Make>
+HudBlock fitted(const FontFace& font, float size, float min, float max_w, float max_h, int vw,
+                int vh, Make make) {
+  for (;;) {
+    HudBlock b = make(size);
+    place_block(b, font, vw, vh);
+    const Rect r = rect_of(b);
+    if ((r.width() <= max_w && r.height() <= max_h) || size <= min) return b;
+    size = std::max(min, size * 0.92f);
+  }
 }
 
-// One view of the state, showing the model `shown` (euler, quaternion or matrix). In a split view
-// each half sits below its own, smaller HUD.
-FrameData build_view(const DemoState& s, Mode shown, const FontFace& font, int width, int height) {
-  const bool split = s.mode == Mode::Split;
-  FrameData f;
-  f.width = width;
-  f.height = height;
-  // Half-width views of a split: farther back, and lowered by about the HUD's height.
-  Camera camera = s.camera;
-  if (split) camera.distance *= kSplitDistance;
-  camera_matrices(camera, s.hud, width, height, f.view, f.proj);
-  if (split && s.hud)
-    f.proj = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, -kSplitLower, 0.0f)) * f.proj;
+// The main HUD panel of one view, full or compact as asked, at a size that fits its share of the
+// view (its text shrinks down to the legible minimum).
+HudBlock main_block(const DemoState& s, Mode shown, bool compact, const FontFace& font,
+                    const TextSizes& t, int vw, int vh, float bottom_reserve) {
+  const float share = s.mode == Mode::Split ? kSplitHudShare : kHudShare;
+  const float max_w = share * static_cast<float>(vw);
+  const float max_h = static_cast<float>(vh) - bottom_reserve;
+  const float size = s.mode == Mode::Split ? std::max(t.min, t.main * kSplitHudScale) : t.main;
+  return fitted(font, size, t.min, max_w, max_h, vw, vh,
+                [&](float em) { return hud_main(s, shown, em, compact); });
+}
+
+// The text box of a label around its anchor, as the renderer draws it (with its shadow).
+glm::vec4 label_box(const Label& l, const FontFace& font) {
+  const TextMetrics m = font.metrics(l.size_px);
+  const float w = m.measure(l.text), base = 0.35f * m.em;
+  return {w * 0.5f, m.ascent - base, w * 0.5f + 2.0f, m.line_height - m.ascent + base + 2.0f};
+}
+
+// What the camera must keep in the free rectangle: the stage (rings, stand, arrows and their
+// letters in any orientation), the world axes' letters, and the ghosts with their labels.
+std::vector<Keep> keep_list(const FrameData& f, const DemoState& s, const FontFace& font,
+                            float label_em) {
+  const TextMetrics m = font.metrics(label_em);
+  const float margin = 0.5f * m.measure("lost") + 2.0f;
+  std::vector<Keep> keep = {{glm::vec3(0.0f), kStageRadius, glm::vec4(margin, m.em, margin, m.em)}};
+  for (const Label& l : f.labels)
+    if (glm::length(l.world) > kStageRadius) keep.push_back({l.world, 0.0f, label_box(l, font)});
+  for (const Ghost& g : s.ghosts) keep.push_back({g.at, kGhostRadius, glm::vec4(0.0f)});
+  return keep;
+}
+
+// The labels' places on screen, and every item's rectangle.
+void place_items(FrameData& f, const DemoState& s, Mode shown, const FontFace& font,
+                 const std::string& prefix) {
+  const glm::mat4 vp = f.proj * f.view;
+  for (Label& l : f.labels) {
+    l.shown = to_pixels(vp, f.width, f.height, l.world, l.at);
+    if (!l.shown) continue;
+    const glm::vec4 box = label_box(l, font);
+    f.placed.push_back(
+        {prefix + "label " + l.text,
+         {l.at.x - box.x, l.at.y - box.y, l.at.x + box.z, l.at.y + box.w}});
+  }
+  const auto sphere = [&](const std::string& name, const glm::vec3& c, float r) {
+    const Rect q = sphere_rect(f.view, f.proj, f.width, f.height, c, r);
+    f.placed.push_back({prefix + name, {q.l, q.t, q.r, q.b}});
+  };
+  sphere("aircraft", glm::vec3(0.0f), kGhostRadius);
+  if (shown == Mode::Euler) {
+    sphere("gimbal", glm::vec3(0.0f), kStageRadius);
+    const LockInfo lock = lock_info(s.order, s.angles);
+    if (lock.near) {
+      const Rect a = sphere_rect(f.view, f.proj, f.width, f.height, lock.lost * 0.7f, 0.72f);
+      const Rect b = sphere_rect(f.view, f.proj, f.width, f.height, -lock.lost * 0.7f, 0.72f);
+      const Rect u = a.united(b);
+      f.placed.push_back({prefix + "lost arrow", {u.l, u.t, u.r, u.b}});
+    }
+  } else {
+    sphere("body axes", glm::vec3(0.0f), 1.0f);
+  }
+  for (size_t i = 0; i < s.ghosts.size(); ++i)
+    sphere("ghost " + std::to_string(i + 1), s.ghosts[i].at, kGhostRadius);
+}
+
+// The 3D content of one view, showing the model `shown`, framed into `free`.
+void add_scene(FrameData& f, const DemoState& s, Mode shown, const FontFace& font,
+               const TextSizes& t, const Rect& free, const std::string& prefix) {
   add_world(f);
-  // The aircraft: in Euler mode its orientation is the inner ring's frame.
-  // Scaled from a largest extent of 1 to 1.1: a typical aircraft still clears the inner ring.
   const glm::mat3 orientation = s.orientation_in(shown);
+  // Scaled from a largest extent of 1 to 1.1: a typical aircraft still clears the inner ring.
   f.items.push_back({MeshId::Model,
                      glm::mat4(orientation) * glm::scale(glm::mat4(1.0f), glm::vec3(1.1f)),
                      glm::vec4(1.0f)});
   if (shown == Mode::Euler) add_rings(f, s);
   else add_body_axes(f, orientation);
-  // Nothing here unless a scene or key asked for it.
   add_ghosts(f, s);
   const bool euler = shown == Mode::Euler;
   add_trail(f, euler ? s.trail_stack : s.trail_model,
             euler ? palette::kTrailStack : palette::kTrailModel, 0.016f);
   // Each half of a split view shows the other half's path too, thinner and dimmer.
-  if (split)
+  if (s.mode == Mode::Split)
     add_trail(f, euler ? s.trail_model : s.trail_stack,
               dim(euler ? palette::kTrailModel : palette::kTrailStack, 0.7f), 0.008f);
-  const float em = hud_em_px(height, s.hud_scale * (split ? kSplitHudScale : 1.0f));
-  for (Label& l : f.labels) l.size_px = em * 0.9f;
-  if (s.hud) {
-    f.hud.push_back(hud_main(s, shown, em));
-    if (!s.caption.empty() && !split) f.hud.push_back(caption_block(s, font, em, width));
+  // Labels at their size, or at the smallest legible one where that does not fit (a long ghost
+  // label at a large HUD size on a small screen).
+  const glm::mat4 framing = view_matrix(s.camera, kFramingDistance);
+  bool fits = false;
+  for (float size : {t.label, t.min}) {
+    for (Label& l : f.labels) l.size_px = size;
+    f.proj = framed_projection(framing, kFovDeg, f.width, f.height, free,
+                               keep_list(f, s, font, size), &fits);
+    if (fits) break;
   }
-  return f;
+  f.view = view_matrix(s.camera, s.camera.distance);
+  place_items(f, s, shown, font, prefix);
 }
 
+void add_panel(FrameData& f, const HudBlock& b, const std::string& name) {
+  f.panels.push_back({name, b.rect});
+  f.hud.push_back(b);
+}
+
+// The room the stage may take in a view: the largest rectangle that meets no panel, kept a
+// margin away from them and from the edges.
+Rect free_rect(int vw, int vh, const std::vector<Rect>& panels, float margin) {
+  std::vector<Rect> grown;
+  for (const Rect& p : panels) grown.push_back(p.inset(-margin));
+  const Rect area = Rect{0, 0, static_cast<float>(vw), static_cast<float>(vh)}.inset(margin);
+  return largest_free(area, grown);
+}
+
+HudBlock caption_block(const DemoState& s, const FontFace& font, const TextSizes& t, int w, int h) {
+  return fitted(font, t.caption, t.min, static_cast<float>(w), 0.3f * static_cast<float>(h), w, h,
+                [&](float em) {
+                  const TextMetrics m = font.metrics(em);
+                  return hud_caption(s, m, caption_width(w, m));
+                });
+}
+
+HudBlock help_block(const Overlay& overlay, const FontFace& font, const TextSizes& t, int w,
+                    int h) {
+  const float margin = font.metrics(t.min).margin;
+  HudBlock b = fitted(font, t.help, t.min, static_cast<float>(w) - 2 * margin,
+                      static_cast<float>(h) - 2 * margin, w, h,
+                      [&](float em) { return hud_help(overlay.scenes, em); });
+  b.anchor = Anchor::TopLeft;
+  place_block(b, font, w, h);
+  return b;
+}
+
+HudBlock status_block(const Overlay& overlay, const FontFace& font, const TextSizes& t, int w,
+                      int h, float left) {
+  const TextMetrics m = font.metrics(t.status);
+  const float room = std::max(static_cast<float>(w) - left - 2 * m.margin - 2 * m.pad,
+                              0.3f * static_cast<float>(w));
+  HudBlock b = hud_status(overlay.status, m, room);
+  place_block(b, font, w, h);
+  return b;
+}
 
 }  // namespace
 
 FrameData build_frame(const DemoState& s, const FontFace& font, int width, int height) {
-  FrameData f = build_view(s, s.mode, font, width, height);
-  place_blocks(f, font);
+  return build_frames(s, font, width, height)[0];
+}
+
+namespace {
+
+// One view: its own HUD, the window-wide panels it shares (in its own coordinates), the stage.
+FrameData build_view(const DemoState& s, Mode shown, const FontFace& font, const TextSizes& t,
+                     int x, int width, int height, const std::vector<Rect>& shared,
+                     float bottom_reserve, const std::string& prefix) {
+  FrameData f;
+  f.x = x;
+  f.width = width;
+  f.height = height;
+  const float margin = font.metrics(t.min).margin;
+  Rect free = free_rect(width, height, shared, margin);
+  if (s.hud && !s.help) {
+    // The full panel, unless it leaves the stage less than half the view's height and the
+    // compact one leaves more (small screens, split halves).
+    const auto room_with = [&](const HudBlock& b) {
+      std::vector<Rect> panels = shared;
+      panels.push_back(rect_of(b));
+      return free_rect(width, height, panels, margin);
+    };
+    const auto side = [](const Rect& r) { return std::min(r.width(), r.height()); };
+    HudBlock b = main_block(s, shown, s.hud_compact, font, t, width, height, bottom_reserve);
+    free = room_with(b);
+    if (!s.hud_compact && side(free) < 0.5f * static_cast<float>(height)) {
+      const HudBlock c = main_block(s, shown, true, font, t, width, height, bottom_reserve);
+      const Rect compact_free = room_with(c);
+      if (side(compact_free) > side(free)) {
+        b = c;
+        free = compact_free;
+      }
+    }
+    add_panel(f, b, prefix.empty() ? "hud" : "hud " + std::string(mode_name(shown)));
+  }
+  // Where the panels leave the stage next to no room (the help overlay on a narrow screen, at a
+  // large HUD size), the view shows no stage rather than one under a panel.
+  const float room = std::min(free.width(), free.height());
+  if (room >= kLeastStage * static_cast<float>(std::min(width, height)))
+    add_scene(f, s, shown, font, t, free, prefix);
   return f;
 }
 
+}  // namespace
+
 std::vector<FrameData> build_frames(const DemoState& s, const FontFace& font, int width,
                                     int height, const Overlay& overlay) {
+  if (s.blank) {
+    FrameData black;
+    black.width = width;
+    black.height = height;
+    black.clear = {0.0f, 0.0f, 0.0f, 1.0f};
+    return {black};
+  }
+  const TextSizes t = text_sizes(s, font, height);
+  const float margin = font.metrics(t.min).margin;
+  // Window-wide panels first: the views are framed around them.
+  FrameData over;
+  over.width = width;
+  over.height = height;
+  over.clear_first = false;
+  float bottom_reserve = 2 * margin;
+  if (s.hud && !s.caption.empty()) {
+    const HudBlock c = caption_block(s, font, t, width, height);
+    bottom_reserve = static_cast<float>(height) - c.rect.y + margin;
+    add_panel(over, c, "caption");
+  }
+  if (s.help) add_panel(over, help_block(overlay, font, t, width, height), "help");
   std::vector<FrameData> frames;
-  const float em = hud_em_px(height, s.hud_scale);
-  // Help and the viewer's status go over everything: into the single view, or into an overlay
-  // across both halves of a split view.
-  const auto add_overlay = [&](FrameData& f, bool split) {
-    if (s.help) f.hud.push_back(hud_help(overlay.scenes, em * 0.75f));
-    if (overlay.status.empty()) return;
-    f.hud.push_back(hud_status(overlay.status, em * 0.6f));
-    if (!split) return;
-    // Top right belongs to the quaternion half's HUD: bottom left, above the caption.
-    HudBlock& b = f.hud.back();
-    b.anchor = Anchor::BottomLeft;
-    for (const HudBlock& other : f.hud) {
-      if (other.anchor != Anchor::BottomCentre || other.lines.empty()) continue;
-      const TextMetrics m = font.metrics(other.size_px);
-      b.offset.y = -(m.panel_height(other.lines.size()) + m.margin);
-    }
-  };
   if (s.mode != Mode::Split) {
-    frames.push_back(build_view(s, s.mode, font, width, height));
-    add_overlay(frames.back(), false);
-    place_blocks(frames.back(), font);
+    std::vector<Rect> shared;
+    for (const NamedRect& p : over.panels) shared.push_back(Rect::of(p.rect));
+    // The status line goes right of the HUD: place the view (and its HUD) first without it.
+    FrameData f = build_view(s, s.mode, font, t, 0, width, height, shared, bottom_reserve, "");
+    if (!overlay.status.empty()) {
+      float left = 0.0f;  // right of the HUD or the help, whichever is there
+      for (const NamedRect& p : f.panels) left = std::max(left, p.rect.z);
+      for (const NamedRect& p : over.panels) if (p.name == "help") left = std::max(left, p.rect.z);
+      add_panel(over, status_block(overlay, font, t, width, height, left), "status");
+      shared.push_back(Rect::of(over.panels.back().rect));
+      f = build_view(s, s.mode, font, t, 0, width, height, shared, bottom_reserve, "");
+    }
+    for (const HudBlock& b : over.hud) f.hud.push_back(b);
+    for (const NamedRect& p : over.panels) f.panels.push_back(p);
+    frames.push_back(std::move(f));
     return frames;
   }
-  // Split: a dark background shows as a two-pixel divider between the halves.
+  // Split: a dark background shows as a two-pixel divider between the halves; the status goes
+  // bottom left, above the caption (top right belongs to the quaternion half's HUD).
+  if (!overlay.status.empty()) {
+    HudBlock b = status_block(overlay, font, t, width, height, 0.5f * static_cast<float>(width));
+    b.anchor = Anchor::BottomLeft;
+    b.offset.y = -(bottom_reserve - 2 * margin);
+    place_block(b, font, width, height);
+    add_panel(over, b, "status");
+  }
   FrameData back;
   back.width = width;
   back.height = height;
@@ -284,17 +306,21 @@ std::vector<FrameData> build_frames(const DemoState& s, const FontFace& font, in
   frames.push_back(back);
   const int left_w = std::max(1, width / 2 - 1);
   const int right_x = std::min(width - 1, width / 2 + 1);
-  frames.push_back(build_view(s, Mode::Euler, font, left_w, height));
-  frames.push_back(build_view(s, Mode::Quaternion, font, width - right_x, height));
-  frames.back().x = right_x;
-  FrameData over;
-  over.width = width;
-  over.height = height;
-  over.clear_first = false;
-  if (s.hud && !s.caption.empty()) over.hud.push_back(caption_block(s, font, em, width));
-  add_overlay(over, true);
-  frames.push_back(over);
-  for (FrameData& f : frames) place_blocks(f, font);
+  const struct {
+    Mode mode;
+    int x, w;
+  } halves[] = {{Mode::Euler, 0, left_w}, {Mode::Quaternion, right_x, width - right_x}};
+  for (const auto& h : halves) {
+    std::vector<Rect> shared;
+    for (const NamedRect& p : over.panels)
+      shared.push_back(Rect::of(p.rect).moved(-static_cast<float>(h.x), 0.0f));
+    const std::string name = mode_name(h.mode);
+    frames.push_back(
+        build_view(s, h.mode, font, t, h.x, h.w, height, shared, bottom_reserve, name + ": "));
+    frames.back().panels.insert(frames.back().panels.begin(),
+                                {"view " + name, {0, 0, static_cast<float>(h.w), static_cast<float>(height)}});
+  }
+  frames.push_back(std::move(over));
   return frames;
 }
 

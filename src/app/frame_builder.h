@@ -11,7 +11,8 @@
 
 namespace gd {
 
-// One view of a single-view state (euler, quaternion or matrix mode). `font` measures the HUD.
+// The frame of a single-view state (euler, quaternion or matrix mode), with its layout: panels
+// placed, the stage framed into the room they leave. `font` measures the HUD.
 FrameData build_frame(const DemoState& s, const FontFace& font, int width, int height);
 
 // What the viewer adds that is not part of the state.
@@ -26,10 +27,5 @@ struct Overlay {
 // (caption, help, status) that does not clear.
 std::vector<FrameData> build_frames(const DemoState& s, const FontFace& font, int width,
                                     int height, const Overlay& overlay = {});
-
-// View and projection of the orbit camera for a frame size; `hud` shifts the scene right of the
-// HUD panel.
-void camera_matrices(const Camera& camera, bool hud, int width, int height, glm::mat4& view,
-                     glm::mat4& proj);
 
 }  // namespace gd

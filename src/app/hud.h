@@ -10,25 +10,38 @@
 
 namespace gd {
 
-// The main panel (top left): mode, frame, order and its reading, angles, lock, q, R, errors, for
-// the model `shown` (s.mode, or one half of a split view: euler or quaternion).
-HudBlock hud_main(const DemoState& s, Mode shown, float size_px);
-// The caption line (bottom centre), empty lines when there is none. A caption wider than
-// max_width pixels (0: no limit) is broken at spaces into several lines.
-HudBlock hud_caption(const DemoState& s, const TextMetrics& m, float max_width = 0.0f);
+// The main panel (top left) for the model `shown` (s.mode, or one half of a split view: euler
+// or quaternion): full (order and reading, angles, lock, q, R, errors) or compact (the essentials).
+// Lines are at most kHudColumns characters: the panel is a narrow column.
+constexpr size_t kHudColumns = 26;
+HudBlock hud_main(const DemoState& s, Mode shown, float size_px, bool compact);
+
+// The caption (bottom centre): its words in balanced lines no wider than max_width pixels.
+HudBlock hud_caption(const DemoState& s, const TextMetrics& m, float max_width);
 // How wide a caption's text may be across a frame of this width.
 float caption_width(int frame_width, const TextMetrics& m);
+
+// The key overlay: every row of the key table, then the lecture scenes by number. Opaque.
+HudBlock hud_help(const std::vector<std::string>& scenes, float size_px);
+// The viewer's own lines (top right, not part of the state): first dim, the rest in yellow, each
+// wrapped to max_width pixels.
+HudBlock hud_status(const std::vector<std::string>& lines, const TextMetrics& m,
+                    float max_width);
 
 // Sets b.rect: the block's panel in a frame of this size, from its anchor, offset and lines.
 void place_block(HudBlock& b, const FontFace& font, int frame_width, int frame_height);
 
-// The key overlay (centre): every key of app/keymap.h, then the lecture scenes by number.
-HudBlock hud_help(const std::vector<std::string>& scenes, float size_px);
-// The viewer's own lines (top right, not part of the state): first dim, the rest in yellow.
-HudBlock hud_status(const std::vector<std::string>& lines, float size_px);
-
-// Em size for a frame height: 0.036 H, times the user's scale. (DejaVu Sans Mono's cap height is
-// 0.729 em: 2.6% of the image height, the projector minimum being 2.5%.)
+// Em sizes: the requested size for a frame height (0.036 H times the HUD scale), and the
+// smallest size whose lines are 3% of the frame's height (legible from the back of a hall).
 float hud_em_px(int frame_height, float scale);
+float min_text_em(const FontFace& font, int frame_height);
+
+// Text broken at spaces into lines of at most `columns` characters, later lines indented; and
+// into balanced lines of at most max_width pixels (as few lines as fit, each as even as that
+// number of lines allows).
+std::vector<std::string> wrap_words(const std::string& text, size_t columns,
+                                    const std::string& indent);
+std::vector<std::string> balanced_lines(const std::string& text, const TextMetrics& m,
+                                        float max_width);
 
 }  // namespace gd

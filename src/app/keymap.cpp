@@ -22,6 +22,9 @@ std::string key_name(Key k) {
     case Key::Plus: return "+";
     case Key::F1: return "F1";
     case Key::Home: return "Home";
+    case Key::PageUp: return "PgUp";
+    case Key::PageDown: return "PgDn";
+    case Key::Period: return ".";
     default: return "?";
   }
 }
@@ -93,11 +96,12 @@ std::vector<KeyBinding> make_table() {
   t.push_back(bind(Key::O, true, false, "order previous", "all 12 rotation orders"));
   t.push_back(bind(Key::R, false, false, "reset", "the orientation"));
   t.push_back(bind(Key::N, false, false, "renormalise toggle", "the quaternion's length"));
-  t.push_back(bind(Key::B, false, false, "orthonormalise toggle", "the matrix"));
+  t.push_back(bind(Key::U, false, false, "orthonormalise toggle", "the matrix"));
   t.push_back(bind(Key::F, false, false, "follow toggle", "split: stack follows q"));
   t.push_back(bind(Key::T, false, false, "trail toggle", "nose trail"));
   t.push_back(bind(Key::Plus, false, true, "hud bigger", "HUD size"));
   t.push_back(bind(Key::Minus, false, true, "hud smaller", "HUD size"));
+  t.push_back(bind(Key::V, false, false, "hud detail", "HUD: compact / full"));
   t.push_back(act(Key::P, false, action(Kind::Screenshot), "gimbal-demo-NNNN.png here"));
   t.push_back(bind(Key::C, false, false, "view three-quarter", "the default view"));
   t.push_back(bind(Key::Home, false, false, "view three-quarter", "the default view"));
@@ -109,6 +113,11 @@ std::vector<KeyBinding> make_table() {
   t.push_back(act(Key::L, true, action(Kind::Scene, 0, -1), "lecture scenes in turn"));
   t.push_back(act(Key::Space, false, action(Kind::Step), "next step, or skip ahead"));
   t.push_back(act(Key::Enter, false, action(Kind::Step), "next step, or skip ahead"));
+  // What a presenter remote sends: PgDn / PgUp, and B or '.' to blank the screen.
+  t.push_back(act(Key::PageDown, false, action(Kind::Step), "remote: next / previous step"));
+  t.push_back(act(Key::PageUp, false, action(Kind::Step, 0, -1), "remote: next / previous step"));
+  t.push_back(bind(Key::B, false, false, "blank toggle", "black screen (remote)"));
+  t.push_back(bind(Key::Period, false, false, "blank toggle", "black screen (remote)"));
   t.push_back(bind(Key::H, false, false, "help toggle", "this help"));
   t.push_back(bind(Key::F1, false, false, "help toggle", "this help"));
   t.push_back(act(Key::Escape, false, action(Kind::Quit), "close the window"));

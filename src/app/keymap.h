@@ -17,7 +17,7 @@ enum class Key {
   Unknown,
   A, B, C, D, E, F, G, H, I, J, K, L, M, N, O, P, Q, R, S, T, U, V, W, X, Y, Z,
   Num0, Num1, Num2, Num3, Num4, Num5, Num6, Num7, Num8, Num9,
-  Space, Enter, Escape, Tab, Minus, Plus, F1, Home,
+  Space, Enter, Escape, Tab, Minus, Plus, F1, Home, PageUp, PageDown, Period,
 };
 std::string key_name(Key k);  // "W", "Space", "Esc", "+", ...
 

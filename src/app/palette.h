@@ -20,7 +20,8 @@ inline glm::vec4 axis(Axis a) {
 inline const glm::vec4 kLock{0.941f, 0.894f, 0.259f, 1.0f};  // yellow #F0E442: lock, warnings
 inline const glm::vec4 kText{0.93f, 0.93f, 0.93f, 1.0f};
 inline const glm::vec4 kDim{0.62f, 0.64f, 0.68f, 1.0f};
-inline const glm::vec4 kGrid{0.30f, 0.32f, 0.36f, 1.0f};
+// Dim enough that the aircraft's belly and canopy stand out from it 3:1 (tests/golden/contrast).
+inline const glm::vec4 kGrid{0.21f, 0.22f, 0.25f, 1.0f};
 // Nose trails: the Euler stack's path and the quaternion's (or matrix's) path, Okabe-Ito reddish
 // purple #CC79A7 and orange #E69F00, apart from the three axis colours and the lock yellow.
 inline const glm::vec4 kTrailStack{0.800f, 0.475f, 0.655f, 1.0f};

@@ -60,6 +60,20 @@ void Player::act(const DriverAction& a, const DemoState& s, const ScreenshotFn& 
   }
 }
 
+void Player::seek_step(int n) {
+  next_ = 0;
+  steps_done_ = 0;
+  wait_left_ = 0;
+  at_step_ = false;
+  if (n <= 0) return;
+  while (next_ < script_.lines.size() && steps_done_ < n) {
+    const DriverAction* a = script_.lines[next_++].action();
+    if (a && a->kind == DriverAction::Kind::Step) ++steps_done_;
+  }
+  if (steps_done_ == n && n <= steps_total_) at_step_ = true;
+  else next_ = script_.lines.size();
+}
+
 void Player::skip(DemoState& s) {
   if (at_step_) {
     at_step_ = false;

@@ -22,6 +22,9 @@ class Player {
 
   // The step key: releases a `step` pause, or else ends the wait or the animation in progress.
   void skip(DemoState& s);
+  // Puts the player at its n-th `step` line (1-based), paused there, or at the start (0) or the
+  // end (steps_total() + 1); the caller sets the state that goes with it.
+  void seek_step(int n);
 
   bool paused_at_step() const { return at_step_; }
   bool needs_time(const DemoState& s) const { return wait_left_ > 0 || s.animation.has_value(); }

@@ -2,14 +2,20 @@
 // being played, and the commands that act beyond the state (quit, screenshot, scenes, steps).
 // The viewer feeds it key and mouse commands and time, and draws state(); tests drive it the same
 // way with no window at all.
+//
+// A scene's steps are absolute: each `step` has the state the script gives there, computed when
+// the scene starts, and reaching it (forwards or back) shows exactly that, whatever keys were
+// pressed before. Keys still act between steps; a key that changes the state while a scene plays
+// first takes the scene to its next step, so that no later line runs on a state it was not
+// written for.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "app/keymap.h"
-#include "app/player.h"
 #include "app/lecture_scenes.h"
+#include "app/player.h"
 
 namespace gd {
 
@@ -24,12 +30,16 @@ class Session {
   // Plays a script from the current state (the --script file: it sets the starting state, and
   // its waits, steps and animations play as in a scene).
   void play(Script script);
+  // The --script file edited: played again from the same start, back at the step it was at.
+  // False (nothing changes) while a lecture scene plays instead.
+  bool reload(Script script);
 
   struct Result {
     bool changed = false;    // redraw
     bool quit = false;       // close the window
     std::string screenshot;  // non-empty: write one; "*" means the next numbered file
-    std::string message;     // show briefly (an error, a missing scene)
+    std::string message;     // show briefly: an error, a missing scene
+    std::string note;        // show briefly: what a key changed ("frame: local")
   };
   // One key or mouse input (app/keymap.h): a state command, or an action of the viewer's.
   Result handle(const Input& in);
@@ -50,11 +60,18 @@ class Session {
  private:
   Result start_scene(int number);
   Result choose_scene(const DriverAction& a);
+  void start(Script script);
+  Result step_forward();
+  Result step_back();
+  void go_to_step(int n);  // 0: the start (plays from there), total + 1: the end
+  bool playing() const;    // a scene or script runs between two steps
 
   std::vector<SceneFile> scenes_;
   DemoState state_;
   Player player_;
   int scene_ = 0;  // 1-based; 0 when the player holds the --script file or nothing
+  DemoState start_;                     // where the script starts
+  std::vector<DemoState> at_step_;      // the state at each step, then at the end
 };
 
 }  // namespace gd

@@ -57,6 +57,7 @@ struct Ghost {
   std::string label;
 };
 constexpr size_t kMaxGhosts = 8;
+constexpr double kMaxGhostPlace = 2.5;  // each coordinate of a ghost's place, world units
 constexpr size_t kMaxTrailPoints = 20000;
 // The trail follows a point this far out along the nose axis (+Z), just ahead of the spinner.
 constexpr float kNoseTip = 0.62f;
@@ -82,6 +83,8 @@ struct DemoState {
   // Each of these shows on screen only when set.
   std::string note;  // a warning under the HUD, e.g. a nudge about an axis the order lacks
   bool help = false;  // the key overlay
+  bool hud_compact = false;  // the main HUD panel shows the essentials only
+  bool blank = false;  // the screen is black (a presenter remote's blank key)
   bool follow = false;  // split: the stack follows the quaternion (the angles it would need)
   bool trail = false;  // record the nose tip of the stack and of the accumulated model
   std::vector<glm::vec3> trail_stack, trail_model;

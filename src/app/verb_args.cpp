@@ -1,8 +1,11 @@
 #include "app/verb_args.h"
 
+#include "text/font_face.h"
+
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace gd {
@@ -133,11 +136,33 @@ std::string parse_switch(std::string_view w, const char* one_shot, std::string_v
   return {};
 }
 
-std::string text_from(std::string_view line, std::string_view word) {
-  std::string_view rest = line.substr(static_cast<size_t>(word.data() - line.data()));
+std::string_view rest_from(std::string_view text, std::string_view word) {
+  return text.substr(static_cast<size_t>(word.data() - text.data()));
+}
+
+std::string trimmed(std::string_view rest) {
   while (!rest.empty() && is_space(rest.front())) rest.remove_prefix(1);
   while (!rest.empty() && is_space(rest.back())) rest.remove_suffix(1);
   return std::string(rest);
+}
+
+std::string drawable_text(const std::string& text, const char* what) {
+  const std::shared_ptr<const FontFace> font = hud_font();
+  const std::vector<std::uint32_t> cps = decode_utf8(text);
+  for (size_t i = 0, at = 0; i < cps.size(); ++i) {
+    const std::uint32_t cp = cps[i];
+    char code[16];
+    std::snprintf(code, sizeof code, "U+%04X", cp);
+    if (cp == 0xFFFD && text.compare(at, 3, "\xef\xbf\xbd") != 0)
+      return std::string(what) + ": not UTF-8 text (a byte that starts no character)";
+    // The character itself, as the line had it (control characters shown as \xNN).
+    const size_t len = cp < 0x80 ? 1 : cp < 0x800 ? 2 : cp < 0x10000 ? 3 : 4;
+    if (!font->can_draw(cp))
+      return std::string(what) + ": " + code + " " + quoted(text.substr(at, len)) +
+             " is not in the HUD font";
+    at += len;
+  }
+  return {};
 }
 
 }  // namespace gd

@@ -43,7 +43,11 @@ std::string parse_angles(const Verb::Words& args, size_t first, glm::dvec3& out)
 std::string parse_switch(std::string_view w, const char* one_shot, std::string_view choices,
                          Switch& out);
 
-// The rest of `line` after `word` (which points into it), spaces trimmed: captions and labels.
-std::string text_from(std::string_view line, std::string_view word);
+// `text` from `word` (which points into it) to its end; and a text with its spaces trimmed.
+std::string_view rest_from(std::string_view text, std::string_view word);
+std::string trimmed(std::string_view text);
+// "" when the HUD font draws every character of `text` (a caption, a label), else what is not,
+// e.g. "caption: U+263A '\xe2\x98\xba' is not in the HUD font".
+std::string drawable_text(const std::string& text, const char* what);
 
 }  // namespace gd

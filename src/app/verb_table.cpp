@@ -41,6 +41,18 @@ Verb Verb::only_in(ModeSet m, const char* why, const char* hint) const {
   return v;
 }
 
+Verb Verb::checked(CheckFn f) const {
+  Verb v = *this;
+  v.check = f;
+  return v;
+}
+
+Verb Verb::saying(SaysFn f) const {
+  Verb v = *this;
+  v.says = f;
+  return v;
+}
+
 Verb Verb::changes_mode(NextModeFn f) const {
   Verb v = *this;
   v.next_mode = f;
@@ -78,7 +90,7 @@ std::string describe(const DriverAction& a) {
     case DriverAction::Kind::Screenshot:
       return "screenshot " + (a.path.empty() ? std::string("(numbered)") : a.path);
     case DriverAction::Kind::Wait: return "wait";
-    case DriverAction::Kind::Step: return "step";
+    case DriverAction::Kind::Step: return a.step < 0 ? "step back" : "step";
     case DriverAction::Kind::Scene:
       if (a.step != 0) return a.step > 0 ? "next scene" : "previous scene";
       return a.scene == 0 ? "leave the scene" : "scene " + std::to_string(a.scene);
@@ -98,6 +110,7 @@ std::string unknown(std::string_view name) {
 }  // namespace
 
 ParsedLine parse_line(std::string_view line) {
+  const std::string_view whole = line;
   if (const size_t hash = line.find('#'); hash != std::string_view::npos)
     line = line.substr(0, hash);
   const std::vector<std::string_view> words = split_words(line);
@@ -109,15 +122,18 @@ ParsedLine parse_line(std::string_view line) {
     return r;
   }
   const Verb::Words args(words.begin() + 1, words.end());
+  // Everything after the verb's name, comment included (captions take it verbatim).
+  const std::string_view rest = whole.substr(static_cast<size_t>(
+      words[0].data() + words[0].size() - whole.data()));
   if (verb->driver) {
     DriverAction a;
-    r.error = verb->driver(args, line, a);
+    r.error = verb->driver(args, rest, a);
     if (r.error.empty()) r.what = std::move(a);
     return r;
   }
   Command c;
   c.verb = verb;
-  r.error = verb->parse(args, line, c);
+  r.error = verb->parse(args, rest, c);
   if (r.error.empty()) r.what = std::move(c);
   return r;
 }
@@ -136,6 +152,9 @@ Mode mode_after(const Command& c, Mode current) {
 
 std::string apply(DemoState& s, const Command& c) {
   if (std::string p = mode_problem(c, s.mode); !p.empty()) return p;
+  if (c.verb->check) {
+    if (std::string p = c.verb->check(s, c); !p.empty()) return p;
+  }
   const bool moves = c.verb->moves;
   if (moves) {
     finish_animation(s);
@@ -147,6 +166,10 @@ std::string apply(DemoState& s, const Command& c) {
     record_trail(s);
   }
   return {};
+}
+
+std::string feedback(const DemoState& s, const Command& c) {
+  return c.verb->says ? c.verb->says(s) : std::string();
 }
 
 }  // namespace gd

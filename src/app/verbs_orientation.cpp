@@ -236,6 +236,37 @@ void apply_follow(DemoState& s, const Command& c) {
   record_trail(s);
 }
 
+// What a switch key now does, and where it does nothing in this mode, why.
+std::string used_by(const DemoState& s, ModeSet modes, const char* where) {
+  return modes & mode_bit(s.mode) ? std::string() : std::string(" - used by ") + where;
+}
+
+std::string says_mode(const DemoState& s) { return std::string("mode: ") + mode_name(s.mode); }
+
+std::string says_order(const DemoState& s) {
+  return "order: " + s.order.name() + (s.order.is_proper() ? " (proper Euler)" : " (Tait-Bryan)");
+}
+
+std::string says_frame(const DemoState& s) {
+  return std::string("frame: ") + frame_name(s.frame) +
+         used_by(s, kAccumulatingModes, "quaternion and matrix modes");
+}
+
+std::string says_renormalise(const DemoState& s) {
+  return std::string("renormalise: ") + (s.quat.renormalise_enabled() ? "on" : "off") +
+         used_by(s, mode_bit(Mode::Quaternion) | mode_bit(Mode::Split), "quaternion mode");
+}
+
+std::string says_orthonormalise(const DemoState& s) {
+  return std::string("re-orthonormalise: ") + (s.matrix.orthonormalise_enabled() ? "on" : "off") +
+         used_by(s, mode_bit(Mode::Matrix), "matrix mode");
+}
+
+std::string says_follow(const DemoState& s) {
+  return std::string("follow: ") + (s.follow ? "on" : "off") +
+         used_by(s, mode_bit(Mode::Split), "split view");
+}
+
 }  // namespace
 
 const std::vector<Verb>& orientation() {
@@ -245,14 +276,17 @@ const std::vector<Verb>& orientation() {
                  "the current orientation",
                  parse_mode, apply_mode)
           .moving()
-          .changes_mode(mode_of),
+          .changes_mode(mode_of)
+          .saying(says_mode),
       state_verb("order", "XYZ|XZY|YXZ|YZX|ZXY|ZYX|XYX|XZX|YXY|YZY|ZXZ|ZYZ|next|previous",
                  "rotation order of the stack (the angles stay); next/previous cycle all 12",
                  parse_order_verb, apply_order)
-          .moving(),
+          .moving()
+          .saying(says_order),
       state_verb("frame", "global|local|toggle", "frame of reference for rotate and nudge",
                  parse_frame_verb, apply_frame)
-          .moving(),
+          .moving()
+          .saying(says_frame),
       state_verb("euler", "OUTER MIDDLE INNER", "set the stack's angles, degrees", parse_euler,
                  apply_euler)
           .moving()
@@ -281,18 +315,21 @@ const std::vector<Verb>& orientation() {
       state_verb("renormalise", "on|off|toggle|now",
                  "quaternion renormalisation (on by default); now: once; toggled on: at once",
                  parse_cure, apply_renormalise)
-          .moving(),
+          .moving()
+          .saying(says_renormalise),
       state_verb("orthonormalise", "on|off|toggle|now",
                  "matrix re-orthonormalisation after every update (off by default); now: once",
                  parse_cure, apply_orthonormalise)
-          .moving(),
+          .moving()
+          .saying(says_orthonormalise),
       state_verb("exaggerate", "off|BITS",
                  "round every matrix product to BITS (4 to 23) mantissa bits; labelled on screen",
                  parse_exaggerate, apply_exaggerate)
           .moving(),
       state_verb("follow", "on|off|toggle",
                  "split view: the stack follows the quaternion (the wild swing near lock)",
-                 parse_follow, apply_follow),
+                 parse_follow, apply_follow)
+          .saying(says_follow),
   };
   return rows;
 }

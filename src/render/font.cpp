@@ -1,8 +1,7 @@
 #include "render/font.h"
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 #include <stb_truetype.h>  // implemented in text/font_face.cpp
@@ -10,38 +9,51 @@
 namespace gd {
 
 namespace {
-constexpr int kFirst = 32;
-constexpr int kCount = 224;  // 32..255: ASCII and Latin-1 (degree sign, multiplication sign)
 constexpr int kSolidRows = 4;
+constexpr int kColumns = 16;
 }  // namespace
 
-FontAtlas::FontAtlas(const FontFace& face, float em_px) : metrics_(face.metrics(em_px)) {
+FontAtlas::FontAtlas(const FontFace& face, float em_px)
+    : metrics_(face.metrics(em_px)), face_(&face) {
   const float em = metrics_.em;
   const std::string& name = face.name();
   const std::vector<std::uint8_t>& ttf = face.ttf();
 
-  // Square-ish atlas sized for 224 glyphs of this size, rounded up to a multiple of 64.
+  // Sixteen glyph cells a row, as many rows as the face's glyphs need, rounded up to 64 pixels.
+  std::vector<int> code_points(face.drawable().begin(), face.drawable().end());
+  const int count = static_cast<int>(code_points.size());
   const int cell = static_cast<int>(std::ceil(em * 1.3f)) + 2;
-  width_ = ((cell * 16 + 63) / 64) * 64;
-  packed_height_ = ((cell * 15 + 63) / 64) * 64;
+  width_ = ((cell * kColumns + 63) / 64) * 64;
+  packed_height_ = ((cell * ((count + kColumns - 1) / kColumns) + 63) / 64) * 64;
   height_ = packed_height_ + kSolidRows;
   pixels_.assign(static_cast<size_t>(width_) * static_cast<size_t>(height_), 0);
 
-  std::vector<stbtt_packedchar> chars(kCount);
+  std::vector<stbtt_packedchar> chars(static_cast<size_t>(count));
+  stbtt_pack_range range{};
+  range.font_size = STBTT_POINT_SIZE(em);
+  range.array_of_unicode_codepoints = code_points.data();
+  range.num_chars = count;
+  range.chardata_for_range = chars.data();
   stbtt_pack_context pc;
   if (!stbtt_PackBegin(&pc, pixels_.data(), width_, packed_height_, width_, 1, nullptr))
     throw std::runtime_error(name + ": cannot start packing the font atlas");
   stbtt_PackSetOversampling(&pc, 1, 1);  // no oversampling: exact, deterministic coverage
-  const int ok = stbtt_PackFontRange(&pc, ttf.data(), 0, STBTT_POINT_SIZE(em), kFirst, kCount,
-                                     chars.data());
+  const int ok = stbtt_PackFontRanges(&pc, ttf.data(), 0, &range, 1);
   stbtt_PackEnd(&pc);
   if (!ok) throw std::runtime_error(name + ": font atlas too small for size " + std::to_string(em));
   // Rows below the packed area are solid: panels sample them.
   for (size_t i = static_cast<size_t>(width_) * static_cast<size_t>(packed_height_); i < pixels_.size(); ++i)
     pixels_[i] = 255;
-  glyphs_.reserve(kCount);
+  glyphs_.reserve(chars.size());
   for (const stbtt_packedchar& c : chars)
     glyphs_.push_back({c.x0, c.y0, c.x1, c.y1, c.xoff, c.yoff, c.xadvance, c.xoff2, c.yoff2});
+}
+
+size_t FontAtlas::glyph_index(std::uint32_t cp) const {
+  const std::vector<std::uint32_t>& all = face_->drawable();
+  auto it = std::lower_bound(all.begin(), all.end(), cp);
+  if (it == all.end() || *it != cp) it = std::lower_bound(all.begin(), all.end(), '?');
+  return static_cast<size_t>(it - all.begin());
 }
 
 glm::vec2 FontAtlas::solid_uv() const {
@@ -53,8 +65,7 @@ float FontAtlas::layout(const std::string& utf8, float x, float y, std::vector<G
   const float x_start = x;
   const float iw = 1.0f / static_cast<float>(width_), ih = 1.0f / static_cast<float>(height_);
   for (std::uint32_t cp : decode_utf8(utf8)) {
-    if (!FontFace::drawable(cp)) cp = '?';
-    const Glyph& g = glyphs_[cp - kFirst];
+    const Glyph& g = glyphs_[glyph_index(cp)];
     // Snap the pen to whole pixels so glyphs are sampled texel for texel.
     const float px = std::round(x), py = std::round(y);
     if (g.x1 > g.x0) {

@@ -40,9 +40,12 @@ class FontAtlas {
     float xoff, yoff, xadvance, xoff2, yoff2;
   };
   int width_ = 0, height_ = 0, packed_height_ = 0;
+  size_t glyph_index(std::uint32_t code_point) const;  // '?' for one the face cannot draw
+
   TextMetrics metrics_;
+  const FontFace* face_;
   std::vector<std::uint8_t> pixels_;
-  std::vector<Glyph> glyphs_;  // code points 32..255
+  std::vector<Glyph> glyphs_;  // in the order of face_->drawable()
 };
 
 }  // namespace gd

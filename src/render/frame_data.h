@@ -54,12 +54,23 @@ struct HudBlock {
   glm::vec4 rect{0.0f};
 };
 
-// Text anchored to a point in the world (axis letters), drawn on top of the scene.
+// Text anchored to a point in the world (axis letters), drawn on top of the scene. The frame
+// builder projects the anchor: the text is centred on `at` (pixels from the viewport's top left),
+// its baseline 0.35 em below it.
 struct Label {
   glm::vec3 world;
   std::string text;
   glm::vec4 color{1.0f};
   float size_px = 20.0f;
+  glm::vec2 at{0.0f};
+  bool shown = false;  // false: behind the camera
+};
+
+// A named rectangle of the layout (app/layout.h): left, top, right, bottom in pixels from the
+// viewport's top left.
+struct NamedRect {
+  std::string name;
+  glm::vec4 rect{0.0f};
 };
 
 struct FrameData {
@@ -78,6 +89,9 @@ struct FrameData {
   std::vector<LineVertex> lines;  // GL_LINES pairs: grid and world axes
   std::vector<Label> labels;
   std::vector<HudBlock> hud;
+  // Where the builder put things, for `--print-layout` and the layout test: the panels and the
+  // things that teach, `placed` (gimbal, aircraft, labels, ghosts, the lost-direction arrow).
+  std::vector<NamedRect> panels, placed;
 };
 
 }  // namespace gd

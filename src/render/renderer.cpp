@@ -209,16 +209,11 @@ struct Renderer::Impl {
   }
 
   void draw_labels(const FrameData& frame) {
-    const glm::mat4 vp = frame.proj * frame.view;
     for (const Label& l : frame.labels) {
-      const glm::vec4 clip = vp * glm::vec4(l.world, 1.0f);
-      if (clip.w <= 0.0f) continue;
-      const glm::vec2 ndc(clip.x / clip.w, clip.y / clip.w);
-      const glm::vec2 px((ndc.x + 1.0f) * 0.5f * static_cast<float>(frame.width),
-                         (1.0f - ndc.y) * 0.5f * static_cast<float>(frame.height));
+      if (!l.shown) continue;
       FontTexture& f = font(l.size_px);
       const float w = f.atlas.metrics().measure(l.text);
-      const float x = px.x - w * 0.5f, base = px.y + f.atlas.metrics().em * 0.35f;
+      const float x = l.at.x - w * 0.5f, base = l.at.y + f.atlas.metrics().em * 0.35f;
       std::vector<HudVertex> v;
       // A dark shadow keeps the letter readable over rings and grid.
       add_text(v, f.atlas, l.text, x + 1.5f, base + 1.5f, {0, 0, 0, 0.85f});

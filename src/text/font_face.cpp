@@ -1,5 +1,6 @@
 #include "text/font_face.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -50,13 +51,43 @@ FontFace::FontFace(std::vector<std::uint8_t> ttf, std::string name)
   if (ttf_.empty() ||
       !stbtt_InitFont(&info_->font, ttf_.data(), stbtt_GetFontOffsetForIndex(ttf_.data(), 0)))
     throw std::runtime_error(name_ + ": not a TrueType font");
+  for (std::uint32_t cp : hud_code_points())
+    if (cp < 128 || stbtt_FindGlyphIndex(&info_->font, static_cast<int>(cp)) != 0)
+      drawable_.push_back(cp);
+}
+
+bool FontFace::can_draw(std::uint32_t cp) const {
+  return std::binary_search(drawable_.begin(), drawable_.end(), cp);
+}
+
+const std::vector<std::uint32_t>& hud_code_points() {
+  static const std::vector<std::uint32_t> points = [] {
+    std::vector<std::uint32_t> p;
+    const auto range = [&](std::uint32_t from, std::uint32_t to) {  // inclusive
+      for (std::uint32_t c = from; c <= to; ++c) p.push_back(c);
+    };
+    range(0x20, 0x7E);    // ASCII
+    range(0xA0, 0xFF);    // Latin-1: degree, middle dot, superscripts one to three, times
+    range(0x391, 0x3A1);  // Greek capitals (no U+03A2)
+    range(0x3A3, 0x3A9);
+    range(0x3B1, 0x3C9);  // Greek small letters: alpha ... omega, theta, phi, psi
+    range(0x2010, 0x2015);  // hyphens and dashes
+    range(0x2018, 0x201D);  // quotes
+    p.insert(p.end(), {0x2022, 0x2026, 0x2032, 0x2033});  // bullet, ellipsis, primes
+    range(0x2070, 0x207F);  // superscripts (minus, plus, digits)
+    range(0x2080, 0x208E);  // subscripts
+    range(0x2190, 0x2195);  // arrows
+    p.insert(p.end(), {0x2212, 0x221A, 0x221E, 0x2248, 0x2260, 0x2264, 0x2265});
+    return p;
+  }();
+  return points;
 }
 
 FontFace::~FontFace() = default;
 
 float FontFace::advance_units(std::uint32_t cp) const {
   int advance = 0, bearing = 0;
-  stbtt_GetCodepointHMetrics(&info_->font, static_cast<int>(drawable(cp) ? cp : '?'), &advance,
+  stbtt_GetCodepointHMetrics(&info_->font, static_cast<int>(can_draw(cp) ? cp : '?'), &advance,
                              &bearing);
   return static_cast<float>(advance);
 }

@@ -45,8 +45,10 @@ class FontFace {
   const std::vector<std::uint8_t>& ttf() const { return ttf_; }
   const std::string& name() const { return name_; }
   TextMetrics metrics(float em_px) const;
-  // Whether the HUD draws this code point (else it is shown as '?').
-  static bool drawable(std::uint32_t code_point) { return code_point >= 32 && code_point < 256; }
+  // The code points the HUD draws: those of hud_code_points() this face has a glyph for, in
+  // ascending order. Anything else is shown as '?' (and a script refuses it: app/verb_args.h).
+  const std::vector<std::uint32_t>& drawable() const { return drawable_; }
+  bool can_draw(std::uint32_t code_point) const;
   float advance_units(std::uint32_t code_point) const;  // in font units
 
  private:
@@ -54,7 +56,12 @@ class FontFace {
   std::vector<std::uint8_t> ttf_;
   std::string name_;
   std::unique_ptr<Info> info_;
+  std::vector<std::uint32_t> drawable_;
 };
+
+// What the HUD asks a face for: ASCII and Latin-1 (degree sign, middle dot, superscript one),
+// Greek, dashes, quotes and primes, superscripts, arrows, the minus sign and a few relations.
+const std::vector<std::uint32_t>& hud_code_points();
 
 // The bundled HUD font (GIMBAL_FONT, from fonts-dejavu-core), loaded once.
 std::shared_ptr<const FontFace> hud_font();

@@ -44,7 +44,9 @@ constexpr double kPi = 3.14159265358979323846;
 // -------------------------------------------------------------------------------------------------
 // Materials: one primitive per material, in this order.
 
-enum Material : int { kUpper, kLower, kCanopy, kPropeller, kNavRed, kNavGreen, kMaterialCount };
+enum Material : int {
+  kUpper, kLower, kCanopy, kPropeller, kNavRed, kNavGreen, kStripe, kMaterialCount
+};
 
 struct MaterialDef {
   const char* name;
@@ -52,12 +54,16 @@ struct MaterialDef {
 };
 
 constexpr std::array<MaterialDef, kMaterialCount> kMaterials = {{
+    // Belly and canopy are light enough to stand out 3:1 from the dark background and the grid
+    // on a projector (tests/golden/contrast), and differ from the top in hue and brightness.
     {"upper_light_grey", 0.86, 0.87, 0.89},
-    {"lower_dark_blue_grey", 0.14, 0.21, 0.34},
-    {"canopy_dark", 0.04, 0.05, 0.07},
+    {"lower_lavender", 0.80, 0.76, 1.00},
+    {"canopy_steel_blue", 0.62, 0.68, 0.80},
     {"propeller_yellow", 0.95, 0.72, 0.04},
     {"nav_light_red_left_wing", 0.85, 0.04, 0.03},
     {"nav_light_green_right_wing", 0.03, 0.65, 0.12},
+    // The right wing's band: which wing is which without telling red from green.
+    {"band_right_wing", 0.05, 0.06, 0.10},
 }};
 constexpr double kRoughness = 0.6;
 
@@ -277,7 +283,8 @@ void add_canopy(Model& model) {
 
 // Low wing with dihedral, tapered, one piece from tip to tip through the fuselage. The outer 0.06
 // of each wing is the navigation light colour: red on the left wing (+X), green on the right wing
-// (-X).
+// (-X); the right wing also carries a dark band, top and bottom, so that the two wings differ in
+// more than red and green.
 void add_wings(Model& model) {
   constexpr double kHalfSpan = 0.55;
   constexpr double kLightStart = 0.49;
@@ -289,13 +296,17 @@ void add_wings(Model& model) {
     const double thickness = 0.045 + (0.025 - 0.045) * u;
     return aerofoil_section(wing_aerofoil(), {x, y, leading_z}, chord, thickness, kUnitY);
   };
-  const std::vector<Section> sections = {section_at(kHalfSpan), section_at(kLightStart),
-                                         section_at(0.0), section_at(-kLightStart),
-                                         section_at(-kHalfSpan)};
-  const size_t last_span = sections.size() - 2;
+  constexpr double kBandFrom = 0.29, kBandTo = 0.37;
+  // The wing is ruled between its tip and root sections, so the extra sections of the band lie on
+  // the same surface.
+  const std::vector<Section> sections = {
+      section_at(kHalfSpan), section_at(kLightStart), section_at(0.0),    section_at(-kBandFrom),
+      section_at(-kBandTo),  section_at(-kLightStart), section_at(-kHalfSpan)};
+  const size_t last_span = sections.size() - 2, band_span = 3;
   loft(model, sections, true, [&](size_t span, size_t edge) {
     if (span == 0) return kNavRed;
     if (span == last_span) return kNavGreen;
+    if (span == band_span) return kStripe;
     return upper_or_lower(wing_aerofoil().upper_edge[edge]);
   });
   cap(model, sections.front(), kUnitX, [](size_t) { return kNavRed; });

@@ -5,6 +5,7 @@ add_library(gimbal_viewer STATIC
   ${CMAKE_SOURCE_DIR}/src/platform/glfw_window.cpp
   glfw_input.cpp
   screenshot.cpp
+  script_watch.cpp
   viewer.cpp)
 target_include_directories(gimbal_viewer PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(gimbal_viewer

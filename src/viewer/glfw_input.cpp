@@ -31,6 +31,9 @@ Key key_from_glfw(int k) {
     case GLFW_KEY_KP_ADD: return Key::Plus;
     case GLFW_KEY_F1: return Key::F1;
     case GLFW_KEY_HOME: return Key::Home;
+    case GLFW_KEY_PAGE_UP: return Key::PageUp;
+    case GLFW_KEY_PAGE_DOWN: return Key::PageDown;
+    case GLFW_KEY_PERIOD: return Key::Period;
     default: return Key::Unknown;
   }
 }

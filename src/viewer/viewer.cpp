@@ -15,12 +15,15 @@
 #include "render/renderer.h"
 #include "viewer/glfw_input.h"
 #include "viewer/screenshot.h"
+#include "viewer/script_watch.h"
 
 namespace gd {
 
 namespace {
 
 constexpr double kMessageSeconds = 4.0;  // how long a passing message stays
+constexpr double kNoteSeconds = 2.5;     // how long a key's note ("frame: local") stays
+constexpr double kWatchSeconds = 0.25;   // how often the --script file is looked at
 constexpr double kMaxFrameGap = 0.25;    // longer stalls do not make an animation jump ahead
 
 // Draws states into an offscreen framebuffer of the window's pixel size, then copies it to the
@@ -111,6 +114,16 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
   // The starting script's untimed lines run first, before any key that is already queued.
   if (const Session::Result r = session.advance(0, screenshot); !r.message.empty())
     show(r.message, true);
+  // An edited --script file plays again, back at its step; a broken edit leaves the old one.
+  ScriptWatch watch(o.script);
+  const auto reload = [&](const std::string& path) {
+    try {
+      if (session.reload(load_script(path, Mode::Euler))) show("reloaded " + path, false);
+    } catch (const ScriptError& e) {
+      show(std::string(e.what()) + " (the scene as it was goes on)", true);
+    }
+    return true;
+  };
   bool dirty = true;
   std::string last_status;
   double last = glfwGetTime(), pending_ticks = 0.0;
@@ -120,8 +133,13 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
       if (r.quit) glfwSetWindowShouldClose(window.handle(), GLFW_TRUE);
       if (!r.screenshot.empty()) screenshot(session.state(), r.screenshot);
       if (!r.message.empty()) show(r.message, true);
-      dirty = dirty || r.changed || !r.screenshot.empty();
+      if (!r.note.empty() && r.message.empty()) {
+        message = r.note;
+        message_until = glfwGetTime() + kNoteSeconds;
+      }
+      dirty = dirty || r.changed || !r.screenshot.empty() || !r.note.empty();
     }
+    if (watch.active() && watch.changed()) dirty |= reload(watch.path());
     if (glfwWindowShouldClose(window.handle())) break;
     if (input.take_redraw()) dirty = true;
 
@@ -161,7 +179,10 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
     if (session.needs_time())
       glfwWaitEventsTimeout(1.0 / kTicksPerSecond);
     else if (!message.empty())
-      glfwWaitEventsTimeout(std::max(0.01, message_until - now));
+      glfwWaitEventsTimeout(std::min(std::max(0.01, message_until - now),
+                                     watch.active() ? kWatchSeconds : 1e9));
+    else if (watch.active())
+      glfwWaitEventsTimeout(kWatchSeconds);
     else
       glfwWaitEvents();
   }

@@ -1,8 +1,9 @@
 # Command layer, scripts, command line and state dump: no GL.
 add_executable(app_tests cli_test.cpp script_test.cpp
-  keymap_test.cpp player_session_test.cpp scenes_frames_test.cpp viewer_commands_test.cpp)
+  keymap_test.cpp layout_test.cpp player_session_test.cpp scenes_frames_test.cpp viewer_commands_test.cpp)
 target_link_libraries(app_tests PRIVATE gimbal_app GTest::gtest_main gimbal_warnings)
-target_compile_definitions(app_tests PRIVATE GIMBAL_SCENES_DIR="${CMAKE_SOURCE_DIR}/assets/scenes")
+target_compile_definitions(app_tests PRIVATE GIMBAL_SCENES_DIR="${CMAKE_SOURCE_DIR}/assets/scenes"
+  GIMBAL_GOLDEN_SCENES_DIR="${CMAKE_SOURCE_DIR}/tests/golden/scenes")
 gtest_discover_tests(app_tests TEST_PREFIX "app.")
 
 # The real binary: example 3.1 through --print-state, in both frames.

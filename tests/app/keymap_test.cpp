@@ -70,7 +70,12 @@ TEST(Keymap, EachKeyMakesItsCommand) {
   EXPECT_STREQ(command(Key::R).name(), "reset");
   EXPECT_STREQ(command(Key::R, true).name(), "reset");  // no Shift+R of its own
   EXPECT_STREQ(command(Key::N).name(), "renormalise");
-  EXPECT_STREQ(command(Key::B).name(), "orthonormalise");
+  EXPECT_STREQ(command(Key::U).name(), "orthonormalise");
+  EXPECT_STREQ(command(Key::B).name(), "blank");  // a presenter remote's blank key
+  EXPECT_STREQ(command(Key::Period).name(), "blank");
+  EXPECT_EQ(action(Key::PageDown).kind, DriverAction::Kind::Step);
+  EXPECT_EQ(action(Key::PageUp).step, -1);
+  EXPECT_STREQ(command(Key::V).name(), "hud");
   EXPECT_STREQ(command(Key::F).name(), "follow");
   EXPECT_STREQ(command(Key::T).name(), "trail");
   EXPECT_STREQ(command(Key::Plus).name(), "hud");
@@ -130,8 +135,9 @@ TEST(Keymap, HelpRowsAreDerivedFromTheBindings) {
     EXPECT_TRUE(seen.insert(k.keys).second) << k.keys;
   }
   for (const char* must :
-       {"W / S", "A / D", "Q / E", "M / Shift+M", "G", "O / Shift+O", "R", "N", "B", "+ / -", "P",
-        "drag / wheel", "C / Home", "1 .. 9", "0", "Space / Enter", "H / F1", "Esc"})
+       {"W / S", "A / D", "Q / E", "M / Shift+M", "G", "O / Shift+O", "R", "N", "U", "+ / -", "V",
+        "P", "drag / wheel", "C / Home", "1 .. 9", "0", "Space / Enter", "PgDn / PgUp", "B / .",
+        "H / F1", "Esc"})
     EXPECT_TRUE(seen.count(must)) << must;
   // The step sizes shown are the bindings' own: change a step and the help follows.
   const auto row = [](const std::string& keys) {

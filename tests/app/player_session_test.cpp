@@ -74,14 +74,84 @@ TEST(Player, RunScriptGivesThePlayedEndState) {
   EXPECT_EQ(a.trail_stack.size(), b.trail_stack.size());
 }
 
-TEST(Player, AModeChangedByAKeyIsAScriptErrorNotACrash) {
+TEST(Session, AKeyMidSceneTakesItToItsNextStepFirst) {
+  // Keys during a scene cannot make its later lines fail: the scene goes to its next step (here
+  // its end), then the key acts.
   Session session;
   session.play(script("mode quaternion\nwait 1\nrotate x 10\n"));
   session.advance(0, nullptr);
-  session.handle(key(Key::M, true));  // back to euler by hand, mid-script
+  const Session::Result k = session.handle(key(Key::M, true));  // back to matrix, mid-script
+  EXPECT_TRUE(k.message.empty()) << k.message;
+  EXPECT_EQ(session.state().mode, Mode::Euler);  // quaternion -> (previous) euler
   const Session::Result r = session.advance(100, nullptr);
-  EXPECT_NE(r.message.find("s.txt:3: 'rotate' accumulates"), std::string::npos) << r.message;
-  EXPECT_TRUE(session.status().empty());  // the script stopped
+  EXPECT_TRUE(r.message.empty()) << r.message;
+  EXPECT_NEAR(session.state().quat.q().x, std::sin(glm::radians(5.0f)), 1e-6f);
+  EXPECT_EQ(session.status(), "script s.txt | end");
+}
+
+TEST(Session, StepsAreAbsoluteForwardsAndBack) {
+  const char* text =
+      "caption one\neuler 10 0 0\nstep\ncaption two\nanimate 1 turn middle 80\nstep\n"
+      "caption three\nturn inner 30\n";
+  Session session;
+  session.play(script(text));
+  session.advance(0, nullptr);
+  ASSERT_EQ(session.status(), "script s.txt | step 1/2: Space for the next");
+  const DemoState step1 = session.state();
+  // Stray keys at step 1, then on to step 2: the same state as without them.
+  for (Key k : {Key::W, Key::W, Key::W, Key::O, Key::Plus}) session.handle(key(k));
+  session.handle(key(Key::PageDown));
+  session.advance(1000, nullptr);
+  ASSERT_EQ(session.status(), "script s.txt | step 2/2: Space for the next");
+  EXPECT_EQ(session.state().angles, EulerAngles(10.0, 80.0, 0.0));
+  EXPECT_EQ(session.state().order, default_order());
+  EXPECT_EQ(session.state().caption, "two");
+  const DemoState step2 = session.state();
+  // PgUp: exactly step 1's state, keys or not.
+  session.handle(key(Key::S));
+  session.handle(key(Key::PageUp));
+  EXPECT_EQ(session.state().angles, step1.angles);
+  EXPECT_EQ(session.state().caption, step1.caption);
+  EXPECT_EQ(session.status(), "script s.txt | step 1/2: Space for the next");
+  // Space while the animation plays skips it; at step 2 again the same state.
+  session.handle(key(Key::Space));
+  session.advance(10, nullptr);
+  session.handle(key(Key::Space));
+  session.advance(0, nullptr);
+  EXPECT_EQ(session.state().angles, step2.angles);
+  // A key while the scene plays takes it to its next step first.
+  session.handle(key(Key::Space));
+  session.handle(key(Key::W));
+  EXPECT_EQ(session.state().caption, "three");
+  // PgUp from the end: the last step.
+  session.handle(key(Key::PageUp));
+  EXPECT_EQ(session.state().angles, step2.angles);
+}
+
+TEST(Session, AnEditedScriptReloadsAtItsStep) {
+  Session session;
+  session.play(script("caption a\nstep\ncaption b\nstep\ncaption c\n"));
+  session.advance(0, nullptr);
+  session.handle(key(Key::Space));
+  session.advance(0, nullptr);
+  ASSERT_EQ(session.state().caption, "b");
+  EXPECT_TRUE(session.reload(script("caption a\nstep\ncaption B edited\nstep\ncaption c\n")));
+  EXPECT_EQ(session.state().caption, "B edited");
+  EXPECT_EQ(session.status(), "script s.txt | step 2/2: Space for the next");
+}
+
+TEST(Session, TogglesSayWhatChangedAndWhereItApplies) {
+  Session session;
+  EXPECT_EQ(session.handle(key(Key::G)).note,
+            "frame: local - used by quaternion and matrix modes");
+  EXPECT_EQ(session.handle(key(Key::N)).note, "renormalise: off - used by quaternion mode");
+  EXPECT_EQ(session.handle(key(Key::U)).note, "re-orthonormalise: on - used by matrix mode");
+  EXPECT_EQ(session.handle(key(Key::F)).note, "follow: on - used by split view");
+  session.handle(key(Key::M));
+  EXPECT_EQ(session.handle(key(Key::G)).note, "frame: global");
+  EXPECT_EQ(session.handle(key(Key::V)).note, "HUD: compact");
+  EXPECT_TRUE(session.handle(key(Key::B)).changed);
+  EXPECT_TRUE(session.state().blank);
 }
 
 class SessionScenes : public ::testing::Test {
@@ -155,7 +225,7 @@ TEST_F(SessionScenes, BrokenOrMissingScenesAreMessages) {
   EXPECT_TRUE(Session().handle(key(Key::L)).message.find("no lecture scenes") == 0);
 }
 
-TEST(Session, QuitScreenshotAndStateCommands) {
+TEST(Session, QuitScreenshotAndStateCommands) {  // NOLINT
   Session session;
   EXPECT_TRUE(session.handle(key(Key::Escape)).quit);
   EXPECT_EQ(session.handle(key(Key::P)).screenshot, "*");

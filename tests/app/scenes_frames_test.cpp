@@ -124,11 +124,13 @@ TEST(Frames, SingleViewIsOneFrameAndSplitIsFour) {
   ASSERT_EQ(build_frames(s, *hud_font(), 1280, 720).size(), 1u);
   EXPECT_EQ(build_frames(s, *hud_font(), 1280, 720)[0].hud.size(), 1u);
   s.help = true;
+  // The help replaces the main panel while it shows; the status stays right of it.
   const auto with_help = build_frames(s, *hud_font(), 1280, 720, Overlay{{"A", "B"}, {"status"}});
-  ASSERT_EQ(with_help[0].hud.size(), 3u);
-  EXPECT_EQ(with_help[0].hud[1].anchor, Anchor::Centre);
-  EXPECT_EQ(with_help[0].hud[1].lines.back().text, "1 A   2 B");
-  EXPECT_EQ(with_help[0].hud[2].anchor, Anchor::TopRight);
+  ASSERT_EQ(with_help[0].hud.size(), 2u);
+  EXPECT_EQ(with_help[0].hud[0].lines.back().text, "1 A   2 B");
+  EXPECT_EQ(with_help[0].hud[0].panel.a, 1.0f);  // opaque
+  EXPECT_EQ(with_help[0].hud[1].anchor, Anchor::TopRight);
+  EXPECT_LE(with_help[0].hud[0].rect.z, with_help[0].hud[1].rect.x);
   s.help = false;
   s.mode = Mode::Split;
   s.caption = "both";

@@ -172,15 +172,18 @@ TEST(Extras, TrailGhostFollowDefaults) {
   apply(s, parse("trail toggle"));
   EXPECT_FALSE(s.trail);
   EXPECT_TRUE(s.trail_stack.empty());
-  apply(s, parse("ghost at 1 -2 3 left wing up"));
+  apply(s, parse("ghost at 1 -2 2.5 left wing up # 2"));
   ASSERT_EQ(s.ghosts.size(), 1u);
-  EXPECT_EQ(s.ghosts[0].label, "left wing up");
-  EXPECT_EQ(s.ghosts[0].at, glm::vec3(1, -2, 3));
+  EXPECT_EQ(s.ghosts[0].label, "left wing up # 2");  // a label is taken verbatim
+  EXPECT_EQ(s.ghosts[0].at, glm::vec3(1, -2, 2.5));
   apply(s, parse("ghost plain label"));
   EXPECT_EQ(s.ghosts[1].label, "plain label");
   EXPECT_EQ(s.ghosts[1].at, glm::vec3(0.0f));
-  for (int i = 0; i < 20; ++i) apply(s, parse("ghost"));
+  for (size_t i = s.ghosts.size(); i < kMaxGhosts; ++i) EXPECT_EQ(apply(s, parse("ghost")), "");
+  // A ninth is an error, not a silent drop of the first.
+  EXPECT_NE(apply(s, parse("ghost")).find("8 ghosts are shown already"), std::string::npos);
   EXPECT_EQ(s.ghosts.size(), kMaxGhosts);
+  EXPECT_EQ(s.ghosts[0].label, "left wing up # 2");
   apply(s, parse("ghost clear"));
   EXPECT_TRUE(s.ghosts.empty());
   // Follow: the stack takes the quaternion's angles.
@@ -273,7 +276,7 @@ TEST(Parse, NewCommandsAndTheirErrors) {
   EXPECT_NE(error_of("mode sideways").find("or split, next, previous"), std::string::npos);
   EXPECT_NE(error_of("order next2").find("(or next, previous)"), std::string::npos);
   EXPECT_NE(error_of("frame upside").find("(or toggle)"), std::string::npos);
-  EXPECT_NE(error_of("hud huge").find("(or bigger, smaller)"), std::string::npos);
+  EXPECT_NE(error_of("hud huge").find("(or bigger, smaller, compact, full, detail)"), std::string::npos);
   EXPECT_NE(error_of("renormalise later").find("(or toggle, now)"), std::string::npos);
   EXPECT_NE(error_of("trail maybe").find("expected on|off|toggle|clear"), std::string::npos);
   EXPECT_NE(error_of("wait 0").find("bad duration '0' for 'wait'"), std::string::npos);
@@ -289,6 +292,14 @@ TEST(Parse, NewCommandsAndTheirErrors) {
   EXPECT_NE(error_of("orbit 1").find("'orbit' takes 2 arguments"), std::string::npos);
   EXPECT_NE(error_of("ghost at 1 2").find("'ghost at' needs a place"), std::string::npos);
   EXPECT_NE(error_of("ghost at 1 2 99").find("bad ghost place '99'"), std::string::npos);
+  EXPECT_NE(error_of("ghost at 3 0 0").find("outside the view"), std::string::npos);
+  // Captions: verbatim to the end of the line, '#' included; every character drawable.
+  EXPECT_EQ(parse("caption Step #1 of 3").text, "Step #1 of 3");
+  EXPECT_EQ(parse("caption \xce\xb8 = 90\xc2\xb0 \xe2\x80\x94 q\xe2\x81\xbb\xc2\xb9 v\xe2\x80\xb2 \xc2\xb7 a").text,
+            "\xce\xb8 = 90\xc2\xb0 \xe2\x80\x94 q\xe2\x81\xbb\xc2\xb9 v\xe2\x80\xb2 \xc2\xb7 a");
+  EXPECT_EQ(error_of("caption smile \xe2\x98\xba"),
+            "caption: U+263A '\xe2\x98\xba' is not in the HUD font");
+  EXPECT_EQ(error_of("caption a\tb"), "caption: U+0009 '\\x09' is not in the HUD font");
   EXPECT_NE(error_of("defaults now").find("'defaults' takes 0 arguments"), std::string::npos);
   EXPECT_NE(error_of("step 2").find("'step' takes 0 arguments"), std::string::npos);
   // Scripts track the mode through next/previous and defaults.

@@ -52,3 +52,16 @@ endforeach()
 # image before committing it.
 add_custom_target(update-goldens ${update_cmds} DEPENDS gimbal-demo
                   COMMENT "Rendering golden images into ${CMAKE_CURRENT_SOURCE_DIR}/images" VERBATIM)
+
+# The aircraft's belly and canopy against the background and the grid (at least 3:1).
+add_executable(contrast contrast.cpp)
+target_link_libraries(contrast PRIVATE gimbal_app PkgConfig::STB gimbal_warnings)
+if(backends)
+  foreach(part belly canopy)
+    add_test(NAME golden.contrast_${part}
+             COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:gimbal-demo>
+                     -DCONTRAST=$<TARGET_FILE:contrast> -DPART=${part}
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/contrast_out
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/contrast_test.cmake)
+  endforeach()
+endif()

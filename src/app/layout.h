@@ -1,0 +1,67 @@
+// Where things go on screen, computed before anything is drawn: the panels (HUD, caption, help,
+// status, the halves of a split view) take their rectangles, the 3D view is framed into the
+// largest free rectangle left, and every item that teaches (gimbal, aircraft, axis letters,
+// ghosts, the lost-direction arrow) gets the rectangle it is drawn in. `--print-layout` prints it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "render/frame_data.h"
+
+namespace gd {
+
+// Pixels, origin top left, right and bottom exclusive.
+struct Rect {
+  float l = 0, t = 0, r = 0, b = 0;
+  float width() const { return r - l; }
+  float height() const { return b - t; }
+  bool empty() const { return r <= l || b <= t; }
+  bool meets(const Rect& o) const { return l < o.r && o.l < r && t < o.b && o.t < b; }
+  bool inside(const Rect& o) const { return l >= o.l && r <= o.r && t >= o.t && b <= o.b; }
+  Rect inset(float d) const { return {l + d, t + d, r - d, b - d}; }
+  Rect moved(float dx, float dy) const { return {l + dx, t + dy, r + dx, b + dy}; }
+  Rect united(const Rect& o) const;
+  static Rect of(const glm::vec4& v) { return {v.x, v.y, v.z, v.w}; }
+};
+
+// The largest rectangle inside `area` that meets none of `panels` (largest by its shorter side,
+// then by area): where a round stage fits best.
+Rect largest_free(const Rect& area, const std::vector<Rect>& panels);
+
+// Something the camera must keep inside the free rectangle: a sphere, grown on screen by a margin
+// of pixels on every side (text anchored on it), or a point with a text box around it.
+struct Keep {
+  glm::vec3 centre{0.0f};
+  float radius = 0.0f;
+  // Pixels beyond the sphere's (or the point's) projection: left, top, right, bottom.
+  glm::vec4 margin{0.0f};
+};
+
+// The projection of a perspective camera (vertical field of view `fov_deg`) whose picture is
+// scaled and moved so that everything in `keep`, seen through `view`, lies inside `free` of a
+// viewport width x height, as large as it fits and centred in the room left.
+// `fits` (when given) says whether everything fitted; when not, the picture is centred in `free`
+// at the smallest scale.
+glm::mat4 framed_projection(const glm::mat4& view, float fov_deg, int width, int height,
+                            const Rect& free, const std::vector<Keep>& keep, bool* fits = nullptr);
+
+// On-screen rectangles under a camera: a sphere's bounds (exact for a perspective camera), and a
+// label's text box as the renderer draws it (centred on its anchor, baseline 0.35 em below it).
+Rect sphere_rect(const glm::mat4& view, const glm::mat4& proj, int width, int height,
+                 const glm::vec3& centre, float radius);
+// The anchor of a world point in pixels (origin top left); false when it is behind the camera.
+bool to_pixels(const glm::mat4& view_proj, int width, int height, const glm::vec3& p,
+               glm::vec2& out);
+
+// The layout of a whole window, in window pixels, from the frames that draw it.
+struct ScreenLayout {
+  int width = 0, height = 0;
+  std::vector<NamedRect> panels, items;
+};
+ScreenLayout screen_layout(const std::vector<FrameData>& frames, int width, int height);
+std::string layout_json(const ScreenLayout& l);
+
+}  // namespace gd

@@ -1,0 +1,155 @@
+// The layout owns the screen: over every bundled lecture scene (at each of its steps and its end)
+// and every golden scene, at projector and desktop sizes from 640x480 to 3840x2160, aspects from
+// 5:4 to 21:9 and HUD scales 0.5 to 2.5, with the help overlay on and off: no item that teaches
+// meets a panel, every item is inside the window, no text line is under 3% of the window's
+// height, and at the default HUD scale the gimbal's outer ring is at least 40% of it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <limits>
+
+#include "app/frame_builder.h"
+#include "app/layout.h"
+#include "app/lecture_scenes.h"
+#include "app/script.h"
+#include "app/session.h"
+
+namespace gd {
+namespace {
+
+struct Case {
+  std::string name;
+  DemoState state;
+};
+
+// Each state a scene shows at rest: at every step and at its end.
+void add_states(const std::string& path, float hud_scale, std::vector<Case>& out) {
+  DemoState s;
+  s.hud_scale = hud_scale;
+  const Script script = load_script(path, Mode::Euler);
+  Player p(script);
+  int step = 0;
+  const ScreenshotFn none = [](const DemoState&, const std::string&) {};
+  while (!p.finished(s)) {
+    p.run(s, std::numeric_limits<long long>::max(), none);
+    if (p.paused_at_step()) {
+      out.push_back({path + " step " + std::to_string(++step), s});
+      p.skip(s);
+    }
+  }
+  out.push_back({path + " end", s});
+}
+
+std::vector<Case> all_cases(float hud_scale) {
+  std::vector<Case> cases;
+  for (const SceneFile& f : list_scenes(GIMBAL_SCENES_DIR)) add_states(f.path, hud_scale, cases);
+  for (const auto& e : std::filesystem::directory_iterator(GIMBAL_GOLDEN_SCENES_DIR))
+    add_states(e.path().string(), hud_scale, cases);
+  DemoState help;
+  help.hud_scale = hud_scale;
+  help.help = true;
+  cases.push_back({"help overlay", help});
+  return cases;
+}
+
+const struct {
+  int w, h;
+} kSizes[] = {{640, 480},  {800, 600},   {1024, 768},  {1280, 1024}, {1280, 720},
+              {1366, 768}, {1920, 1080}, {2560, 1080}, {3840, 2160}};
+
+std::string rect_text(const glm::vec4& r) {
+  return "[" + std::to_string(static_cast<int>(r.x)) + ", " + std::to_string(static_cast<int>(r.y)) +
+         ", " + std::to_string(static_cast<int>(r.z)) + ", " + std::to_string(static_cast<int>(r.w)) +
+         "]";
+}
+
+// The half of a split view an item is in ("euler: gimbal" is in "view euler").
+bool own_view(const NamedRect& panel, const NamedRect& item) {
+  if (panel.name.rfind("view ", 0) != 0) return false;
+  return item.name.rfind(panel.name.substr(5) + ": ", 0) == 0;
+}
+
+void check(const Case& c, int w, int h, const Overlay& overlay, int& checked) {
+  const std::vector<FrameData> frames = build_frames(c.state, *hud_font(), w, h, overlay);
+  const ScreenLayout l = screen_layout(frames, w, h);
+  const Rect window{0, 0, static_cast<float>(w), static_cast<float>(h)};
+  const std::string where = c.name + " at " + std::to_string(w) + "x" + std::to_string(h) +
+                            " HUD " + std::to_string(c.state.hud_scale);
+  if (!c.state.help) {  // the help may leave no room for the stage
+    EXPECT_FALSE(l.items.empty()) << where;
+  }
+  for (const NamedRect& item : l.items) {
+    const Rect r = Rect::of(item.rect);
+    EXPECT_TRUE(r.inside(window)) << where << ": " << item.name << " " << rect_text(item.rect);
+    for (const NamedRect& panel : l.panels) {
+      if (own_view(panel, item)) continue;
+      EXPECT_FALSE(r.meets(Rect::of(panel.rect)))
+          << where << ": " << item.name << " " << rect_text(item.rect) << " meets " << panel.name
+          << " " << rect_text(panel.rect);
+    }
+    ++checked;
+  }
+  // Every text line at least 3% of the window's height.
+  const float min_line = 0.03f * static_cast<float>(h);
+  for (const FrameData& f : frames) {
+    for (const HudBlock& b : f.hud)
+      EXPECT_GE(hud_font()->metrics(b.size_px).line_height, min_line) << where << ": a panel";
+    for (const Label& lab : f.labels)
+      EXPECT_GE(hud_font()->metrics(lab.size_px).line_height, min_line) << where << ": " << lab.text;
+  }
+}
+
+TEST(Layout, NoItemUnderAPanelAtAnySizeAspectOrHudScale) {
+  Overlay overlay;
+  for (const SceneFile& f : list_scenes(GIMBAL_SCENES_DIR)) overlay.scenes.push_back(f.title);
+  int checked = 0;
+  for (float scale : {0.5f, 1.0f, 2.5f}) {
+    const std::vector<Case> cases = all_cases(scale);
+    for (const Case& c : cases)
+      for (const auto& size : kSizes) check(c, size.w, size.h, overlay, checked);
+    // The viewer's status lines too (a scene playing, a message).
+    Overlay with_status = overlay;
+    with_status.status = {"scene 2/5 Example 3.1: global vs local | step 2/6: Space for the next",
+                          "wrote gimbal-demo-0001.png"};
+    for (const Case& c : cases)
+      for (const auto& size : kSizes) check(c, size.w, size.h, with_status, checked);
+  }
+  EXPECT_GT(checked, 10000);
+}
+
+TEST(Layout, TheGimbalTakesAtLeastFortyPercentOfTheHeight) {
+  for (const auto& size : kSizes) {
+    for (const char* caption : {"", "A caption of one line, as the lecture scenes have them"}) {
+      DemoState s;
+      s.caption = caption;
+      const FrameData f = build_frames(s, *hud_font(), size.w, size.h)[0];
+      // The outer ring, radius 1.12, in any orientation lies within this sphere's outline.
+      const Rect ring = sphere_rect(f.view, f.proj, f.width, f.height, glm::vec3(0.0f), 1.12f);
+      EXPECT_GE(ring.height(), 0.4f * static_cast<float>(size.h))
+          << size.w << "x" << size.h << " caption '" << caption << "'";
+    }
+  }
+}
+
+TEST(Layout, PrintedAsJson) {
+  DemoState s;
+  const ScreenLayout l = screen_layout(build_frames(s, *hud_font(), 1280, 720), 1280, 720);
+  const std::string json = layout_json(l);
+  EXPECT_EQ(json.rfind("{\"size\": [1280, 720],", 0), 0u) << json;
+  EXPECT_NE(json.find("{\"name\": \"hud\", \"rect\": ["), std::string::npos);
+  EXPECT_NE(json.find("{\"name\": \"gimbal\", \"rect\": ["), std::string::npos);
+  EXPECT_NE(json.find("{\"name\": \"label +Y\", \"rect\": ["), std::string::npos);
+}
+
+TEST(Layout, LargestFreeRectangleAvoidsEveryPanel) {
+  const Rect area{0, 0, 100, 100};
+  const Rect free = largest_free(area, {{0, 0, 40, 30}, {0, 80, 100, 100}});
+  EXPECT_FLOAT_EQ(free.l, 40);
+  EXPECT_FLOAT_EQ(free.t, 0);
+  EXPECT_FLOAT_EQ(free.r, 100);
+  EXPECT_FLOAT_EQ(free.b, 80);
+  EXPECT_TRUE(largest_free(area, {{0, 0, 100, 100}}).empty());
+}
+
+}  // namespace
+}  // namespace gd
