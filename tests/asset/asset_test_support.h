@@ -60,7 +60,7 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-// The folder with the shared sample models (GIMBAL_GLTF_SAMPLES_DIR).
+// tests/data/gltf-samples, the Khronos sample models (GIMBAL_GLTF_SAMPLES_DIR).
 std::filesystem::path samples_dir();
 
 // Loads `path`, expecting a LoadError. Returns "" when the error is as it must be: what() is one line,

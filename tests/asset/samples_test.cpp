@@ -1,5 +1,5 @@
-// Every shared Khronos sample model loads, with the counts, colours, images and transforms it is known
-// to have. Skipped (with the reason) where the shared folder is absent.
+// Every Khronos sample model in tests/data/gltf-samples loads, with the counts, colours, images and
+// transforms it is known to have.
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -17,14 +17,6 @@ namespace gd::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-#define SKIP_WITHOUT_SAMPLES()                                                                  \
-  do {                                                                                          \
-    if (!fs::is_directory(samples_dir())) {                                                     \
-      GTEST_SKIP() << "shared sample folder " << samples_dir()                                  \
-                   << " is absent (set -DGIMBAL_SHARED_DIR=... to the folder holding gltf-samples)"; \
-    }                                                                                           \
-  } while (0)
 
 gd::Model load_sample(const std::string& file) { return gd::load_model((samples_dir() / file).string()); }
 
@@ -76,7 +68,6 @@ double similarity_error(const std::vector<gd::Vertex>& v, const std::vector<glm:
 }
 
 TEST(Samples, EveryFileLoads) {
-  SKIP_WITHOUT_SAMPLES();
   int count = 0;
   for (const auto& entry : fs::directory_iterator(samples_dir())) {
     const std::string ext = entry.path().extension().string();
@@ -92,7 +83,6 @@ TEST(Samples, EveryFileLoads) {
 }
 
 TEST(Samples, Box) {
-  SKIP_WITHOUT_SAMPLES();
   const gd::Model m = load_sample("Box.gltf");
   ASSERT_EQ(m.primitives.size(), 1u);
   EXPECT_EQ(triangle_total(m), 12u);
@@ -111,7 +101,6 @@ TEST(Samples, Box) {
 }
 
 TEST(Samples, BoxTexturedHasA256x256Rgba8Image) {
-  SKIP_WITHOUT_SAMPLES();
   const gd::Model m = load_sample("BoxTextured.gltf");
   ASSERT_EQ(m.primitives.size(), 1u);
   EXPECT_EQ(triangle_total(m), 12u);
@@ -133,7 +122,6 @@ TEST(Samples, BoxTexturedHasA256x256Rgba8Image) {
 }
 
 TEST(Samples, BoxVertexColorsHasColours) {
-  SKIP_WITHOUT_SAMPLES();
   const gd::Model m = load_sample("BoxVertexColors.gltf");
   ASSERT_EQ(m.primitives.size(), 1u);
   EXPECT_EQ(triangle_total(m), 12u);
@@ -146,7 +134,6 @@ TEST(Samples, BoxVertexColorsHasColours) {
 }
 
 TEST(Samples, TriangleWithoutIndicesGetsIndicesAndAFlatNormal) {
-  SKIP_WITHOUT_SAMPLES();
   const gd::Model m = load_sample("TriangleWithoutIndices.gltf");
   ASSERT_EQ(m.primitives.size(), 1u);
   ASSERT_EQ(m.primitives[0].indices.size(), 3u);
@@ -160,7 +147,6 @@ TEST(Samples, TriangleWithoutIndicesGetsIndicesAndAFlatNormal) {
 }
 
 TEST(Samples, Triangle) {
-  SKIP_WITHOUT_SAMPLES();
   const gd::Model m = load_sample("Triangle.gltf");
   ASSERT_EQ(m.primitives.size(), 1u);
   EXPECT_EQ(triangle_total(m), 1u);
@@ -168,7 +154,6 @@ TEST(Samples, Triangle) {
 }
 
 TEST(Samples, SimpleMeshesInstancesOneMeshTwice) {
-  SKIP_WITHOUT_SAMPLES();
   const gd::Model m = load_sample("SimpleMeshes.gltf");
   ASSERT_EQ(m.primitives.size(), 2u);
   EXPECT_EQ(triangle_total(m), 2u);
@@ -185,7 +170,6 @@ TEST(Samples, SimpleMeshesInstancesOneMeshTwice) {
 }
 
 TEST(Samples, OrientationTestBakesRotationsAndMatrices) {
-  SKIP_WITHOUT_SAMPLES();
   const fs::path file = samples_dir() / "OrientationTest.gltf";
   const gd::Model m = gd::load_model(file.string());
   ASSERT_EQ(m.primitives.size(), 13u);
@@ -236,7 +220,6 @@ TEST(Samples, OrientationTestBakesRotationsAndMatrices) {
 }
 
 TEST(Samples, GlbOfASampleLoadsTheSame) {
-  SKIP_WITHOUT_SAMPLES();
   // Repack Box.gltf as a .glb with its buffer in the BIN chunk: same result from both containers.
   Json j = read_json(samples_dir() / "Box.gltf");
   const std::string uri = j["buffers"][0]["uri"];

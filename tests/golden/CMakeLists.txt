@@ -3,7 +3,7 @@
 add_executable(compare_png compare_png.cpp)
 target_link_libraries(compare_png PRIVATE PkgConfig::STB gimbal_warnings)
 
-# Thresholds (DESIGN.md: per-channel tolerance, share of pixels beyond it, mean absolute error).
+# Thresholds (README.md here: per-channel tolerance, share of pixels beyond it, mean absolute error).
 # llvmpipe gives identical images on one build and CPU, and EGL and OSMesa match each other
 # exactly here (worst difference 0). Across CPUs LLVM may pick other vector code paths, so lit
 # colours can round differently by a few levels and triangle or glyph edges can move by a pixel:
@@ -16,8 +16,7 @@ set(GIMBAL_GOLDEN_TOLERANCE 8 CACHE STRING "Per-channel tolerance for golden ima
 set(GIMBAL_GOLDEN_MAX_SHARE 0.001 CACHE STRING "Share of pixels allowed beyond the tolerance")
 set(GIMBAL_GOLDEN_MAX_MEAN 0.1 CACHE STRING "Mean absolute error bound (levels)")
 
-set(GIMBAL_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder (sample models)")
-get_filename_component(shared_dir "${GIMBAL_SHARED_DIR}" ABSOLUTE)
+set(samples_dir ${CMAKE_SOURCE_DIR}/tests/data/gltf-samples)  # the Khronos models, see its README
 
 file(GLOB scenes CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.txt)
 set(backends "")
@@ -34,15 +33,15 @@ foreach(scene IN LISTS scenes)
   set(golden ${CMAKE_CURRENT_SOURCE_DIR}/images/${name}.png)
   set(common -DDEMO=$<TARGET_FILE:gimbal-demo> -DCOMPARE=$<TARGET_FILE:compare_png>
              -DSCENE=${scene} -DGOLDEN=${golden} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/out
-             -DSHARED=${shared_dir} -DTOLERANCE=${GIMBAL_GOLDEN_TOLERANCE}
+             -DSAMPLES=${samples_dir} -DTOLERANCE=${GIMBAL_GOLDEN_TOLERANCE}
              -DMAX_SHARE=${GIMBAL_GOLDEN_MAX_SHARE} -DMAX_MEAN=${GIMBAL_GOLDEN_MAX_MEAN})
   foreach(backend IN LISTS backends)
     add_test(NAME golden.${name}.${backend}
              COMMAND ${CMAKE_COMMAND} ${common} -DBACKEND=${backend}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_golden.cmake)
     # GIMBAL_GL_DEBUG=1: a KHR_debug error anywhere in the run (destructors too) fails the test.
-    set_tests_properties(golden.${name}.${backend} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:"
-                         LABELS golden ENVIRONMENT GIMBAL_GL_DEBUG=1)
+    set_tests_properties(golden.${name}.${backend} PROPERTIES LABELS golden
+                         ENVIRONMENT GIMBAL_GL_DEBUG=1)
   endforeach()
   list(APPEND update_cmds COMMAND ${CMAKE_COMMAND} ${common} -DBACKEND=egl -DUPDATE=ON
                           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_golden.cmake)

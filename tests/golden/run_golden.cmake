@@ -1,23 +1,17 @@
 cmake_minimum_required(VERSION 3.25)
 # Renders one golden scene with the real binary and compares it with its golden image.
 #   cmake -DDEMO=... -DCOMPARE=... -DSCENE=scenes/x.txt -DGOLDEN=images/x.png -DBACKEND=egl
-#         -DWORK=dir -DSHARED=dir -DTOLERANCE=n -DMAX_SHARE=f -DMAX_MEAN=f [-DUPDATE=ON]
+#         -DWORK=dir -DSAMPLES=dir -DTOLERANCE=n -DMAX_SHARE=f -DMAX_MEAN=f [-DUPDATE=ON]
 #         -P run_golden.cmake
-# A scene may start with "# golden-args: ..." for extra command-line arguments; @SHARED@ in them
-# is the shared/ folder beside the repository (the Khronos sample models).
+# A scene may start with "# golden-args: ..." for extra command-line arguments; @SAMPLES@ in them
+# is tests/data/gltf-samples (the Khronos sample models).
 get_filename_component(name ${SCENE} NAME_WE)
 file(STRINGS ${SCENE} header REGEX "^# golden-args:")
 set(extra "")
 if(header)
   string(REGEX REPLACE "^# golden-args:[ ]*" "" args "${header}")
-  string(REPLACE "@SHARED@" "${SHARED}" args "${args}")
+  string(REPLACE "@SAMPLES@" "${SAMPLES}" args "${args}")
   separate_arguments(extra UNIX_COMMAND "${args}")
-  foreach(a IN LISTS extra)
-    if(a MATCHES "^/" AND NOT EXISTS "${a}")
-      message("SKIPPED: ${name}: ${a} is missing (the shared/ folder beside the repository)")
-      return()
-    endif()
-  endforeach()
 endif()
 
 file(MAKE_DIRECTORY ${WORK})
