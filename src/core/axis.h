@@ -1,4 +1,4 @@
-// Principal axes and the rotations about them. Right-handed, +Y up (DESIGN.md).
+// Principal axes and the rotations about them. Right-handed, +Y up (README, Conventions).
 #pragma once
 
 #include <optional>

@@ -1,4 +1,4 @@
-// Frame of reference for an accumulated rotation (LECTURE.md section 3).
+// Frame of reference for an accumulated rotation (docs/lecture.md section 3).
 //   global (world axes):  R <- dR * R,  q <- dq * q
 //   local  (model axes):  R <- R * dR,  q <- q * dq
 #pragma once

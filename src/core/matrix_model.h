@@ -1,6 +1,6 @@
 // Orientation stored as a float 3x3 matrix; each step multiplies in a small rotation. Without
 // re-orthonormalisation the rounding of every product accumulates: the matrix starts to skew and
-// scale (LECTURE.md section 4).
+// scale (docs/lecture.md section 4).
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// The lecture's quaternion formulas (LECTURE.md section 6), written out so the tests can check
+// The lecture's quaternion formulas (docs/lecture.md section 6), written out so the tests can check
 // them against GLM's glm::quat. Layout everywhere: glm::quat(w, x, y, z).
 #pragma once
 

@@ -2,7 +2,7 @@
 //
 //   make_aircraft OUT.glb
 //
-// Axis convention (glTF and shared/DESIGN.md): right-handed, +Y up, the front faces +Z and the
+// Axis convention (glTF, and README's Conventions): right-handed, +Y up, the front faces +Z and the
 // right side is -X. So the nose points to +Z, the canopy to +Y, the RIGHT wing (green navigation
 // light) to -X and the LEFT wing (red navigation light) to +X. The fuselage is about 1.0 long along
 // Z, the span 1.1 along X.

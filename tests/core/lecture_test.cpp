@@ -1,4 +1,4 @@
-// Every numbered example of shared/LECTURE.md, to float rounding.
+// Every numbered example of docs/lecture.md, to float rounding.
 #include <gtest/gtest.h>
 
 #include <glm/gtx/string_cast.hpp>

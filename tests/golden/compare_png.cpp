@@ -1,8 +1,8 @@
 // compare_png ACTUAL GOLDEN DIFF [--tolerance N] [--max-share F] [--max-mean F]
 //
-// Golden-image comparison with three numbers (DESIGN.md): a per-channel tolerance per pixel,
-// the share of pixels allowed beyond it, and a bound on the mean absolute error over all
-// channels. On a mismatch writes DIFF (the golden in grey, differing pixels in magenta, scaled by
+// Golden-image comparison with three numbers (tests/golden/README.md): a per-channel tolerance
+// per pixel, the share of pixels allowed beyond it, and a bound on the mean absolute error over
+// all channels. On a mismatch writes DIFF (the golden in grey, differing pixels in magenta, scaled by
 // how far off they are) and prints the figures. Exit 0 match, 1 mismatch, 2 cannot compare.
 #include <cmath>
 #include <cstdio>
