@@ -8,9 +8,11 @@ add_library(gimbal_platform STATIC
   gl_check.cpp
 )
 target_include_directories(gimbal_platform PUBLIC ${CMAKE_SOURCE_DIR}/src)
+# PNG files are compressed by libdeflate (src/platform/png_writer.cpp).
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 target_link_libraries(gimbal_platform
   PUBLIC gimbal_glad
-  PRIVATE PkgConfig::STB gimbal_warnings)
+  PRIVATE PkgConfig::LIBDEFLATE gimbal_warnings)
 
 if(GIMBAL_HAVE_EGL)
   target_sources(gimbal_platform PRIVATE egl_context.cpp)

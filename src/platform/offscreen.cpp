@@ -130,8 +130,11 @@ void Offscreen::resize(int width, int height) {
 }
 
 std::vector<std::uint8_t> Offscreen::read_rgba() const {
-  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(width_) *
-                                   static_cast<std::size_t>(height_) * 4);
+  // `height` bytes of spare capacity let write_png insert PNG's per-row filter bytes in place.
+  std::vector<std::uint8_t> pixels;
+  pixels.reserve(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4 +
+                 static_cast<std::size_t>(height_));
+  pixels.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4);
   GLint old_read_fbo = 0, old_pack_buffer = 0, old_alignment = 4, old_row_length = 0;
   glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &old_read_fbo);
   glGetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &old_pack_buffer);

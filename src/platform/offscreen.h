@@ -32,7 +32,8 @@ class Offscreen {
   int height() const { return height_; }
 
   // width * height * 4 bytes, RGBA, rows bottom-up as GL gives them (row 0 is the bottom of the
-  // image). Leaves the read-framebuffer binding and pack state as they were.
+  // image), with `height` bytes of spare capacity for write_png. Leaves the read-framebuffer
+  // binding and pack state as they were.
   std::vector<std::uint8_t> read_rgba() const;
 
  private:

@@ -31,6 +31,7 @@
 #include <exception>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -237,7 +238,7 @@ void oneshot_phases(gd::Backend backend, const Args& args) {
   px = scene_frame(renderer, target, state);
   mark("warm_frame");
   const std::string path = temp_png("phase");
-  gd::write_png(path, size.width, size.height, px);
+  gd::write_png(path, size.width, size.height, std::move(px));  // as gimbal-demo does
   mark("png");
   std::remove(path.c_str());
   static const char* const what[] = {"",

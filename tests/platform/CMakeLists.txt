@@ -6,7 +6,12 @@ add_executable(platform_tests
   png_writer_test.cpp
   png_read.cpp
 )
-target_link_libraries(platform_tests PRIVATE gimbal_platform GTest::gtest_main gimbal_warnings)
+# libspng reads back what write_png wrote, strictly, and zlib checks every chunk CRC
+# (png_read.cpp): a second, independent codec.
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+find_package(ZLIB REQUIRED)
+target_link_libraries(platform_tests PRIVATE gimbal_platform PkgConfig::SPNG ZLIB::ZLIB
+                      GTest::gtest_main gimbal_warnings)
 
 # Mesa leaks on its own (measured on 22.3.6: 480 bytes per OSMesa context, 112 per scissored clear
 # on llvmpipe), and its frames cannot be unwound cheaply enough for a suppression file to match. So

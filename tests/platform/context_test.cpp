@@ -189,7 +189,7 @@ TEST_P(GlTest, PngIsTopDownWithTheFlipDoneOnce) {
   EXPECT_EQ(dir.files(), std::vector<std::string>{"scene.png"});
 
   const test::Image png = test::read_png(dir.file("scene.png"));
-  ASSERT_EQ(png.width, kW);
+  ASSERT_EQ(png.width, kW) << png.error;
   ASSERT_EQ(png.height, kH);
   int wrong = 0;
   for (int row = 0; row < kH; ++row) {  // PNG row 0 is the top of the image

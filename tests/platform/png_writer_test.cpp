@@ -5,8 +5,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -52,7 +54,7 @@ TEST(WritePng, FlipsBottomUpRowsExactlyOnce) {
   write_png(dir.file("rows.png"), w, h, bottom_up);
 
   const Image png = read_png(dir.file("rows.png"));
-  ASSERT_EQ(png.width, w);
+  ASSERT_EQ(png.width, w) << png.error;
   ASSERT_EQ(png.height, h);
   for (int row = 0; row < h; ++row) {  // PNG row 0 is the top: readback row h - 1
     for (int x = 0; x < w; ++x) {
@@ -70,12 +72,69 @@ TEST(WritePng, EveryLevelDecodesToTheSamePixels) {
     write_png(dir.file("ref.png"), 37, 5, bottom_up, 1);
     return read_png(dir.file("ref.png"));
   }();
-  ASSERT_EQ(reference.width, 37);
+  ASSERT_EQ(reference.width, 37) << reference.error;
   for (int level : {0, 6, 8, 9}) {
     const std::string path = dir.file("level" + std::to_string(level) + ".png");
     write_png(path, 37, 5, bottom_up, level);
     EXPECT_EQ(read_png(path).rgba, reference.rgba) << "level " << level;
   }
+}
+
+// A frame-sized image with flat areas, gradients and noise: it decodes to exactly its pixels, and
+// level 1 does compress it.
+TEST(WritePng, FrameSizedImageRoundTrips) {
+  TempDir dir;
+  const int w = 1280, h = 720;
+  std::vector<std::uint8_t> bottom_up(static_cast<std::size_t>(w) * h * 4);
+  std::uint32_t noise = 12345;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      std::uint8_t* p = &bottom_up[(static_cast<std::size_t>(y) * w + x) * 4];
+      noise = noise * 1664525u + 1013904223u;
+      const bool flat = x < w / 2;
+      p[0] = flat ? 30 : static_cast<std::uint8_t>(x);
+      p[1] = flat ? 34 : static_cast<std::uint8_t>(y);
+      p[2] = flat ? 46 : static_cast<std::uint8_t>(noise >> 24);
+      p[3] = 255;
+    }
+  }
+  const std::string path = dir.file("frame.png");
+  write_png(path, w, h, bottom_up);
+  const Image png = read_png(path);
+  ASSERT_EQ(png.width, w) << png.error;
+  ASSERT_EQ(png.height, h);
+  for (int row = 0; row < h; ++row) {
+    ASSERT_TRUE(std::equal(png.rgba.begin() + static_cast<long>(row) * w * 4,
+                           png.rgba.begin() + static_cast<long>(row + 1) * w * 4,
+                           bottom_up.begin() + static_cast<long>(h - 1 - row) * w * 4))
+        << "png row " << row;
+  }
+  std::ifstream f(path, std::ios::binary | std::ios::ate);
+  EXPECT_LT(static_cast<std::size_t>(f.tellg()), bottom_up.size() / 2);
+}
+
+// The reader the tests use is strict: one changed byte anywhere, or a byte after IEND, fails it.
+TEST(WritePng, StrictReaderRejectsDamagedFiles) {
+  TempDir dir;
+  const std::string path = dir.file("good.png");
+  write_png(path, 37, 5, striped(37, 5));
+  ASSERT_EQ(read_png(path).error, "");
+  std::ifstream in(path, std::ios::binary);
+  const std::string good((std::istreambuf_iterator<char>(in)), {});
+  const auto damaged = [&](const std::string& bytes) {
+    const std::string bad = dir.file("bad.png");
+    std::ofstream(bad, std::ios::binary) << bytes;
+    return read_png(bad).error;
+  };
+  const std::size_t idat = good.find("IDAT");
+  ASSERT_NE(idat, std::string::npos);
+  for (std::size_t at : {std::size_t{20}, idat + 6, good.size() - 20, good.size() - 2}) {
+    std::string bytes = good;  // IHDR data, IDAT data, the IDAT CRC, the IEND CRC
+    bytes[at] = static_cast<char>(bytes[at] ^ 0x10);
+    EXPECT_NE(damaged(bytes), "") << "byte " << at << " changed";
+  }
+  EXPECT_NE(damaged(good + '\0'), "");
+  EXPECT_NE(damaged(good.substr(0, good.size() - 1)), "");
 }
 
 TEST(WritePng, ReplacesAnExistingFile) {
@@ -85,7 +144,7 @@ TEST(WritePng, ReplacesAnExistingFile) {
   std::vector<std::uint8_t> black(2 * 2 * 4, 0);
   write_png(path, 2, 2, black);
   const Image png = read_png(path);
-  EXPECT_EQ(png.width, 2);
+  EXPECT_EQ(png.width, 2) << png.error;
   EXPECT_EQ(png.rgba, black);
   EXPECT_EQ(dir.files(), std::vector<std::string>{"again.png"});
 }

@@ -65,11 +65,13 @@ inline std::string to_string(const Rgba& p) {
 
 namespace gd::test {
 
-// A PNG decoded to RGBA8, top-down as stored (png_read.cpp, with stb_image). Empty on failure.
+// A PNG decoded to RGBA8, top-down as stored (png_read.cpp: libspng, strict). On failure width
+// and height are 0 and `error` says why.
 struct Image {
   int width = 0;
   int height = 0;
   std::vector<std::uint8_t> rgba;
+  std::string error;
 };
 Image read_png(const std::string& path);
 
