@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
-project(gimbal-demo VERSION 0.1.0 LANGUAGES C CXX)
+project(gimbal-demo VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Teaching 3D orientation: Euler gimbals, gimbal lock, quaternions, matrix drift")
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -33,8 +34,12 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 include(cmake/Backends.cmake)
 include(cmake/Glad.cmake)
+include(cmake/DataDir.cmake)
 
 add_subdirectory(src)
+
+include(cmake/Install.cmake)
+include(cmake/Package.cmake)
 
 if(GIMBAL_BUILD_TESTS)
   enable_testing()

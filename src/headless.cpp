@@ -3,8 +3,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "app/data_paths.h"
 #include "app/scene_builder.h"
-#include "app/scenes.h"
 #include "app/script.h"
 #include "asset/gltf_loader.h"
 #include "platform/context.h"
@@ -14,20 +14,6 @@
 #include "render/renderer.h"
 
 namespace gd {
-
-std::string model_path(const Options& o) {
-  if (!o.model.empty()) return o.model;
-  // GIMBAL_ASSET_DIR in the environment lets an installed or moved binary find its assets.
-  return asset_dir(GIMBAL_ASSET_DIR) + "/aircraft.glb";
-}
-
-std::string scenes_path() { return asset_dir(GIMBAL_ASSET_DIR) + "/scenes"; }
-
-std::vector<std::string> scene_titles() {
-  std::vector<std::string> titles;
-  for (const SceneFile& f : list_scenes(scenes_path())) titles.push_back(f.title);
-  return titles;
-}
 
 int run_headless(const Options& o) {
   // 1. Everything that can be wrong with the input is found before any context or file exists.

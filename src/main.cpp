@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/cli.h"
+#include "app/data_paths.h"
 #include "app/script.h"
 #include "app/state.h"
 #include "headless.h"
@@ -36,7 +37,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "gimbal-demo: %s\n", cli.error.c_str());
     return 2;
   }
-  const gd::Options& o = *cli.options;
+  gd::Options o = *cli.options;
   if (o.help) {
     std::fputs(gd::help_text().c_str(), stdout);
     return 0;
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
   }
   // 2. State from the script, then the chosen output.
   try {
+    if (o.scene) o.script = gd::scene_script(o.scene);  // a bundled scene is played as a script
     if (o.print_state) return print_state(o);
     if (o.headless) return gd::run_headless(o);
 #if GIMBAL_HAVE_GLFW

@@ -3,6 +3,7 @@
 add_library(gimbal_app STATIC
   cli.cpp
   commands.cpp
+  data_paths.cpp
   hud.cpp
   keymap.cpp
   player.cpp
@@ -13,4 +14,5 @@ add_library(gimbal_app STATIC
   state.cpp)
 target_include_directories(gimbal_app PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(gimbal_app PUBLIC gimbal_core PRIVATE gimbal_warnings)
-target_compile_definitions(gimbal_app PUBLIC GIMBAL_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(gimbal_app PUBLIC GIMBAL_VERSION="${PROJECT_VERSION}"
+                           PRIVATE GIMBAL_DATA_FROM_BIN="${GIMBAL_DATA_FROM_BIN}")

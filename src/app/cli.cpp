@@ -37,11 +37,16 @@ Options:
   --size WxH         image or window size in pixels, 1 to 8192 each [1280x720]
   --model FILE       a glTF 2.0 model (.gltf or .glb) instead of the bundled aircraft
   --script FILE      a scenario script: one command per line, see README.md
+  --scene N          instead of --script: bundled lecture scene N, as the number key N plays
+                     it in the window (headless and --print-state: its final state)
   --print-state      run --script without any GL context and print one JSON object
   --version          print the version
   -h, --help         print this help
 
-In the window, H or F1 lists the keys; 1 to 9 play the lecture scenes in assets/scenes/.
+In the window, H or F1 lists the keys; 1 to 9 play the lecture scenes.
+
+Data: the aircraft and the lecture scenes are read from ../share/gimbal-demo/ beside the
+program's folder (aircraft.glb, scenes/*.txt), or from $GIMBAL_ASSET_DIR when that is set.
 
 Exit status: 0 success, 1 a file, model, script or context problem (or no display for the
 window), 2 bad command line.
@@ -87,6 +92,12 @@ CliResult parse_cli(const std::vector<std::string>& args) {
       if (!value(o.model)) return fail("--model needs a file name");
     } else if (a == "--script") {
       if (!value(o.script)) return fail("--script needs a file name");
+    } else if (a == "--scene") {
+      std::string v;
+      if (!value(v)) return fail("--scene needs a lecture scene number");
+      if (v.size() > 3 || !parse_side(v, o.scene) || o.scene < 1 || o.scene > kMaxSceneNumber)
+        return fail("--scene '" + v + "': expected a lecture scene number from 1 to " +
+                    std::to_string(kMaxSceneNumber));
     } else if (a == "--out") {
       if (!value(o.out)) return fail("--out needs a file name");
     } else {
@@ -94,7 +105,9 @@ CliResult parse_cli(const std::vector<std::string>& args) {
     }
   }
   if (o.help || o.version) return {o, {}};
-  if (o.print_state && o.script.empty()) return fail("--print-state needs --script FILE");
+  if (o.scene && !o.script.empty()) return fail("--scene and --script do not go together");
+  if (o.print_state && o.script.empty() && !o.scene)
+    return fail("--print-state needs --script FILE (or --scene N)");
   if (o.print_state && o.headless) return fail("--print-state and --headless do not go together");
   if (o.headless && o.out.empty()) return fail("--headless needs --out FILE.png");
   if (!o.out.empty() && !o.headless) return fail("--out is for --headless");

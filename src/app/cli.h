@@ -18,10 +18,12 @@ struct Options {
   bool size_given = false;
   std::string model;   // empty: the bundled aircraft
   std::string script;  // empty: the default scene
+  int scene = 0;       // --scene N: the bundled lecture scene N (1-based) as the script; 0: none
   std::string out;     // headless PNG
 };
 
 constexpr int kMaxImageSide = 8192;
+constexpr int kMaxSceneNumber = 999;
 
 struct CliResult {
   std::optional<Options> options;

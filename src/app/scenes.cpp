@@ -1,7 +1,6 @@
 #include "app/scenes.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -39,11 +38,6 @@ std::vector<SceneFile> list_scenes(const std::string& dir) {
   std::vector<SceneFile> scenes;
   for (const fs::path& p : files) scenes.push_back({p.string(), title_of(p)});
   return scenes;
-}
-
-std::string asset_dir(const char* built_in) {
-  const char* dir = std::getenv("GIMBAL_ASSET_DIR");
-  return dir && *dir ? dir : built_in;
 }
 
 }  // namespace gd

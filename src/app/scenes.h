@@ -16,7 +16,4 @@ struct SceneFile {
 // An absent or unreadable folder gives an empty list.
 std::vector<SceneFile> list_scenes(const std::string& dir);
 
-// Where the bundled assets are: $GIMBAL_ASSET_DIR, else `built_in` (the source tree's assets/).
-std::string asset_dir(const char* built_in);
-
 }  // namespace gd

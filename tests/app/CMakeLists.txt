@@ -1,11 +1,18 @@
 # Command layer, scripts, command line and state dump: no GL.
-add_executable(app_tests cli_test.cpp script_test.cpp
+add_executable(app_tests cli_test.cpp data_paths_test.cpp script_test.cpp
   keymap_test.cpp player_session_test.cpp scenes_frames_test.cpp viewer_commands_test.cpp)
 target_link_libraries(app_tests PRIVATE gimbal_app GTest::gtest_main gimbal_warnings)
-target_compile_definitions(app_tests PRIVATE GIMBAL_SCENES_DIR="${CMAKE_SOURCE_DIR}/assets/scenes")
+target_compile_definitions(app_tests PRIVATE GIMBAL_SCENES_DIR="${CMAKE_SOURCE_DIR}/assets/scenes"
+                           GIMBAL_DATA_FROM_BIN="${GIMBAL_DATA_FROM_BIN}")
 gtest_discover_tests(app_tests TEST_PREFIX "app.")
 
 # The real binary: example 3.1 through --print-state, in both frames (issue acceptance).
 add_test(NAME cli.print_state_example_3_1
          COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:gimbal-demo> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/print_state_test.cmake)
+
+# --help and README's "Command line" section name the same options (help_matches_readme.cmake).
+add_test(NAME cli.help_matches_readme
+         COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:gimbal-demo>
+                 -DREADME=${CMAKE_SOURCE_DIR}/README.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/help_matches_readme.cmake)

@@ -38,17 +38,35 @@ TEST(Cli, Errors) {
   EXPECT_EQ(error_of({"--size", "-5x3"}), "--size '-5x3': expected WIDTHxHEIGHT, e.g. 1280x720");
   EXPECT_EQ(error_of({"--size"}), "--size needs a value like 1280x720");
   EXPECT_EQ(error_of({"--backend", "vulkan"}), "--backend 'vulkan': expected auto, egl or osmesa");
-  EXPECT_EQ(error_of({"--print-state"}), "--print-state needs --script FILE");
+  EXPECT_EQ(error_of({"--print-state"}), "--print-state needs --script FILE (or --scene N)");
   EXPECT_EQ(error_of({"--headless"}), "--headless needs --out FILE.png");
   EXPECT_EQ(error_of({"--headless", "--out", "a.jpg"}), "--out 'a.jpg': the file name must end in .png");
   EXPECT_EQ(error_of({"--out", "a.png"}), "--out is for --headless");
   EXPECT_EQ(error_of({"--model"}), "--model needs a file name");
 }
 
+TEST(Cli, Scene) {
+  const CliResult r = parse_cli({"--headless", "--scene", "2", "--out", "a.png"});
+  ASSERT_TRUE(r.options) << r.error;
+  EXPECT_EQ(r.options->scene, 2);
+  EXPECT_TRUE(r.options->script.empty());
+  EXPECT_EQ(parse_cli({}).options->scene, 0);
+  EXPECT_EQ(error_of({"--scene", "3", "--print-state"}), "(ok)");
+  EXPECT_EQ(error_of({"--scene"}), "--scene needs a lecture scene number");
+  for (const char* bad : {"0", "1000", "-1", "2x", "", "0x1"}) {
+    const std::string want =
+        *bad ? std::string("--scene '") + bad + "': expected a lecture scene number from 1 to 999"
+             : "--scene needs a lecture scene number";
+    EXPECT_EQ(error_of({"--scene", bad}), want) << bad;
+  }
+  EXPECT_EQ(error_of({"--scene", "1", "--script", "x.txt"}),
+            "--scene and --script do not go together");
+}
+
 TEST(Cli, HelpListsEveryOption) {
   const std::string h = help_text();
   for (const char* opt : {"--headless", "--out", "--backend", "--size", "--model", "--script",
-                          "--print-state", "--version", "--help"})
+                          "--scene", "--print-state", "--version", "--help"})
     EXPECT_NE(h.find(opt), std::string::npos) << opt;
 }
 
