@@ -43,6 +43,15 @@ printf '# Added after the move\nmode matrix\nrotate x 90\n' >"$p/share/gimbal-de
 state=$("$p/bin/gimbal-demo" --scene 6 --print-state)
 grep -qF '"matrix": [[1, 0, 0], [0, 0, -1], [0, 1, 0]]' <<<"$state" || fail "scene 6 state: $state"
 
+# A scene number with no scene: one line naming the scenes folder, exit 1.
+set +e
+err=$("$p/bin/gimbal-demo" --headless --scene 99 --out none.png 2>&1 >/dev/null)
+rc=$?
+set -e
+[ "$rc" = 1 ] || fail "--scene 99: exit $rc ($err)"
+grep -qF -e "--scene 99: $p/share/gimbal-demo/scenes has 6 lecture scenes" <<<"$err" || fail "message: $err"
+[ ! -e none.png ] || fail "none.png was written"
+
 # The program alone, without its data: one line naming the file it looked for, exit 1, no image.
 mkdir -p "$work/lonely/bin"
 cp "$p/bin/gimbal-demo" "$work/lonely/bin/"
