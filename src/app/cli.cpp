@@ -45,8 +45,8 @@ Options:
 
 In the window, H or F1 lists the keys; 1 to 9 play the lecture scenes.
 
-Data: the aircraft and the lecture scenes are read from ../share/gimbal-demo/ beside the
-program's folder (aircraft.glb, scenes/*.txt), or from $GIMBAL_ASSET_DIR when that is set.
+Data: the aircraft and the lecture scenes (aircraft.glb, scenes/*.txt) are read from
+<program folder>/../share/gimbal-demo/, or from $GIMBAL_ASSET_DIR when that is set.
 
 Exit status: 0 success, 1 a file, model, script or context problem (or no display for the
 window), 2 bad command line.
