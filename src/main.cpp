@@ -6,9 +6,10 @@
 #include <vector>
 
 #include "app/cli.h"
+#include "app/command.h"
+#include "app/data_paths.h"
 #include "app/frame_builder.h"
 #include "app/layout.h"
-#include "app/command.h"
 #include "app/script.h"
 #include "app/state.h"
 #include "run_headless.h"
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "gimbal-demo: %s\n", cli.error.c_str());
     return 2;
   }
-  const gd::Options& o = *cli.options;
+  gd::Options o = *cli.options;
   if (o.help) {
     std::fputs(gd::help_text().c_str(), stdout);
     return 0;
@@ -67,6 +68,7 @@ int main(int argc, char** argv) {
   }
   // 2. State from the script, then the chosen output.
   try {
+    if (o.scene) o.script = gd::scene_script(o.scene);  // a bundled scene is played as a script
     if (o.print_state) return print_state(o);
     if (o.print_layout) return print_layout(o);
     if (o.headless) return gd::run_headless(o);

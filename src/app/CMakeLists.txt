@@ -3,6 +3,7 @@
 add_library(gimbal_app STATIC
   animation.cpp
   cli.cpp
+  data_paths.cpp
   hud.cpp
   hud_text.cpp
   keymap.cpp
@@ -23,4 +24,5 @@ add_library(gimbal_app STATIC
   verbs_timeline.cpp)
 target_include_directories(gimbal_app PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(gimbal_app PUBLIC gimbal_core gimbal_text PRIVATE gimbal_warnings)
-target_compile_definitions(gimbal_app PUBLIC GIMBAL_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(gimbal_app PUBLIC GIMBAL_VERSION="${PROJECT_VERSION}"
+                           PRIVATE GIMBAL_DATA_FROM_BIN="${GIMBAL_DATA_FROM_BIN}")

@@ -1,4 +1,4 @@
-// Principal axes and the rotations about them. Right-handed, +Y up (DESIGN.md).
+// Principal axes and the rotations about them. Right-handed, +Y up (README, Conventions).
 //
 // The rotation builders are templates on the scalar: float (the default, what the renderer and
 // the float models use) and double (what the numbers the app shows are computed in). Both are

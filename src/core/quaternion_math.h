@@ -1,4 +1,4 @@
-// The lecture's quaternion formulas (LECTURE.md section 6), written out so the tests can check
+// The lecture's quaternion formulas (docs/lecture.md section 6), written out so the tests can check
 // them against GLM's glm::quat. Layout everywhere: glm::quat(w, x, y, z). Each formula is given
 // in float (the models) and double (the numbers the app shows); one implementation serves both.
 #pragma once

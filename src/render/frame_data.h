@@ -1,5 +1,5 @@
 // One frame as plain data: what to draw, where, in which colour. Built from the demo state by
-// app/scene_builder; the renderer only reads it. No GL types here.
+// app/frame_builder; the renderer only reads it. No GL types here.
 #pragma once
 
 #include <string>

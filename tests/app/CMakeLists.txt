@@ -1,9 +1,10 @@
 # Command layer, scripts, command line and state dump: no GL.
-add_executable(app_tests cli_test.cpp script_test.cpp
+add_executable(app_tests cli_test.cpp data_paths_test.cpp script_test.cpp
   keymap_test.cpp layout_test.cpp player_session_test.cpp scenes_frames_test.cpp viewer_commands_test.cpp)
 target_link_libraries(app_tests PRIVATE gimbal_app GTest::gtest_main gimbal_warnings)
 target_compile_definitions(app_tests PRIVATE GIMBAL_SCENES_DIR="${CMAKE_SOURCE_DIR}/assets/scenes"
-  GIMBAL_GOLDEN_SCENES_DIR="${CMAKE_SOURCE_DIR}/tests/golden/scenes")
+  GIMBAL_GOLDEN_SCENES_DIR="${CMAKE_SOURCE_DIR}/tests/golden/scenes"
+  GIMBAL_DATA_FROM_BIN="${GIMBAL_DATA_FROM_BIN}")
 gtest_discover_tests(app_tests TEST_PREFIX "app.")
 
 # The real binary: example 3.1 through --print-state, in both frames.
@@ -22,3 +23,8 @@ add_custom_target(update-readme-commands
 add_test(NAME cli.commands_lists_every_verb
          COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:gimbal-demo> -DREADME=${CMAKE_SOURCE_DIR}/README.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/commands_listing_test.cmake)
+# --help and README's "Command line" section name the same options (help_matches_readme.cmake).
+add_test(NAME cli.help_matches_readme
+         COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:gimbal-demo>
+                 -DREADME=${CMAKE_SOURCE_DIR}/README.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/help_matches_readme.cmake)
