@@ -265,7 +265,8 @@ std::vector<FrameData> build_frames(const DemoState& s, const FontFace& font, in
   over.height = height;
   over.clear_first = false;
   float bottom_reserve = 2 * margin;
-  if (s.hud && !s.caption.empty()) {
+  // The help is modal: while it shows, it takes the caption's place too.
+  if (s.hud && !s.caption.empty() && !s.help) {
     const HudBlock c = caption_block(s, font, t, width, height);
     bottom_reserve = static_cast<float>(height) - c.rect.y + margin;
     add_panel(over, c, "caption");

@@ -143,10 +143,10 @@ HudBlock hud_help(const std::vector<std::string>& scenes, float size_px) {
   add(b, "held down, " + repeating_keys() + " repeat", palette::kDim);
   add(b, "");
   if (scenes.empty()) {
-    add(b, "LECTURE SCENES: none found (assets/scenes/*.txt)", palette::kLock);
+    add(b, "LECTURE SCENES: none found", palette::kLock);
     return b;
   }
-  add(b, "LECTURE SCENES  (assets/scenes/*.txt, key = number)", palette::kLock);
+  add(b, "LECTURE SCENES  (key = number)", palette::kLock);
   // As many "N title" entries to a line as fit the width of the key table.
   std::string line;
   for (size_t i = 0; i < scenes.size(); ++i) {

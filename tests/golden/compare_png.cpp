@@ -1,4 +1,5 @@
 // compare_png ACTUAL GOLDEN DIFF [--tolerance N] [--max-share F] [--max-mean F]
+//             [--region LEFT,TOP,RIGHT,BOTTOM]   (compare only that part, pixels from the top left)
 //
 // Golden-image comparison with three numbers (tests/golden/README.md): a per-channel tolerance
 // per pixel, the share of pixels allowed beyond it, and a bound on the mean absolute error over
@@ -45,12 +46,19 @@ int main(int argc, char** argv) {
   }
   int tolerance = 0;
   double max_share = 0.0, max_mean = 0.0;
+  int region[4] = {0, 0, 1 << 30, 1 << 30};
   for (int i = 4; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
     if (k == "--tolerance") tolerance = std::atoi(argv[i + 1]);
     else if (k == "--max-share") max_share = std::atof(argv[i + 1]);
     else if (k == "--max-mean") max_mean = std::atof(argv[i + 1]);
-    else {
+    else if (k == "--region") {
+      if (std::sscanf(argv[i + 1], "%d,%d,%d,%d", &region[0], &region[1], &region[2],
+                      &region[3]) != 4) {
+        std::fprintf(stderr, "compare_png: --region wants LEFT,TOP,RIGHT,BOTTOM\n");
+        return 2;
+      }
+    } else {
       std::fprintf(stderr, "compare_png: unknown option %s\n", k.c_str());
       return 2;
     }
@@ -62,6 +70,14 @@ int main(int argc, char** argv) {
                  g.h);
     return 1;
   }
+  // Outside the region both images count as equal.
+  for (int y = 0; y < a.h; ++y)
+    for (int x = 0; x < a.w; ++x)
+      if (x < region[0] || x >= region[2] || y < region[1] || y >= region[3])
+        for (int c = 0; c < 4; ++c) {
+          const size_t i = (static_cast<size_t>(y) * a.w + x) * 4 + c;
+          a.px[i] = g.px[i];
+        }
   const size_t pixels = static_cast<size_t>(a.w) * static_cast<size_t>(a.h);
   size_t beyond = 0;
   double sum = 0.0;

@@ -34,3 +34,8 @@ add_test(NAME window.e2e_keys
                  ${tolerance} ${max_share} ${max_mean})
 # 77: Xvfb or xdotool missing (the reason is printed). Well under a minute: about 3 s here.
 set_tests_properties(window.e2e_keys PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 LABELS window)
+add_test(NAME window.e2e_scene
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e_scene.sh $<TARGET_FILE:gimbal-demo>
+                 $<TARGET_FILE:compare_png> ${CMAKE_CURRENT_BINARY_DIR}/e2e_scene
+                 ${tolerance} ${max_share} ${max_mean})
+set_tests_properties(window.e2e_scene PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 LABELS window)
