@@ -114,6 +114,7 @@ void place_block(HudBlock& b, const FontFace& font, int frame_width, int frame_h
     case Anchor::BottomCentre:
       origin = {std::round((fw - w) * 0.5f) - m.pad, fh - m.margin - size.y};
       break;
+    case Anchor::Fixed: return;  // placed by its builder
     case Anchor::Centre:
       origin = {std::round((fw - w) * 0.5f) - m.pad, std::round((fh - h) * 0.5f) - m.pad};
       break;

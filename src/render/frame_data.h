@@ -42,7 +42,8 @@ struct HudLine {
   std::string text;  // UTF-8; Latin-1 characters are drawn
   glm::vec4 color{1.0f};
 };
-enum class Anchor { TopLeft, TopRight, BottomLeft, BottomCentre, Centre };
+// Fixed: the builder sets `rect` itself (a plot's labels); the others are placed from the anchor.
+enum class Anchor { TopLeft, TopRight, BottomLeft, BottomCentre, Centre, Fixed };
 struct HudBlock {
   Anchor anchor = Anchor::TopLeft;
   float size_px = 24.0f;  // font em size in pixels
@@ -64,6 +65,22 @@ struct Label {
   float size_px = 20.0f;
   glm::vec2 at{0.0f};
   bool shown = false;  // false: behind the camera
+};
+
+// A polyline in pixels (origin top left of the viewport), drawn over the scene with the HUD: plot
+// curves, axes and panels' frames. `dash` > 0 draws dashes of that many pixels with gaps as long.
+struct Stroke {
+  std::vector<glm::vec2> points;
+  glm::vec4 color{1.0f};
+  float width = 2.0f;
+  float dash = 0.0f;
+};
+
+// A filled rectangle in pixels (left, top, right, bottom), drawn before the strokes: a plot's
+// background. Fills and strokes go over the scene and its labels and under the HUD blocks.
+struct Fill {
+  glm::vec4 rect{0.0f};
+  glm::vec4 color{0.0f, 0.0f, 0.0f, 1.0f};
 };
 
 // A named rectangle of the layout (app/layout.h): left, top, right, bottom in pixels from the
@@ -89,6 +106,8 @@ struct FrameData {
   std::vector<LineVertex> lines;  // GL_LINES pairs: grid and world axes
   std::vector<Label> labels;
   std::vector<HudBlock> hud;
+  std::vector<Fill> fills;
+  std::vector<Stroke> strokes;
   // Where the builder put things, for `--print-layout` and the layout test: the panels and the
   // things that teach, `placed` (gimbal, aircraft, labels, ghosts, the lost-direction arrow).
   std::vector<NamedRect> panels, placed;

@@ -222,6 +222,43 @@ struct Renderer::Impl {
     }
   }
 
+  // Strokes as quads (core GL has no wide lines): one quad a segment, dashes cut along it.
+  void draw_strokes(const FrameData& frame) {
+    if (frame.fills.empty() && frame.strokes.empty()) return;
+    FontTexture& f = font(12.0f);  // any atlas: only its solid texel is sampled
+    std::vector<HudVertex> v;
+    for (const Fill& fill : frame.fills)
+      add_rect(v, f.atlas, {fill.rect.x, fill.rect.y}, {fill.rect.z, fill.rect.w}, fill.color);
+    const glm::vec2 uv = f.atlas.solid_uv();
+    const auto segment = [&](glm::vec2 a, glm::vec2 b, float w, const glm::vec4& c) {
+      const glm::vec2 d = b - a;
+      const float len = glm::length(d);
+      if (len < 1e-3f) return;
+      const glm::vec2 n = glm::vec2(-d.y, d.x) / len * (0.5f * w);
+      const HudVertex p0{a + n, c, uv}, p1{b + n, c, uv}, p2{b - n, c, uv}, p3{a - n, c, uv};
+      v.insert(v.end(), {p0, p1, p2, p0, p2, p3});
+    };
+    for (const Stroke& s : frame.strokes) {
+      float phase = 0.0f;  // along the dash pattern, carried over the polyline's corners
+      for (size_t i = 1; i < s.points.size(); ++i) {
+        const glm::vec2 a = s.points[i - 1], b = s.points[i];
+        if (s.dash <= 0.0f) {
+          segment(a, b, s.width, s.color);
+          continue;
+        }
+        const float len = glm::length(b - a);
+        for (float t = 0.0f; t < len;) {
+          const float in_period = std::fmod(phase, 2.0f * s.dash);
+          const float step = std::min(len - t, (in_period < s.dash ? s.dash : 2.0f * s.dash) - in_period);
+          if (in_period < s.dash) segment(a + (b - a) * (t / len), a + (b - a) * ((t + step) / len), s.width, s.color);
+          t += step;
+          phase += step;
+        }
+      }
+    }
+    draw_quads(f, v);
+  }
+
   // The block's panel at the rectangle the frame builder placed it at, its lines inside.
   void draw_hud_block(const HudBlock& b) {
     if (b.lines.empty()) return;
@@ -295,6 +332,7 @@ void Renderer::draw(const FrameData& frame) {
   glUniform2f(r.hud_screen, static_cast<float>(frame.width), static_cast<float>(frame.height));
   glUniform1i(r.hud_font, 0);
   r.draw_labels(frame);
+  r.draw_strokes(frame);  // plots: their backgrounds and curves, under their text
   for (const HudBlock& b : frame.hud) r.draw_hud_block(b);
 
   glDepthMask(GL_TRUE);
