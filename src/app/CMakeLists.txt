@@ -12,14 +12,18 @@ add_library(gimbal_app STATIC
   scene_geometry.cpp
   frame_builder.cpp
   layout.cpp
+  lecture_geometry.cpp
   lecture_scenes.cpp
   script.cpp
   session.cpp
+  stage.cpp
   state.cpp
   verb_args.cpp
   verb_table.cpp
   verbs_camera.cpp
+  verbs_complex.cpp
   verbs_display.cpp
+  verbs_forms.cpp
   verbs_orientation.cpp
   verbs_timeline.cpp)
 target_include_directories(gimbal_app PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -33,12 +33,18 @@ void tick_sweep(DemoState& s, const Animation& a, double f) {
     s.quat = a.quat0;
     s.matrix = a.matrix0;
     rotate_models(s, *a.axis, a.degrees * f, a.frame, 1);
+  } else if (a.free_axis) {
+    s.quat = a.quat0;
+    s.matrix = a.matrix0;
+    rotate_models(s, *a.free_axis, a.degrees * f, a.frame, 1);
   }
 }
 
 void tick_count(DemoState& s, const Animation& a) {
   const auto upto = [&](int t) { return a.count * static_cast<std::uint64_t>(t) / a.ticks; };
-  rotate_models(s, *a.axis, a.degrees, a.frame, upto(a.done) - upto(a.done - 1));
+  const std::uint64_t n = upto(a.done) - upto(a.done - 1);
+  if (a.free_axis) rotate_models(s, *a.free_axis, a.degrees, a.frame, n);
+  else rotate_models(s, *a.axis, a.degrees, a.frame, n);
 }
 
 void tick_interpolation(DemoState& s, const Animation& a, double f, bool last) {
@@ -57,14 +63,18 @@ void start_sweep(DemoState& s, const Command& inner, double seconds) {
   Animation a = begin(s, seconds);
   a.degrees = inner.degrees;
   const std::string_view name = inner.name();
-  if (name == "rotate" && inner.count > 1) {
-    a.kind = Animation::Kind::Count;
-    a.axis = inner.axis;
-    a.count = inner.count;
+  if (name == "rotate") {
+    if (inner.any_axis) a.free_axis = inner.vec;
+    else a.axis = inner.axis;
+    if (inner.count > 1) {
+      a.kind = Animation::Kind::Count;
+      a.count = inner.count;
+    }
   } else if (name == "turn") {
     a.gimbal = inner.gimbal;
-  } else if (name == "rotate") {
-    a.axis = inner.axis;
+  } else if (name == "cturn" || s.mode == Mode::Complex) {  // a nudge in complex mode turns z
+    a.kind = Animation::Kind::ComplexTurn;
+    a.z0 = s.z;
   } else {  // nudge
     const NudgeTarget t = nudge_target(s, inner.axis);
     a.gimbal = t.gimbal;
@@ -92,6 +102,11 @@ void advance_animation(DemoState& s) {
     case Animation::Kind::Sweep: tick_sweep(s, a, f); break;
     case Animation::Kind::Count: tick_count(s, a); break;
     case Animation::Kind::Interpolate: tick_interpolation(s, a, f, last); break;
+    case Animation::Kind::ComplexTurn:
+      s.z = a.z0 * unit_complex(a.degrees * f);
+      s.z_before = a.z0;
+      s.z_factor = unit_complex(a.degrees * f);
+      break;
   }
   if (last) s.animation.reset();
   follow_quaternion(s);

@@ -33,6 +33,8 @@ struct Command {
   Gimbal gimbal = Gimbal::Outer;
   Axis axis = Axis::X;
   double degrees = 0.0;
+  bool any_axis = false;  // rotate axis X Y Z D: the unit axis is in `vec`
+  std::vector<double> values;  // set quaternion|matrix: the numbers as given
   glm::dvec3 vec{0.0};  // three angles, a place, or a camera (yaw, pitch, distance)
   std::uint64_t count = 1;
   double seconds = 0.0;
@@ -58,7 +60,8 @@ std::string describe(const DriverAction& a);  // "quit", "scene 3", ... (help ro
 // Modes as a set, for a verb's mode rule.
 using ModeSet = unsigned;
 constexpr ModeSet mode_bit(Mode m) { return 1u << static_cast<unsigned>(m); }
-constexpr ModeSet kAllModes = 0xfu;
+constexpr ModeSet kAllModes = 0x1fu;  // every Mode
+static_assert(kAllModes == (mode_bit(Mode::Complex) << 1) - 1, "kAllModes must name every Mode");
 
 // One row of the verb table. Rows are built with state_verb() or driver_verb() and the
 // modifiers below, so that a row reads as one sentence.

@@ -7,35 +7,20 @@
 #include "app/hud.h"
 #include "app/layout.h"
 #include "app/palette.h"
-#include "app/scene_geometry.h"
+#include "app/stage.h"
 #include "core/angles.h"
 
 namespace gd {
 
 namespace {
 
-constexpr float kFovDeg = 38.0f;
-// The stage is framed as the camera sees it from this distance; a camera nearer than that (the
-// mouse wheel, a scripted view) shows it larger, one farther away smaller.
-constexpr double kFramingDistance = 4.2;
 // The main HUD panel's widest share of its view before its text shrinks (then goes compact).
 constexpr float kHudShare = 0.45f, kSplitHudShare = 0.62f;
 constexpr float kSplitHudScale = 0.62f;
+constexpr float kSidePanelShare = 0.3f;  // the converter and vector panels' widest share
 // The smallest room, as a share of a view's shorter side, that the stage is drawn in.
 constexpr float kLeastStage = 0.25f;
 
-glm::mat4 view_matrix(const Camera& c, double distance) {
-  const double yaw = deg_to_rad(c.yaw_deg), pitch = deg_to_rad(c.pitch_deg);
-  const glm::vec3 eye(static_cast<float>(distance * std::sin(yaw) * std::cos(pitch)),
-                      static_cast<float>(distance * std::sin(pitch)),
-                      static_cast<float>(distance * std::cos(yaw) * std::cos(pitch)));
-  return glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0, 1, 0));
-}
-
-// Text sizes for the window's height and the user's HUD scale, none under the legible minimum.
-struct TextSizes {
-  float main, caption, label, status, help, min;
-};
 
 TextSizes text_sizes(const DemoState& s, const FontFace& font, int height) {
   const float em = hud_em_px(height, s.hud_scale), min = min_text_em(font, height);
@@ -68,92 +53,6 @@ HudBlock main_block(const DemoState& s, Mode shown, bool compact, const FontFace
   const float size = s.mode == Mode::Split ? std::max(t.min, t.main * kSplitHudScale) : t.main;
   return fitted(font, size, t.min, max_w, max_h, vw, vh,
                 [&](float em) { return hud_main(s, shown, em, compact); });
-}
-
-// The text box of a label around its anchor, as the renderer draws it (with its shadow).
-glm::vec4 label_box(const Label& l, const FontFace& font) {
-  const TextMetrics m = font.metrics(l.size_px);
-  const float w = m.measure(l.text), base = 0.35f * m.em;
-  return {w * 0.5f, m.ascent - base, w * 0.5f + 2.0f, m.line_height - m.ascent + base + 2.0f};
-}
-
-// What the camera must keep in the free rectangle: the stage (rings, stand, arrows and their
-// letters in any orientation), the world axes' letters, and the ghosts with their labels.
-std::vector<Keep> keep_list(const FrameData& f, const DemoState& s, const FontFace& font,
-                            float label_em) {
-  const TextMetrics m = font.metrics(label_em);
-  const float margin = 0.5f * m.measure("lost") + 2.0f;
-  std::vector<Keep> keep = {{glm::vec3(0.0f), kStageRadius, glm::vec4(margin, m.em, margin, m.em)}};
-  for (const Label& l : f.labels)
-    if (glm::length(l.world) > kStageRadius) keep.push_back({l.world, 0.0f, label_box(l, font)});
-  for (const Ghost& g : s.ghosts) keep.push_back({g.at, kGhostRadius, glm::vec4(0.0f)});
-  return keep;
-}
-
-// The labels' places on screen, and every item's rectangle.
-void place_items(FrameData& f, const DemoState& s, Mode shown, const FontFace& font,
-                 const std::string& prefix) {
-  const glm::mat4 vp = f.proj * f.view;
-  for (Label& l : f.labels) {
-    l.shown = to_pixels(vp, f.width, f.height, l.world, l.at);
-    if (!l.shown) continue;
-    const glm::vec4 box = label_box(l, font);
-    f.placed.push_back(
-        {prefix + "label " + l.text,
-         {l.at.x - box.x, l.at.y - box.y, l.at.x + box.z, l.at.y + box.w}});
-  }
-  const auto sphere = [&](const std::string& name, const glm::vec3& c, float r) {
-    const Rect q = sphere_rect(f.view, f.proj, f.width, f.height, c, r);
-    f.placed.push_back({prefix + name, {q.l, q.t, q.r, q.b}});
-  };
-  sphere("aircraft", glm::vec3(0.0f), kGhostRadius);
-  if (shown == Mode::Euler) {
-    sphere("gimbal", glm::vec3(0.0f), kStageRadius);
-    const LockInfo lock = lock_info(s.order, s.angles);
-    if (lock.near) {
-      const Rect a = sphere_rect(f.view, f.proj, f.width, f.height, lock.lost * 0.7f, 0.72f);
-      const Rect b = sphere_rect(f.view, f.proj, f.width, f.height, -lock.lost * 0.7f, 0.72f);
-      const Rect u = a.united(b);
-      f.placed.push_back({prefix + "lost arrow", {u.l, u.t, u.r, u.b}});
-    }
-  } else {
-    sphere("body axes", glm::vec3(0.0f), 1.0f);
-  }
-  for (size_t i = 0; i < s.ghosts.size(); ++i)
-    sphere("ghost " + std::to_string(i + 1), s.ghosts[i].at, kGhostRadius);
-}
-
-// The 3D content of one view, showing the model `shown`, framed into `free`.
-void add_scene(FrameData& f, const DemoState& s, Mode shown, const FontFace& font,
-               const TextSizes& t, const Rect& free, const std::string& prefix) {
-  add_world(f);
-  const glm::mat3 orientation = s.orientation_in(shown);
-  // Scaled from a largest extent of 1 to 1.1: a typical aircraft still clears the inner ring.
-  f.items.push_back({MeshId::Model,
-                     glm::mat4(orientation) * glm::scale(glm::mat4(1.0f), glm::vec3(1.1f)),
-                     glm::vec4(1.0f)});
-  if (shown == Mode::Euler) add_rings(f, s);
-  else add_body_axes(f, orientation);
-  add_ghosts(f, s);
-  const bool euler = shown == Mode::Euler;
-  add_trail(f, euler ? s.trail_stack : s.trail_model,
-            euler ? palette::kTrailStack : palette::kTrailModel, 0.016f);
-  // Each half of a split view shows the other half's path too, thinner and dimmer.
-  if (s.mode == Mode::Split)
-    add_trail(f, euler ? s.trail_model : s.trail_stack,
-              dim(euler ? palette::kTrailModel : palette::kTrailStack, 0.7f), 0.008f);
-  // Labels at their size, or at the smallest legible one where that does not fit (a long ghost
-  // label at a large HUD size on a small screen).
-  const glm::mat4 framing = view_matrix(s.camera, kFramingDistance);
-  bool fits = false;
-  for (float size : {t.label, t.min}) {
-    for (Label& l : f.labels) l.size_px = size;
-    f.proj = framed_projection(framing, kFovDeg, f.width, f.height, free,
-                               keep_list(f, s, font, size), &fits);
-    if (fits) break;
-  }
-  f.view = view_matrix(s.camera, s.camera.distance);
-  place_items(f, s, shown, font, prefix);
 }
 
 void add_panel(FrameData& f, const HudBlock& b, const std::string& name) {
@@ -199,6 +98,31 @@ HudBlock status_block(const Overlay& overlay, const FontFace& font, const TextSi
   return b;
 }
 
+// The converter and the vector panels, right of `left`: stacked down from `edge` pixels below the
+// top, or (from_bottom) up from `edge` pixels above the bottom.
+std::vector<HudBlock> side_panels(const DemoState& s, const FontFace& font, const TextSizes& t,
+                                  int w, int h, float left, float edge, bool from_bottom) {
+  std::vector<HudBlock> out;
+  const float margin = font.metrics(t.min).margin;
+  const float size = std::max(t.min, t.main * 0.8f);
+  // At most a share of the width, so that the stage keeps room between them and the HUD.
+  const float max_w = std::min(static_cast<float>(w) - left - 3 * margin,
+                               kSidePanelShare * static_cast<float>(w));
+  const auto stack = [&](HudBlock (*make)(const DemoState&, float)) {
+    HudBlock b = fitted(font, size, t.min, max_w, 0.6f * static_cast<float>(h), w, h,
+                        [&](float em) { return make(s, em); });
+    if (b.lines.empty()) return;
+    b.anchor = from_bottom ? Anchor::BottomRight : Anchor::TopRight;
+    b.offset.y = from_bottom ? -(edge - margin) : edge;
+    place_block(b, font, w, h);
+    edge += b.rect.w - b.rect.y + margin;
+    out.push_back(b);
+  };
+  if (s.forms) stack(hud_forms);
+  if (s.vector) stack(hud_vector);
+  return out;
+}
+
 }  // namespace
 
 FrameData build_frame(const DemoState& s, const FontFace& font, int width, int height) {
@@ -242,7 +166,7 @@ FrameData build_view(const DemoState& s, Mode shown, const FontFace& font, const
   // large HUD size), the view shows no stage rather than one under a panel.
   const float room = std::min(free.width(), free.height());
   if (room >= kLeastStage * static_cast<float>(std::min(width, height)))
-    add_scene(f, s, shown, font, t, free, prefix);
+    add_stage(f, s, shown, font, t.label, t.min, free, prefix);
   return f;
 }
 
@@ -278,12 +202,20 @@ std::vector<FrameData> build_frames(const DemoState& s, const FontFace& font, in
     for (const NamedRect& p : over.panels) shared.push_back(Rect::of(p.rect));
     // The status line goes right of the HUD: place the view (and its HUD) first without it.
     FrameData f = build_view(s, s.mode, font, t, 0, width, height, shared, bottom_reserve, "");
-    if (!overlay.status.empty()) {
+    if (!overlay.status.empty() || s.forms || s.vector) {
       float left = 0.0f;  // right of the HUD or the help, whichever is there
       for (const NamedRect& p : f.panels) left = std::max(left, p.rect.z);
       for (const NamedRect& p : over.panels) if (p.name == "help") left = std::max(left, p.rect.z);
-      add_panel(over, status_block(overlay, font, t, width, height, left), "status");
-      shared.push_back(Rect::of(over.panels.back().rect));
+      float top = 0.0f;
+      if (!overlay.status.empty()) {
+        add_panel(over, status_block(overlay, font, t, width, height, left), "status");
+        shared.push_back(Rect::of(over.panels.back().rect));
+        top = over.panels.back().rect.w;
+      }
+      for (const HudBlock& b : side_panels(s, font, t, width, height, left, top, false)) {
+        add_panel(over, b, b.lines.front().text.rfind("FOUR", 0) == 0 ? "forms" : "vector");
+        shared.push_back(Rect::of(b.rect));
+      }
       f = build_view(s, s.mode, font, t, 0, width, height, shared, bottom_reserve, "");
     }
     for (const HudBlock& b : over.hud) f.hud.push_back(b);
@@ -300,6 +232,9 @@ std::vector<FrameData> build_frames(const DemoState& s, const FontFace& font, in
     place_block(b, font, width, height);
     add_panel(over, b, "status");
   }
+  for (const HudBlock& b : side_panels(s, font, t, width, height, 0.5f * static_cast<float>(width),
+                                       bottom_reserve - margin, true))
+    add_panel(over, b, b.lines.front().text.rfind("FOUR", 0) == 0 ? "forms" : "vector");
   FrameData back;
   back.width = width;
   back.height = height;

@@ -111,6 +111,7 @@ void place_block(HudBlock& b, const FontFace& font, int frame_width, int frame_h
     case Anchor::TopLeft: origin = {m.margin, m.margin}; break;
     case Anchor::TopRight: origin = {fw - m.margin - size.x, m.margin}; break;
     case Anchor::BottomLeft: origin = {m.margin, fh - m.margin - size.y}; break;
+    case Anchor::BottomRight: origin = {fw - m.margin - size.x, fh - m.margin - size.y}; break;
     case Anchor::BottomCentre:
       origin = {std::round((fw - w) * 0.5f) - m.pad, fh - m.margin - size.y};
       break;

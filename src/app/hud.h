@@ -15,6 +15,10 @@ namespace gd {
 // Lines are at most kHudColumns characters: the panel is a narrow column.
 constexpr size_t kHudColumns = 26;
 HudBlock hud_main(const DemoState& s, Mode shown, float size_px, bool compact);
+// Side panels (top right): the sandwich product's steps for the vector shown, and the converter
+// (the orientation as Euler angles, both solutions, axis and angle, q and R).
+HudBlock hud_vector(const DemoState& s, float size_px);
+HudBlock hud_forms(const DemoState& s, float size_px);
 
 // The caption (bottom centre): its words in balanced lines no wider than max_width pixels.
 HudBlock hud_caption(const DemoState& s, const TextMetrics& m, float max_width);

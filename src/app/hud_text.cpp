@@ -6,6 +6,8 @@
 
 #include "app/hud.h"
 #include "app/palette.h"
+#include "core/axis_angle.h"
+#include "core/euler_solutions.h"
 #include "core/quaternion_math.h"
 
 namespace gd {
@@ -88,6 +90,12 @@ void add_lock(HudBlock& b, const DemoState& s, bool compact) {
                 palette::kLock);
 }
 
+void add_axis_angle(HudBlock& b, const DemoState& s, Mode shown) {
+  const glm::quat q = s.orientation_quat_in(shown);
+  const AxisAngle aa = axis_angle(glm::dquat(q.w, q.x, q.y, q.z));
+  add(b, "axis " + vec(glm::vec3(aa.axis)) + " " + fmt("%.1f", aa.degrees) + "\xc2\xb0");
+}
+
 void add_euler(HudBlock& b, const DemoState& s, bool compact) {
   const EulerOrder& o = s.order;
   if (compact) {
@@ -130,6 +138,7 @@ void add_quaternion(HudBlock& b, const DemoState& s, bool compact) {
   add(b, "ACCUMULATED QUATERNION");
   add(b, std::string("frame ") + frame_name(s.frame) + "  " + rule, palette::kDim);
   add_orientation(b, s, Mode::Quaternion);
+  add_axis_angle(b, s, Mode::Quaternion);
   add(b, "|q| = " + fmt("%.7f", s.quat.length()));
   add(b, std::string("renormalise ") + (s.quat.renormalise_enabled() ? "on" : "off") +
              "  count " + std::to_string(s.quat.renormalisations()),
@@ -149,6 +158,7 @@ void add_matrix(HudBlock& b, const DemoState& s, bool compact) {
     add_quaternion_lines(b, s.orientation_quat_in(Mode::Matrix), "q  ");
   }
   for (int row = 0; row < 3; ++row) add(b, (row ? "   " : "R  ") + matrix_row(r, row));
+  if (!compact) add_axis_angle(b, s, Mode::Matrix);
   const float err = s.matrix.orthonormality_error();
   char e[32];
   std::snprintf(e, sizeof e, "%.2e", static_cast<double>(err));  // small errors are the point
@@ -164,7 +174,77 @@ void add_matrix(HudBlock& b, const DemoState& s, bool compact) {
   if (s.trail) add(b, "trail: path of the nose", palette::kTrailModel);
 }
 
+// "0.707 + 0.707i", "2.000 - 1.000i"
+std::string complex_text(const Complex& z) {
+  return fmt("%.3f", z.real()) + (z.imag() < 0 ? " - " : " + ") + fmt("%.3f", std::fabs(z.imag())) +
+         "i";
+}
+
+void add_complex(HudBlock& b, const DemoState& s, bool compact) {
+  add(b, "COMPLEX PLANE");
+  add(b, "z = " + complex_text(s.z));
+  add(b, "|z| = " + fmt("%.3f", complex_length(s.z)) + "  arg " +
+             fmt("%.1f", complex_angle_deg(s.z)) + "\xc2\xb0");
+  if (!compact) {
+    const glm::dmat2 m = complex_matrix(s.z);
+    add(b, "as a 2x2 matrix [a -b; b a]:", palette::kDim);
+    for (int row = 0; row < 2; ++row)
+      add(b, "  " + fmt("%+.3f", m[0][row]) + " " + fmt("%+.3f", m[1][row]));
+  }
+  if (!s.z_factor) return;
+  // The last product: magnitudes multiply, angles add.
+  const Complex& w = *s.z_factor;
+  add(b, "times w = " + complex_text(w), palette::kTrailModel);
+  add(b, "|z| " + fmt("%.3f", complex_length(s.z_before)) + " x " + fmt("%.3f", complex_length(w)) +
+             " = " + fmt("%.3f", complex_length(s.z)),
+      palette::kTrailModel);
+  add(b, "arg " + fmt("%.1f", complex_angle_deg(s.z_before)) + " + " +
+             fmt("%.1f", complex_angle_deg(w)) + " = " + fmt("%.1f", complex_angle_deg(s.z)),
+      palette::kTrailModel);
+}
+
+
 }  // namespace
+
+HudBlock hud_vector(const DemoState& s, float size_px) {
+  HudBlock b;
+  b.anchor = Anchor::TopRight;
+  b.size_px = size_px;
+  if (!s.vector) return b;
+  const glm::quat qf = s.orientation_quat();
+  const SandwichSteps st = sandwich_steps(glm::dquat(qf.w, qf.x, qf.y, qf.z), *s.vector);
+  const auto q_lines = [&](const std::string& head, const glm::dquat& q, glm::vec4 color) {
+    add(b, head + "w=" + fmt("%.3f", q.w) + " x=" + fmt("%.3f", q.x), color);
+    add(b, std::string(head.size(), ' ') + "y=" + fmt("%.3f", q.y) + " z=" + fmt("%.3f", q.z),
+        color);
+  };
+  add(b, "v' = q v q\xe2\x81\xbb\xc2\xb9");
+  q_lines("q  ", st.q, palette::kText);
+  q_lines("v  ", st.pure, palette::kText);
+  q_lines("qv ", st.qv, palette::kDim);
+  add(b, "   w != 0: not a vector", palette::kDim);
+  q_lines("v' ", st.result, palette::kTrailModel);
+  return b;
+}
+
+HudBlock hud_forms(const DemoState& s, float size_px) {
+  HudBlock b;
+  b.anchor = Anchor::TopRight;
+  b.size_px = size_px;
+  const glm::quat qf = s.orientation_quat();
+  const glm::dquat q(qf.w, qf.x, qf.y, qf.z);
+  add(b, "FOUR FORMS  " + s.order.name());
+  const EulerSolutions e = euler_solutions(s.order, q);
+  for (size_t i = 0; i < e.angles.size(); ++i)
+    add(b, std::string(i ? "or " : "   ") + "a " + fmt("%.1f", e.angles[i][0]) + " b " +
+               fmt("%.1f", e.angles[i][1]) + " c " + fmt("%.1f", e.angles[i][2]));
+  if (e.lock) add_wrapped(b, describe_lock(s.order, *e.lock), palette::kLock);
+  const AxisAngle aa = axis_angle(q);
+  add(b, "axis " + vec(glm::vec3(aa.axis)));
+  add(b, "angle " + fmt("%.1f", aa.degrees) + "\xc2\xb0");
+  add_orientation(b, s, s.mode == Mode::Split ? Mode::Quaternion : s.mode);
+  return b;
+}
 
 HudBlock hud_main(const DemoState& s, Mode shown, float size_px, bool compact) {
   HudBlock b;
@@ -174,6 +254,7 @@ HudBlock hud_main(const DemoState& s, Mode shown, float size_px, bool compact) {
     case Mode::Euler: add_euler(b, s, compact); break;
     case Mode::Quaternion: add_quaternion(b, s, compact); break;
     case Mode::Matrix: add_matrix(b, s, compact); break;
+    case Mode::Complex: add_complex(b, s, compact); break;
     case Mode::Split: break;  // two views, each built as euler or quaternion (frame_builder)
   }
   if (!s.note.empty()) add_wrapped(b, s.note, palette::kLock);

@@ -1,10 +1,24 @@
 #include "app/motion.h"
 
+#include "core/axis_angle.h"
+
 namespace gd {
 
 void rotate_models(DemoState& s, Axis axis, double degrees, Frame frame, std::uint64_t times) {
   const glm::quat dq = axis_quat(axis, degrees);
   const glm::mat3 dr = axis_rotation(axis, degrees);
+  for (std::uint64_t n = 0; n < times; ++n) {
+    s.quat.rotate(dq, frame);
+    s.matrix.rotate(dr, frame);
+  }
+}
+
+void rotate_models(DemoState& s, const glm::dvec3& axis, double degrees, Frame frame,
+                   std::uint64_t times) {
+  const glm::dquat q = *axis_angle_quat(axis, degrees).value;
+  const glm::quat dq(static_cast<float>(q.w), static_cast<float>(q.x), static_cast<float>(q.y),
+                     static_cast<float>(q.z));
+  const glm::mat3 dr(glm::mat3_cast(q));
   for (std::uint64_t n = 0; n < times; ++n) {
     s.quat.rotate(dq, frame);
     s.matrix.rotate(dr, frame);
@@ -44,6 +58,12 @@ void push_point(std::vector<glm::vec3>& trail, const glm::vec3& p) {
 }
 
 }  // namespace
+
+void multiply_z(DemoState& s, const Complex& w) {
+  s.z_before = s.z;
+  s.z_factor = w;
+  s.z = complex_multiply(s.z, w);
+}
 
 void record_trail(DemoState& s) {
   if (!s.trail) return;

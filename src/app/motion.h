@@ -12,6 +12,9 @@ namespace gd {
 
 // Both stores take every rotation, so that switching between them compares like with like.
 void rotate_models(DemoState& s, Axis axis, double degrees, Frame frame, std::uint64_t times);
+// The same about any unit axis.
+void rotate_models(DemoState& s, const glm::dvec3& axis, double degrees, Frame frame,
+                   std::uint64_t times);
 
 // The gimbal a nudge about `axis` turns in `order`: the innermost one about that axis (proper
 // Euler orders name an axis twice); nullopt when no gimbal turns about it (Z in XYX).
@@ -27,6 +30,9 @@ struct NudgeTarget {
 NudgeTarget nudge_target(const DemoState& s, Axis axis);
 // The HUD note for a nudge about an axis the order has no gimbal for.
 std::string no_gimbal_note(const EulerOrder& order, Axis axis);
+
+// Complex mode: z <- z w, remembering the factor (the HUD shows the product).
+void multiply_z(DemoState& s, const Complex& w);
 
 // Appends the nose tips of the stack and of the accumulated model to the trails (when on).
 void record_trail(DemoState& s);

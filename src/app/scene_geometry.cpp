@@ -34,17 +34,6 @@ DrawItem ball(const glm::mat4& frame, const glm::vec3& at, float radius, const g
           color};
 }
 
-// Arrow from the origin along `dir` (not necessarily unit: a drifted matrix shows as a longer or
-// shorter, skewed arrow), shaft radius r.
-void add_arrow(FrameData& f, const glm::mat4& frame, const glm::vec3& dir, float length, float r,
-               const glm::vec4& color) {
-  const float head = 0.12f;
-  f.items.push_back(rod(frame, dir, 0.0f, length - head, r, color));
-  f.items.push_back({MeshId::Cone,
-                     frame * glm::translate(glm::mat4(1.0f), dir * (length - head)) * align_y(dir) *
-                         glm::scale(glm::mat4(1.0f), glm::vec3(r * 2.6f, head, r * 2.6f)),
-                     color});
-}
 
 
 // Ring k lies in the plane of its own axis and the axis of the gimbal it carries; its normal in
@@ -60,6 +49,18 @@ glm::vec3 ring_normal(const EulerOrder& o, int k) {
 }
 
 }  // namespace
+
+// Arrow from the origin along `dir` (not necessarily unit: a drifted matrix shows as a longer or
+// shorter, skewed arrow), shaft radius r.
+void add_arrow(FrameData& f, const glm::mat4& frame, const glm::vec3& dir, float length, float r,
+               const glm::vec4& color) {
+  const float head = 0.12f;
+  f.items.push_back(rod(frame, dir, 0.0f, length - head, r, color));
+  f.items.push_back({MeshId::Cone,
+                     frame * glm::translate(glm::mat4(1.0f), dir * (length - head)) * align_y(dir) *
+                         glm::scale(glm::mat4(1.0f), glm::vec3(r * 2.6f, head, r * 2.6f)),
+                     color});
+}
 
 void add_rings(FrameData& f, const DemoState& s) {
   const EulerOrder& o = s.order;

@@ -4,6 +4,10 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/axis_angle.h"
+#include "core/euler_solutions.h"
+#include "core/quaternion_math.h"
+
 namespace gd {
 
 const char* mode_name(Mode m) {
@@ -12,6 +16,7 @@ const char* mode_name(Mode m) {
     case Mode::Quaternion: return "quaternion";
     case Mode::Matrix: return "matrix";
     case Mode::Split: return "split";
+    case Mode::Complex: return "complex";
   }
   return "?";
 }
@@ -20,7 +25,8 @@ glm::mat3 DemoState::orientation_in(Mode m) const {
   switch (m) {
     case Mode::Euler: return euler_matrix(order, angles);
     case Mode::Quaternion:
-    case Mode::Split: return glm::mat3_cast(quat.q());
+    case Mode::Split:
+    case Mode::Complex: return glm::mat3_cast(quat.q());
     case Mode::Matrix: return matrix.r();
   }
   return glm::mat3(1.0f);
@@ -30,7 +36,8 @@ glm::quat DemoState::orientation_quat_in(Mode m) const {
   switch (m) {
     case Mode::Euler: return euler_quat(order, angles);
     case Mode::Quaternion:
-    case Mode::Split: return quat.q();
+    case Mode::Split:
+    case Mode::Complex: return quat.q();
     // A drifted matrix is no rotation; GLM's conversion reads it as if it were one.
     case Mode::Matrix: return glm::quat_cast(matrix.r());
   }
@@ -57,6 +64,49 @@ std::string num(double v) {
   std::snprintf(buf, sizeof buf, "%.9g", v);
   return buf;
 }
+}  // namespace
+
+namespace {
+
+// The current orientation in double precision, from the store that holds it (a matrix as it
+// is, so that exact entries give exact axes and angles).
+glm::dmat3 orientation_double(const DemoState& s) {
+  switch (s.mode) {
+    case Mode::Euler: return euler_matrix<double>(s.order, s.angles);
+    case Mode::Matrix: return glm::dmat3(s.matrix.r());
+    default: {
+      const glm::quat q = s.quat.q();
+      return glm::mat3_cast(glm::normalize(glm::dquat(q.w, q.x, q.y, q.z)));
+    }
+  }
+}
+
+std::string vec3(const glm::dvec3& v) {
+  return "[" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + "]";
+}
+
+// axis_angle, euler_solutions, vector (when shown), complex (in complex mode).
+void add_forms_json(std::ostringstream& o, const DemoState& s) {
+  const glm::dmat3 r = orientation_double(s);
+  const AxisAngle aa = axis_angle(r);
+  o << " \"axis_angle\": {\"axis\": " << vec3(aa.axis) << ", \"angle_deg\": " << num(aa.degrees)
+    << "},\n \"euler_solutions\": [";
+  const EulerSolutions e = euler_solutions(s.order, r);
+  for (size_t i = 0; i < e.angles.size(); ++i) o << (i ? ", " : "") << vec3(e.angles[i]);
+  o << "]";
+  if (s.vector) {
+    const SandwichSteps st = sandwich_steps(glm::quat_cast(r), *s.vector);
+    o << ",\n \"vector\": {\"v\": " << vec3(*s.vector) << ", \"rotated\": " << vec3(st.rotated)
+      << ", \"qv\": {\"w\": " << num(st.qv.w) << ", \"x\": " << num(st.qv.x)
+      << ", \"y\": " << num(st.qv.y) << ", \"z\": " << num(st.qv.z) << "}}";
+  }
+  if (s.mode == Mode::Complex)
+    o << ",\n \"complex\": {\"re\": " << num(s.z.real()) << ", \"im\": " << num(s.z.imag())
+      << ", \"length\": " << num(complex_length(s.z))
+      << ", \"angle_deg\": " << num(complex_angle_deg(s.z)) << "}";
+  o << "\n";
+}
+
 }  // namespace
 
 std::string state_json(const DemoState& s) {
@@ -86,7 +136,9 @@ std::string state_json(const DemoState& s) {
     << ", \"renormalisations\": " << s.quat.renormalisations()
     << ", \"renormalise\": " << (s.quat.renormalise_enabled() ? "true" : "false")
     << ", \"orthonormalise\": " << (s.matrix.orthonormalise_enabled() ? "true" : "false")
-    << ", \"exaggerate_bits\": " << s.matrix.exaggerate_bits() << "}\n";
+    << ", \"exaggerate_bits\": " << s.matrix.exaggerate_bits() << ",\n";
+  add_forms_json(o, s);
+  o << "}\n";
   return o.str();
 }
 

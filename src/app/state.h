@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "core/complex2d.h"
 #include "core/euler.h"
 #include "core/frame.h"
 #include "core/matrix_model.h"
@@ -18,9 +19,10 @@
 namespace gd {
 
 // Split: the Euler stack (left) and the accumulated quaternion (right) side by side, both driven
-// by the same nudges; each keeps its own orientation.
-enum class Mode { Euler, Quaternion, Matrix, Split };
-const char* mode_name(Mode m);  // "euler", "quaternion", "matrix", "split"
+// by the same nudges; each keeps its own orientation. Complex: the lecture's section 5, complex
+// numbers turning a figure in the plane (the 3D orientation waits, untouched).
+enum class Mode { Euler, Quaternion, Matrix, Split, Complex };
+const char* mode_name(Mode m);  // "euler", "quaternion", "matrix", "split", "complex"
 
 // Script time advances in ticks of 1/60 s, in the window as headless, so an animated scene ends
 // in the same state however fast it was drawn.
@@ -34,12 +36,15 @@ struct Animation {
     Sweep,        // the stack turns `gimbal` and/or quaternion and matrix rotate about `axis`
     Count,        // `count` rotations about `axis`, spread evenly over the ticks (matrix drift)
     Interpolate,  // the stack's angles lerp to angles1; the quaternion slerps to quat1
+    ComplexTurn,  // z turns by `degrees` from z0 (complex mode)
   };
   Kind kind = Kind::Sweep;
   int ticks = 1;  // in all
   int done = 0;
   std::optional<Gimbal> gimbal;
   std::optional<Axis> axis;
+  std::optional<glm::dvec3> free_axis;  // rotate axis X Y Z: instead of `axis`
+  Complex z0{1.0, 0.0};
   Frame frame = Frame::Global;
   double degrees = 0.0;
   std::uint64_t count = 0;
@@ -85,6 +90,13 @@ struct DemoState {
   bool help = false;  // the key overlay
   bool hud_compact = false;  // the main HUD panel shows the essentials only
   bool blank = false;  // the screen is black (a presenter remote's blank key)
+  bool forms = false;  // the converter panel: one orientation in four forms
+  // A vector under the sandwich product: v and q v q^-1 drawn from the origin.
+  std::optional<glm::dvec3> vector;
+  // Complex mode: z, and the last factor it was multiplied by (the HUD shows the product).
+  Complex z{1.0, 0.0};
+  std::optional<Complex> z_factor;
+  Complex z_before{1.0, 0.0};
   bool follow = false;  // split: the stack follows the quaternion (the angles it would need)
   bool trail = false;  // record the nose tip of the stack and of the accumulated model
   std::vector<glm::vec3> trail_stack, trail_model;

@@ -63,7 +63,8 @@ const std::vector<const Verb*>& verb_table() {
   static const std::vector<const Verb*> table = [] {
     std::vector<const Verb*> t;
     for (const auto* group :
-         {&verbs::orientation(), &verbs::camera(), &verbs::display(), &verbs::timeline()})
+         {&verbs::orientation(), &verbs::forms(), &verbs::complex_plane(), &verbs::camera(),
+          &verbs::display(), &verbs::timeline()})
       for (const Verb& v : *group) t.push_back(&v);
     return t;
   }();

@@ -25,19 +25,19 @@ std::string parse_mode(const Verb::Words& a, std::string_view, Command& c) {
     c.step = a[0] == "next" ? 1 : -1;
     return {};
   }
-  for (Mode m : {Mode::Euler, Mode::Quaternion, Mode::Matrix, Mode::Split}) {
+  for (Mode m : {Mode::Euler, Mode::Quaternion, Mode::Matrix, Mode::Split, Mode::Complex}) {
     if (a[0] == mode_name(m)) {
       c.mode = m;
       return {};
     }
   }
   return "bad mode " + quoted(a[0]) +
-         ": expected euler, quaternion or matrix (or split, next, previous)";
+         ": expected euler, quaternion or matrix (or split, complex, next, previous)";
 }
 
 Mode mode_of(const Command& c, Mode current) {
   if (c.step == 0) return c.mode;
-  constexpr int kModes = 4;  // euler, quaternion, matrix, split: the order M cycles through
+  constexpr int kModes = 5;  // euler, quaternion, matrix, split, complex: the order M cycles
   return static_cast<Mode>((static_cast<int>(current) + c.step + kModes) % kModes);
 }
 
@@ -129,12 +129,22 @@ std::string parse_axis_turn(const char* name, const Verb::Words& a, Command& c) 
   return parse_degrees(a[1], c.degrees);
 }
 
+// rotate x|y|z D, or rotate axis X Y Z D about any axis (normalised; a zero axis is an error).
 std::string parse_rotate(const Verb::Words& a, std::string_view, Command& c) {
-  return parse_axis_turn("rotate", a, c);
+  if (a.empty() || a[0] != "axis") return parse_axis_turn("rotate", a, c);
+  if (auto e = expect_args("rotate axis", 5, a, "rotate axis X Y Z DEGREES"); !e.empty()) return e;
+  if (auto e = parse_vec3(a, 1, 1e6, "bad axis component ", "a number", c.vec); !e.empty())
+    return e;
+  const double length = glm::length(c.vec);
+  if (!(length > 1e-12)) return "'rotate axis' needs an axis: (0, 0, 0) has no direction";
+  c.vec /= length;
+  c.any_axis = true;
+  return parse_degrees(a[4], c.degrees);
 }
 
 void apply_rotate(DemoState& s, const Command& c) {
-  rotate_models(s, c.axis, c.degrees, s.frame, c.count);
+  if (c.any_axis) rotate_models(s, c.vec, c.degrees, s.frame, c.count);
+  else rotate_models(s, c.axis, c.degrees, s.frame, c.count);
 }
 
 // `repeat N rotate ...` is a rotate command with a count.
@@ -156,6 +166,10 @@ std::string parse_nudge(const Verb::Words& a, std::string_view, Command& c) {
 }
 
 void apply_nudge(DemoState& s, const Command& c) {
+  if (s.mode == Mode::Complex) {  // the turning keys turn z
+    multiply_z(s, unit_complex(c.degrees));
+    return;
+  }
   const NudgeTarget t = nudge_target(s, c.axis);
   if (t.gimbal) {
     const int k = static_cast<int>(*t.gimbal);
@@ -271,9 +285,9 @@ std::string says_follow(const DemoState& s) {
 
 const std::vector<Verb>& orientation() {
   static const std::vector<Verb> rows = {
-      state_verb("mode", "euler|quaternion|matrix|split|next|previous",
-                 "switch model (split: stack left, quaternion right); the new one starts from "
-                 "the current orientation",
+      state_verb("mode", "euler|quaternion|matrix|split|complex|next|previous",
+                 "switch model (split: stack left, quaternion right; complex: numbers turning a "
+                 "figure in the plane); the new one starts from the current orientation",
                  parse_mode, apply_mode)
           .moving()
           .changes_mode(mode_of)
@@ -295,8 +309,9 @@ const std::vector<Verb>& orientation() {
                  apply_turn)
           .moving()
           .only_in(kStackModes, kStackWhy, kStackHint),
-      state_verb("rotate", "x|y|z DEGREES",
-                 "accumulate a rotation in the current frame (quaternion and matrix both take it)",
+      state_verb("rotate", "x|y|z DEGREES or axis X Y Z DEGREES",
+                 "accumulate a rotation in the current frame, about x, y, z or any axis "
+                 "(quaternion and matrix both take it)",
                  parse_rotate, apply_rotate)
           .moving()
           .only_in(kAccumulatingModes, kAccumulatingWhy, kAccumulatingHint),

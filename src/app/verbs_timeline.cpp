@@ -21,8 +21,9 @@ std::string parse_animate(const Verb::Words& a, std::string_view line, Command& 
     return "'animate' needs a duration and a command: animate SECONDS turn|nudge|rotate ... or "
            "animate SECONDS repeat N rotate ...";
   const std::string_view inner = a[1];
-  if (inner != "turn" && inner != "nudge" && inner != "rotate" && inner != "repeat")
-    return "'animate' spreads only turn, nudge, rotate and repeat over time, not " +
+  if (inner != "turn" && inner != "nudge" && inner != "rotate" && inner != "repeat" &&
+      inner != "cturn")
+    return "'animate' spreads only turn, nudge, rotate, repeat and cturn over time, not " +
            quoted(inner);
   // The rest is a command of its own: the same checks and messages.
   ParsedLine rest = parse_line(line.substr(static_cast<size_t>(inner.data() - line.data())));
@@ -74,8 +75,8 @@ const std::vector<Verb>& timeline() {
                  "visibility", parse_defaults, apply_defaults)
           .moving()
           .changes_mode(euler_mode),
-      state_verb("animate", "SECONDS turn|nudge|rotate|repeat ...",
-                 "spread a turn, nudge or [repeat N] rotate over time", parse_animate,
+      state_verb("animate", "SECONDS turn|nudge|rotate|repeat|cturn ...",
+                 "spread a turn, nudge, cturn or [repeat N] rotate over time", parse_animate,
                  apply_animate)
           .moving(),
       state_verb("interpolate", "SECONDS OUTER MIDDLE INNER",

@@ -1,5 +1,6 @@
 #include "core/euler_solutions.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "core/angles.h"
@@ -47,7 +48,8 @@ std::string describe_lock(const EulerOrder& order, const LockedCombination& lock
   char buf[128];
   std::snprintf(buf, sizeof buf, "outer %c %c inner %c = %.1f deg: at lock only the %s is defined",
                 axis_letter(order.axes[0]), lock.sum ? '+' : '-', axis_letter(order.axes[2]),
-                lock.degrees, lock.sum ? "sum" : "difference");
+                std::fabs(lock.degrees) < 0.05 ? 0.0 : lock.degrees,  // no "-0.0"
+                lock.sum ? "sum" : "difference");
   return buf;
 }
 

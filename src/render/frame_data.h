@@ -43,7 +43,7 @@ struct HudLine {
   glm::vec4 color{1.0f};
 };
 // Fixed: the builder sets `rect` itself (a plot's labels); the others are placed from the anchor.
-enum class Anchor { TopLeft, TopRight, BottomLeft, BottomCentre, Centre, Fixed };
+enum class Anchor { TopLeft, TopRight, BottomLeft, BottomRight, BottomCentre, Centre, Fixed };
 struct HudBlock {
   Anchor anchor = Anchor::TopLeft;
   float size_px = 24.0f;  // font em size in pixels

@@ -28,3 +28,7 @@ add_test(NAME cli.help_matches_readme
          COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:gimbal-demo>
                  -DREADME=${CMAKE_SOURCE_DIR}/README.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/help_matches_readme.cmake)
+# The lecture's second half: examples 6.1 and 3.1 (axis-angle) and section 5 through the binary.
+add_test(NAME cli.second_half_examples
+         COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:gimbal-demo> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/second_half_test.cmake)

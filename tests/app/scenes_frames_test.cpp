@@ -26,11 +26,12 @@ const SceneFile* find(const std::vector<SceneFile>& all, const std::string& titl
   return nullptr;
 }
 
-TEST(Scenes, TheFiveLectureScenesRunToTheEnd) {
+TEST(Scenes, TheLectureScenesRunToTheEnd) {
   const auto all = bundled();
-  ASSERT_EQ(all.size(), 5u);
+  ASSERT_GE(all.size(), 7u);
   for (const char* title : {"Gimbal lock", "Example 3.1: global vs local",
-                            "Three orders, same angles", "Matrix drift", "Slerp vs Euler angles"})
+                            "Three orders, same angles", "Matrix drift", "Slerp vs Euler angles",
+                            "Complex numbers turn the plane", "Rotating a vector: q v q^-1"})
     EXPECT_TRUE(find(all, title)) << title;
   for (const SceneFile& f : all) {
     const Script sc = load_script(f.path, Mode::Euler);
@@ -165,6 +166,41 @@ TEST(Frames, NewLinesOnlyWhenTheirFlagIsOn) {
   EXPECT_EQ(hud_caption(s, m, caption_width(1280, m)).lines.size(), 2u);
   s.caption = "short";
   EXPECT_EQ(hud_caption(s, m, caption_width(1280, m)).lines.size(), 1u);
+}
+
+}  // namespace
+}  // namespace gd
+
+namespace gd {
+namespace {
+
+TEST(Scenes, ComplexAndSandwichScenesReachTheLecturesNumbers) {
+  // Section 5, scene 8: before its last step, |z| = 1.5 x |1 + i| = 2.12 at 135 + 45 = 180 deg.
+  const std::vector<SceneFile> all = bundled();
+  const SceneFile* c = find(all, "Complex numbers turn the plane");
+  ASSERT_TRUE(c);
+  Script sc = load_script(c->path, Mode::Euler);
+  int steps = 0;
+  for (size_t i = 0; i < sc.lines.size(); ++i)
+    if (sc.lines[i].action() && sc.lines[i].action()->kind == DriverAction::Kind::Step &&
+        ++steps == 5) {
+      sc.lines.resize(i);
+      break;
+    }
+  DemoState s;
+  run_script(sc, s, nullptr);
+  EXPECT_NEAR(std::abs(s.z), 1.5 * std::sqrt(2.0), 1e-6);
+  EXPECT_NEAR(complex_angle_deg(s.z), 180.0, 1e-6);
+  // Example 6.1, scene 9: at its end v is still shown and q has turned 90 about x, then 60 about
+  // (1, 1, 0).
+  const SceneFile* r = find(all, "Rotating a vector: q v q^-1");
+  ASSERT_TRUE(r);
+  const DemoState v = run_scene(r->path);
+  ASSERT_TRUE(v.vector);
+  EXPECT_TRUE(v.forms);
+  const glm::quat want = glm::angleAxis(glm::radians(60.0f), glm::normalize(glm::vec3(1, 1, 0))) *
+                         glm::angleAxis(glm::radians(90.0f), glm::vec3(1, 0, 0));
+  EXPECT_NEAR(std::fabs(glm::dot(v.quat.q(), want)), 1.0f, 1e-5f);
 }
 
 }  // namespace

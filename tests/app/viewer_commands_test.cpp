@@ -78,7 +78,8 @@ TEST(Mode, NextCyclesThroughSplitAndKeepsTheOrientation) {
   DemoState s;
   apply(s, parse("euler 30 40 50"));
   const glm::mat3 start = s.orientation();
-  const Mode cycle[] = {Mode::Quaternion, Mode::Matrix, Mode::Split, Mode::Euler};
+  // Complex mode shows no 3D orientation; the one kept is the same when it comes back.
+  const Mode cycle[] = {Mode::Quaternion, Mode::Matrix, Mode::Split, Mode::Complex, Mode::Euler};
   for (Mode want : cycle) {
     apply(s, parse("mode next"));
     EXPECT_EQ(s.mode, want);
@@ -86,7 +87,7 @@ TEST(Mode, NextCyclesThroughSplitAndKeepsTheOrientation) {
     expect_same(euler_matrix(s.order, s.display_angles()), start, 2e-5f);
   }
   apply(s, parse("mode previous"));
-  EXPECT_EQ(s.mode, Mode::Split);
+  EXPECT_EQ(s.mode, Mode::Complex);
   EXPECT_STREQ(mode_name(Mode::Split), "split");
 }
 
@@ -273,7 +274,7 @@ TEST(Parse, NewCommandsAndTheirErrors) {
   EXPECT_DOUBLE_EQ(a.seconds, 2.5);
   EXPECT_NE(error_of("nudge w 3").find("bad axis 'w'"), std::string::npos);
   EXPECT_NE(error_of("nudge x").find("'nudge' takes 2 arguments"), std::string::npos);
-  EXPECT_NE(error_of("mode sideways").find("or split, next, previous"), std::string::npos);
+  EXPECT_NE(error_of("mode sideways").find("or split, complex, next, previous"), std::string::npos);
   EXPECT_NE(error_of("order next2").find("(or next, previous)"), std::string::npos);
   EXPECT_NE(error_of("frame upside").find("(or toggle)"), std::string::npos);
   EXPECT_NE(error_of("hud huge").find("(or bigger, smaller, compact, full, detail)"), std::string::npos);
@@ -281,7 +282,7 @@ TEST(Parse, NewCommandsAndTheirErrors) {
   EXPECT_NE(error_of("trail maybe").find("expected on|off|toggle|clear"), std::string::npos);
   EXPECT_NE(error_of("wait 0").find("bad duration '0' for 'wait'"), std::string::npos);
   EXPECT_NE(error_of("wait 601").find("bad duration"), std::string::npos);
-  EXPECT_NE(error_of("animate 2 euler 1 2 3").find("spreads only turn, nudge, rotate and repeat"),
+  EXPECT_NE(error_of("animate 2 euler 1 2 3").find("spreads only turn, nudge, rotate, repeat and cturn"),
             std::string::npos);
   EXPECT_NE(error_of("animate 2 turn sideways 3").find("bad gimbal 'sideways'"), std::string::npos);
   EXPECT_NE(error_of("animate x turn outer 3").find("bad duration 'x' for 'animate'"),

@@ -25,4 +25,10 @@ add_test(NAME badinput.table_md_up_to_date
 set_tests_properties(badinput.table_md_up_to_date PROPERTIES LABELS badinput)
 add_custom_target(update-badinput-table
                   COMMAND badinput --markdown ${badinput_table} > ${badinput_md}
+                  COMMAND ${CMAKE_COMMAND} -DTABLE=${badinput_md} -DREADME=${CMAKE_SOURCE_DIR}/README.md
+                          -DMODE=update -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_table.cmake
                   DEPENDS badinput COMMENT "Writing ${badinput_md} from cases.txt" VERBATIM)
+add_test(NAME badinput.readme_table_up_to_date
+         COMMAND ${CMAKE_COMMAND} -DTABLE=${badinput_md} -DREADME=${CMAKE_SOURCE_DIR}/README.md
+                 -DMODE=check -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_table.cmake)
+set_tests_properties(badinput.readme_table_up_to_date PROPERTIES LABELS badinput)
