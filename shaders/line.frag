@@ -1,4 +1,5 @@
 in vec4 v_color;
 out vec4 o_color;
 
-void main() { o_color = v_color; }
+// Opaque: drawn without blending, and alpha 1 keeps the image opaque (see mesh.frag).
+void main() { o_color = vec4(v_color.rgb, 1.0); }

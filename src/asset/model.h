@@ -12,7 +12,7 @@ namespace gd {
 
 struct Vertex {
   glm::vec3 position{0.0f};
-  glm::vec3 normal{0.0f, 1.0f, 0.0f};
+  glm::vec3 normal{0.0f, 1.0f, 0.0f};  // unit length; unused (left at +Y) in a flat primitive
   glm::vec4 color{1.0f};  // COLOR_0, white when absent; multiplies base_color
   glm::vec2 uv{0.0f};     // TEXCOORD_0
 };
@@ -24,12 +24,16 @@ struct Image {
   std::vector<std::uint8_t> rgba;
 };
 
-// One triangle list with one material.
+// One triangle list with one material. Front faces wind counter-clockwise.
 struct Primitive {
   std::vector<Vertex> vertices;
   std::vector<std::uint32_t> indices;  // always present: 3 per triangle, each < vertices.size()
   glm::vec4 base_color{1.0f};          // pbrMetallicRoughness.baseColorFactor
   int image = -1;                      // index into Model::images for baseColorTexture, or -1
+  // No NORMAL in the file: shaded with each triangle's own normal (glTF's flat normals), which
+  // the renderer derives per pixel, so vertices stay shared.
+  bool flat_normals = false;
+  bool double_sided = false;  // material.doubleSided: back faces are drawn (else culled)
 };
 
 // Node transforms are baked into the vertices. The whole model is centred on the origin (bounding

@@ -33,23 +33,6 @@ glm::vec3 face_normal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c
   return unit_or(cross_of(a, b, c), kUp);
 }
 
-void make_flat(std::vector<Vertex>& vertices, std::vector<std::uint32_t>& indices) {
-  std::vector<Vertex> out;
-  out.reserve(indices.size());
-  for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
-    const Vertex& a = vertices[indices[t]];
-    const Vertex& b = vertices[indices[t + 1]];
-    const Vertex& c = vertices[indices[t + 2]];
-    const glm::vec3 n = face_normal(a.position, b.position, c.position);
-    for (const Vertex* v : {&a, &b, &c}) {
-      out.push_back(*v);
-      out.back().normal = n;
-    }
-  }
-  vertices.swap(out);
-  for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = static_cast<std::uint32_t>(i);
-}
-
 std::vector<glm::vec3> smooth_normals(const std::vector<Vertex>& vertices,
                                       const std::vector<std::uint32_t>& indices) {
   std::vector<glm::dvec3> sum(vertices.size(), glm::dvec3(0.0));

@@ -1,6 +1,6 @@
-// Normals: the matrix that carries them through a node transform, and the flat normals glTF asks for
-// when a primitive has none ("When normals are not specified, client implementations MUST calculate
-// flat normals").
+// Normals: the matrix that carries them through a node transform, face normals, and smooth normals
+// where given ones are unusable. (Flat normals, which glTF asks for when a primitive has none, are the
+// renderer's: it shades such a primitive with each triangle's own normal, so no vertex is copied.)
 #pragma once
 
 #include <cstdint>
@@ -20,10 +20,6 @@ glm::dmat3 normal_matrix(const glm::dmat3& m);
 // Unit normal of triangle (a, b, c) with counter-clockwise front faces; (0, 1, 0) for a degenerate
 // triangle (zero area, or so large that the cross product is not finite), never NaN.
 glm::vec3 face_normal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c);
-
-// Gives every triangle its own three vertices carrying its face normal (other attributes copied), so
-// the result is flat-shaded. `indices` is rewritten to 0, 1, 2, ...
-void make_flat(std::vector<Vertex>& vertices, std::vector<std::uint32_t>& indices);
 
 // Area-weighted vertex normals (the sum of the un-normalised face cross products at each vertex),
 // unit length; (0, 1, 0) where a vertex touches only degenerate triangles.

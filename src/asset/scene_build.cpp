@@ -1,7 +1,7 @@
 // See scene_build.h. Per primitive instance: read and range-check the indices, unroll strips and fans,
 // keep only the vertices the triangles use, carry positions through the node's world matrix and normals
-// through its normal matrix (flipping the winding when the matrix mirrors, as glTF requires), and make
-// flat normals when the primitive has none.
+// through its normal matrix (flipping the winding when the matrix mirrors, as glTF requires), and mark a
+// primitive without normals flat (the renderer shades it with its face normals, glTF's flat normals).
 #include "asset/scene_build.h"
 
 #include <algorithm>
@@ -108,8 +108,7 @@ struct Builder {
     const std::size_t triangles = triangle_count(prim.mode, source.size());
     if (triangles == 0) return;
     const bool has_normals = prim.attributes.count("NORMAL") != 0;
-    // Flat normals give each triangle corner its own vertex.
-    reserve(has_normals ? std::min(n, triangles * 3) : triangles * 3, triangles * 3);
+    reserve(std::min(n, triangles * 3), triangles * 3);
     std::vector<std::uint32_t> tris = triangle_list(prim.mode, source);
     source.clear();
     source.shrink_to_fit();
@@ -187,6 +186,7 @@ struct Builder {
       const std::vector<double>& f = mat.pbrMetallicRoughness.baseColorFactor;
       auto unit = [](double x) { return static_cast<float>(std::clamp(x, 0.0, 1.0)); };
       outp.base_color = glm::vec4(unit(f[0]), unit(f[1]), unit(f[2]), unit(f[3]));
+      outp.double_sided = mat.doubleSided;
       const tinygltf::TextureInfo& tex = mat.pbrMetallicRoughness.baseColorTexture;
       if (tex.index >= 0) {
         outp.image = image_for(tex.index, prim.material);
@@ -206,9 +206,8 @@ struct Builder {
     }
 
     outp.indices = std::move(tris);
-    if (!has_normals) {
-      make_flat(outp.vertices, outp.indices);
-    } else if (bad_normals) {
+    outp.flat_normals = !has_normals;
+    if (bad_normals) {
       // Some NORMAL values were zero (or collapsed by a zero scale): use the surface's own normals there.
       const std::vector<glm::vec3> smooth = smooth_normals(outp.vertices, outp.indices);
       for (std::size_t j = 0; j < outp.vertices.size(); ++j) {

@@ -54,7 +54,7 @@ Offscreen::Offscreen(int width, int height) {
   validate_size(width, height);
   glGenFramebuffers(1, &fbo_);
   glGenRenderbuffers(1, &color_);
-  glGenRenderbuffers(1, &depth_stencil_);
+  glGenRenderbuffers(1, &depth_);
   try {
     allocate(width, height);
   } catch (...) {
@@ -71,8 +71,8 @@ void Offscreen::release() {
   // Deleting a bound framebuffer rebinds the default one, as the spec says.
   if (fbo_ != 0) glDeleteFramebuffers(1, &fbo_);
   if (color_ != 0) glDeleteRenderbuffers(1, &color_);
-  if (depth_stencil_ != 0) glDeleteRenderbuffers(1, &depth_stencil_);
-  fbo_ = color_ = depth_stencil_ = 0;
+  if (depth_ != 0) glDeleteRenderbuffers(1, &depth_);
+  fbo_ = color_ = depth_ = 0;
 }
 
 void Offscreen::allocate(int width, int height) {
@@ -88,14 +88,13 @@ void Offscreen::allocate(int width, int height) {
 
   glBindRenderbuffer(GL_RENDERBUFFER, color_);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-  glBindRenderbuffer(GL_RENDERBUFFER, depth_stencil_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
 
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                            depth_stencil_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
   gl_check(what.c_str());  // GL_OUT_OF_MEMORY shows up here
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {

@@ -1,5 +1,6 @@
-// An offscreen render target: a framebuffer object with an RGBA8 colour and a DEPTH24_STENCIL8
-// renderbuffer, no MSAA. Both headless backends draw here; so can a window for screenshots.
+// An offscreen render target: a framebuffer object with an RGBA8 colour and a DEPTH_COMPONENT24
+// renderbuffer (no stencil: nothing uses one, and llvmpipe then writes depth without keeping
+// stencil bits), no MSAA. Both headless backends draw here; so can a window for screenshots.
 #pragma once
 
 #include <cstdint>
@@ -43,7 +44,7 @@ class Offscreen {
   int height_ = 0;
   unsigned int fbo_ = 0;
   unsigned int color_ = 0;
-  unsigned int depth_stencil_ = 0;
+  unsigned int depth_ = 0;
 };
 
 }  // namespace gd

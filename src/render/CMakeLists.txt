@@ -15,6 +15,8 @@ add_custom_command(OUTPUT ${shader_cpp}
 add_library(gimbal_render STATIC
   font.cpp
   gpu_mesh.cpp
+  mesh_pass.cpp
+  mesh_programs.cpp
   renderer.cpp
   shader_program.cpp
   shapes.cpp

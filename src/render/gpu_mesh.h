@@ -1,26 +1,44 @@
-// A Primitive uploaded to GL: one VAO with interleaved Vertex data and 32-bit indices.
+// Primitives uploaded to GL: several that share a MeshLayout packed into one interleaved vertex
+// buffer and one 32-bit index buffer behind one VAO, each drawn by its range.
 #pragma once
+
+#include <cstddef>
+#include <vector>
 
 #include <glad/gl.h>
 
 #include "asset/model.h"
+#include "render/mesh_programs.h"
 
 namespace gd {
 
-class GpuMesh {
- public:
-  explicit GpuMesh(const Primitive& p);
-  ~GpuMesh();
-  GpuMesh(GpuMesh&& o) noexcept;
-  GpuMesh& operator=(GpuMesh&&) = delete;
-  GpuMesh(const GpuMesh&) = delete;
-  GpuMesh& operator=(const GpuMesh&) = delete;
+// The attributes `p` needs in GL: normals unless flat, colours only if some vertex is not white
+// (white multiplies nothing), uvs only with a texture.
+MeshLayout layout_of(const Primitive& p);
 
-  void draw() const;  // binds its VAO and draws its triangles
+class MeshBuffer {
+ public:
+  // Uploads the attributes of `layout` of every part (each needs no more than `layout` has).
+  MeshBuffer(const std::vector<const Primitive*>& parts, MeshLayout layout);
+  ~MeshBuffer();
+  MeshBuffer(MeshBuffer&& o) noexcept;
+  MeshBuffer& operator=(MeshBuffer&&) = delete;
+  MeshBuffer(const MeshBuffer&) = delete;
+  MeshBuffer& operator=(const MeshBuffer&) = delete;
+
+  MeshLayout layout() const { return layout_; }
+  void bind() const { glBindVertexArray(vao_); }
+  void draw(std::size_t part) const;  // needs bind() first
 
  private:
+  struct Range {
+    GLsizei count;
+    std::size_t first_index;
+    GLint base_vertex;
+  };
+  MeshLayout layout_;
   GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;
-  GLsizei count_ = 0;
+  std::vector<Range> ranges_;
 };
 
 }  // namespace gd

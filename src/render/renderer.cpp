@@ -7,10 +7,9 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/font.h"
-#include "render/gpu_mesh.h"
+#include "render/mesh_pass.h"
 #include "render/shader_program.h"
 #include "render/shader_sources.h"
-#include "render/shapes.h"
 
 namespace gd {
 
@@ -55,22 +54,6 @@ void float_attrib(GLuint loc, GLint n, GLsizei stride, size_t offset) {
   glVertexAttribPointer(loc, n, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));
 }
 
-GLuint upload_texture(const Image& img) {
-  GLuint t = 0;
-  glGenTextures(1, &t);
-  glBindTexture(GL_TEXTURE_2D, t);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  // Rows go up top row first: glTF's uv (0,0) is the image's top-left, so no flip is needed.
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-               img.rgba.data());
-  glGenerateMipmap(GL_TEXTURE_2D);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-  return t;
-}
-
 struct FontTexture {
   FontAtlas atlas;
   GLuint texture = 0;
@@ -79,22 +62,10 @@ struct FontTexture {
 }  // namespace
 
 struct Renderer::Impl {
-  ShaderProgram mesh{"mesh", shaders::mesh_vert, shaders::mesh_frag};
+  MeshPass meshes;
   ShaderProgram line{"line", shaders::line_vert, shaders::line_frag};
   ShaderProgram hud{"hud", shaders::hud_vert, shaders::hud_frag};
-  struct {
-    GLint view_proj, model, normal_matrix, color, textured, texture, light_dir;
-  } mu{};
   GLint line_view_proj = -1, hud_screen = -1, hud_font = -1;
-
-  struct ModelPart {
-    GpuMesh mesh;
-    glm::vec4 base_color;
-    GLuint texture;
-  };
-  std::vector<ModelPart> model_parts;
-  std::vector<GLuint> model_textures;
-  std::vector<std::unique_ptr<GpuMesh>> shapes;  // indexed by MeshId (Model slot empty)
 
   StreamBuffer lines{[] {
     float_attrib(kAttribPosition, 3, sizeof(LineVertex), offsetof(LineVertex, position));
@@ -110,42 +81,14 @@ struct Renderer::Impl {
   std::string font_path;
   std::map<int, std::unique_ptr<FontTexture>> fonts;  // by em size in whole pixels
 
-  Impl(const Model& model, const std::string& font) : font_file(read_font_file(font)), font_path(font) {
-    mu.view_proj = mesh.uniform("u_view_proj");
-    mu.model = mesh.uniform("u_model");
-    mu.normal_matrix = mesh.uniform("u_normal_matrix");
-    mu.color = mesh.uniform("u_color");
-    mu.textured = mesh.uniform("u_textured");
-    mu.texture = mesh.uniform("u_texture");
-    mu.light_dir = mesh.uniform("u_light_dir");
+  Impl(const Model& model, const std::string& font)
+      : meshes(model), font_file(read_font_file(font)), font_path(font) {
     line_view_proj = line.uniform("u_view_proj");
     hud_screen = hud.uniform("u_screen");
     hud_font = hud.uniform("u_font");
-
-    for (const Image& img : model.images) model_textures.push_back(upload_texture(img));
-    for (const Primitive& p : model.primitives) {
-      const GLuint tex = p.image >= 0 && p.image < static_cast<int>(model_textures.size())
-                             ? model_textures[static_cast<size_t>(p.image)]
-                             : 0;
-      model_parts.push_back({GpuMesh(p), p.base_color, tex});
-    }
-    shapes.resize(static_cast<size_t>(MeshId::Count));
-    const auto put = [&](MeshId id, const Primitive& p) {
-      shapes[static_cast<size_t>(id)] = std::make_unique<GpuMesh>(p);
-    };
-    put(MeshId::RingOuter, make_torus(kRingRadius[0], kRingTube, 128, 12));
-    put(MeshId::RingMiddle, make_torus(kRingRadius[1], kRingTube, 128, 12));
-    put(MeshId::RingInner, make_torus(kRingRadius[2], kRingTube, 128, 12));
-    put(MeshId::HaloOuter, make_torus(kRingRadius[0], kHaloTube, 128, 12));
-    put(MeshId::HaloMiddle, make_torus(kRingRadius[1], kHaloTube, 128, 12));
-    put(MeshId::HaloInner, make_torus(kRingRadius[2], kHaloTube, 128, 12));
-    put(MeshId::Cylinder, make_cylinder(16));
-    put(MeshId::Cone, make_cone(24));
-    put(MeshId::Sphere, make_sphere(10, 16));
   }
 
   ~Impl() {
-    for (GLuint t : model_textures) glDeleteTextures(1, &t);
     for (auto& [size, f] : fonts) glDeleteTextures(1, &f->texture);
   }
 
@@ -166,24 +109,6 @@ struct Renderer::Impl {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     return *fonts.emplace(key, std::move(f)).first->second;
-  }
-
-  void draw_item(const DrawItem& item) {
-    glUniformMatrix4fv(mu.model, 1, GL_FALSE, glm::value_ptr(item.model));
-    const glm::mat3 nm = glm::transpose(glm::inverse(glm::mat3(item.model)));
-    glUniformMatrix3fv(mu.normal_matrix, 1, GL_FALSE, glm::value_ptr(nm));
-    if (item.mesh == MeshId::Model) {
-      for (const ModelPart& part : model_parts) {
-        glUniform4fv(mu.color, 1, glm::value_ptr(part.base_color * item.color));
-        glUniform1i(mu.textured, part.texture != 0);
-        glBindTexture(GL_TEXTURE_2D, part.texture);
-        part.mesh.draw();
-      }
-      return;
-    }
-    glUniform4fv(mu.color, 1, glm::value_ptr(item.color));
-    glUniform1i(mu.textured, 0);
-    shapes[static_cast<size_t>(item.mesh)]->draw();
   }
 
   void add_text(std::vector<HudVertex>& v, const FontAtlas& atlas, const std::string& text,
@@ -286,16 +211,10 @@ void Renderer::draw(const FrameData& frame) {
   glDisable(GL_BLEND);
   const glm::mat4 vp = frame.proj * frame.view;
 
-  // 1. Opaque meshes. Alpha is not written: the image stays opaque (the clear's alpha) even where
-  // a model's material has an alpha below 1.
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
-  glUseProgram(r.mesh.id());
-  glUniformMatrix4fv(r.mu.view_proj, 1, GL_FALSE, glm::value_ptr(vp));
-  glUniform3fv(r.mu.light_dir, 1, glm::value_ptr(glm::normalize(frame.light_dir)));
-  glUniform1i(r.mu.texture, 0);
-  glActiveTexture(GL_TEXTURE0);
-  for (const DrawItem& item : frame.items)
-    if (item.color.a >= 1.0f) r.draw_item(item);
+  // 1. Opaque meshes. They write alpha 1: the image stays opaque even where a model's material
+  // has an alpha below 1 (every clear is opaque too).
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  r.meshes.draw(frame, false);
 
   // 2. Grid and world axes.
   glUseProgram(r.line.id());
@@ -303,15 +222,12 @@ void Renderer::draw(const FrameData& frame) {
   r.lines.draw(frame.lines, GL_LINES);
 
   // 3. Translucent meshes (lock halos) over the opaque scene, without writing depth.
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glEnable(GL_BLEND);
   // Colour blends by source alpha; alpha itself accumulates towards 1, so the PNG stays opaque
   // where a translucent HUD panel or halo was drawn over the opaque scene.
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glDepthMask(GL_FALSE);
-  glUseProgram(r.mesh.id());
-  for (const DrawItem& item : frame.items)
-    if (item.color.a < 1.0f) r.draw_item(item);
+  r.meshes.draw(frame, true);
 
   // 4. Labels and HUD on top.
   glDisable(GL_DEPTH_TEST);

@@ -16,10 +16,11 @@ std::string shader_log(GLuint shader) {
   return log.data();
 }
 
-GLuint compile(const std::string& name, GLenum stage, const char* source) {
+GLuint compile(const std::string& name, GLenum stage, const char* source,
+               const std::string& defines) {
   const GLuint s = glCreateShader(stage);
-  const char* parts[2] = {kVersion, source};
-  glShaderSource(s, 2, parts, nullptr);
+  const char* parts[3] = {kVersion, defines.c_str(), source};
+  glShaderSource(s, 3, parts, nullptr);
   glCompileShader(s);
   GLint ok = GL_FALSE;
   glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
@@ -35,12 +36,12 @@ GLuint compile(const std::string& name, GLenum stage, const char* source) {
 }  // namespace
 
 ShaderProgram::ShaderProgram(const std::string& name, const char* vertex_source,
-                             const char* fragment_source)
+                             const char* fragment_source, const std::string& defines)
     : name_(name) {
-  const GLuint vs = compile(name, GL_VERTEX_SHADER, vertex_source);
+  const GLuint vs = compile(name, GL_VERTEX_SHADER, vertex_source, defines);
   GLuint fs = 0;
   try {
-    fs = compile(name, GL_FRAGMENT_SHADER, fragment_source);
+    fs = compile(name, GL_FRAGMENT_SHADER, fragment_source, defines);
   } catch (...) {
     glDeleteShader(vs);
     throw;

@@ -18,8 +18,10 @@ enum AttribLocation : GLuint { kAttribPosition = 0, kAttribNormal = 1, kAttribCo
 
 class ShaderProgram {
  public:
-  // name is for messages ("mesh"); sources are the embedded files without #version.
-  ShaderProgram(const std::string& name, const char* vertex_source, const char* fragment_source);
+  // name is for messages ("mesh"); sources are the embedded files without #version. `defines`
+  // ("#define X 1\n" lines) go between #version and the source, for shader variants.
+  ShaderProgram(const std::string& name, const char* vertex_source, const char* fragment_source,
+                const std::string& defines = "");
   ~ShaderProgram();
   ShaderProgram(const ShaderProgram&) = delete;
   ShaderProgram& operator=(const ShaderProgram&) = delete;

@@ -13,8 +13,8 @@
 namespace gd::test {
 namespace {
 
-// Tetrahedron corners, and the corner order of the base model's triangles (flat normals give each
-// triangle corner its own vertex, in this order).
+// Tetrahedron corners (vertex i of a loaded tetrahedron is corner i: every corner is used, and vertices
+// stay shared and in accessor order, flat or not), and the corners of the base model's triangles.
 const glm::vec3 kCorner[4] = {{0, 0, 0}, {2, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 const int kTetraIndex[12] = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
 
@@ -47,26 +47,42 @@ int add_accessor(Json& j, int view, int component_type, int count, const char* t
   return static_cast<int>(j["accessors"].size() - 1);
 }
 
-// Outward: each flat normal points away from the tetrahedron's centroid.
+glm::vec3 face_normal(const gd::Primitive& p, std::size_t t) {
+  const glm::vec3 a = p.vertices[p.indices[t]].position, b = p.vertices[p.indices[t + 1]].position,
+                  c = p.vertices[p.indices[t + 2]].position;
+  return glm::normalize(glm::cross(b - a, c - a));
+}
+
+// Outward: each triangle winds counter-clockwise seen from outside, so its face normal (what a flat
+// primitive is shaded with, and what back-face culling keeps) points away from the centroid.
 void expect_outward(const gd::Primitive& p) {
   glm::vec3 centroid(0.0f);
   for (const gd::Vertex& v : p.vertices) centroid += v.position / static_cast<float>(p.vertices.size());
   for (std::size_t t = 0; t < p.indices.size(); t += 3) {
     const gd::Vertex& a = p.vertices[p.indices[t]];
     const glm::vec3 mid = (a.position + p.vertices[p.indices[t + 1]].position + p.vertices[p.indices[t + 2]].position) / 3.0f;
-    EXPECT_GT(glm::dot(a.normal, mid - centroid), 0.0f) << "triangle " << t / 3;
+    EXPECT_GT(glm::dot(face_normal(p, t), mid - centroid), 0.0f) << "triangle " << t / 3;
   }
 }
 
-TEST(Behaviour, FlatNormalsOfTheBaseModelPointOutward) {
+TEST(Behaviour, WithoutNormalsTheBaseModelIsFlatWithSharedVerticesAndOutwardFaces) {
   const gd::Model m = load_json(tetra_json());
   ASSERT_EQ(m.primitives.size(), 1u);
-  EXPECT_EQ(m.primitives[0].vertices.size(), 12u);
+  EXPECT_TRUE(m.primitives[0].flat_normals);
+  EXPECT_FALSE(m.primitives[0].double_sided);
+  EXPECT_EQ(m.primitives[0].vertices.size(), 4u);  // no copy per triangle corner
   expect_outward(m.primitives[0]);
   EXPECT_EQ(check_model_invariants(m), "");
   // Extent 2 along x becomes 1: corner 1 - corner 0 = (1, 0, 0).
   const auto& v = m.primitives[0].vertices;
-  EXPECT_NEAR(glm::length(v[2].position - v[0].position - glm::vec3(1, 0, 0)), 0.0f, 1e-6f);
+  EXPECT_NEAR(glm::length(v[1].position - v[0].position - glm::vec3(1, 0, 0)), 0.0f, 1e-6f);
+}
+
+TEST(Behaviour, DoubleSidedComesFromTheMaterial) {
+  Json j = tetra_json();
+  j["materials"] = {{{"doubleSided", true}}};
+  j["meshes"][0]["primitives"][0]["material"] = 0;
+  EXPECT_TRUE(load_json(j).primitives[0].double_sided);
 }
 
 TEST(Behaviour, QuaternionIsXyzwInTheFile) {
@@ -76,7 +92,7 @@ TEST(Behaviour, QuaternionIsXyzwInTheFile) {
   const gd::Model m = load_json(j);
   const auto& v = m.primitives[0].vertices;
   // Corner 1 (2, 0, 0) turns to (0, 2, 0): it is now 1 above corner 0 (extent 2 along y).
-  const glm::vec3 d = v[2].position - v[0].position;
+  const glm::vec3 d = v[1].position - v[0].position;
   EXPECT_NEAR(d.x, 0.0f, 1e-6f);
   EXPECT_NEAR(d.y, 1.0f, 1e-6f);
   EXPECT_NEAR(d.z, 0.0f, 1e-6f);
@@ -96,12 +112,12 @@ TEST(Behaviour, ParentTimesChildTimesTranslateRotateScale) {
   ASSERT_EQ(m.primitives.size(), 2u);
   const auto& a = m.primitives[0].vertices;
   const auto& b = m.primitives[1].vertices;
-  ASSERT_EQ(a.size(), 12u);
-  ASSERT_EQ(b.size(), 12u);
-  const float scale = glm::length(a[2].position - a[0].position) / 2.0f;  // file units -> output units
+  ASSERT_EQ(a.size(), 4u);
+  ASSERT_EQ(b.size(), 4u);
+  const float scale = glm::length(a[1].position - a[0].position) / 2.0f;  // file units -> output units
   const glm::dquat q(h, 0.0, 0.0, h);
-  for (std::size_t k = 0; k < 12; ++k) {
-    const glm::dvec3 p(kCorner[kTetraIndex[k]]);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const glm::dvec3 p(kCorner[k]);
     const glm::dvec3 world = glm::dvec3(10, 0, 0) + q * (2.0 * p);
     const glm::vec3 expected = a[k].position + scale * glm::vec3(world - p);
     EXPECT_NEAR(glm::length(b[k].position - expected), 0.0f, 1e-5f) << k;
@@ -171,7 +187,9 @@ TEST(Behaviour, StripFanAndSkippedPoints) {
   ASSERT_EQ(m.primitives.size(), 2u);
   for (const gd::Primitive& p : m.primitives) {
     EXPECT_EQ(p.indices.size(), 6u);
-    for (const gd::Vertex& v : p.vertices) EXPECT_NEAR(v.normal.z, 1.0f, 1e-6f);  // both faces +z
+    EXPECT_TRUE(p.flat_normals);
+    for (std::size_t t = 0; t < p.indices.size(); t += 3)  // both faces +z
+      EXPECT_NEAR(face_normal(p, t).z, 1.0f, 1e-6f);
   }
 }
 
@@ -214,12 +232,12 @@ TEST(Behaviour, ColourAndTexcoordFormats) {
   ASSERT_EQ(m.primitives.size(), 1u);
   ASSERT_EQ(m.images.size(), 1u);
   const auto& v = m.primitives[0].vertices;
-  // Flat normals: corner order 0, 2, 1, ... (kTetraIndex).
-  EXPECT_EQ(v[0].color, glm::vec4(1, 0, 0, 1));   // corner 0
-  EXPECT_EQ(v[1].color, glm::vec4(0, 0, 1, 0));   // corner 2
-  EXPECT_NEAR(v[2].color.a, 32768.0f / 65535.0f, 1e-6f);  // corner 1
-  EXPECT_EQ(v[1].uv, glm::vec2(0, 1));
-  EXPECT_EQ(v[2].uv, glm::vec2(1, 0));
+  // Vertex i is corner i.
+  EXPECT_EQ(v[0].color, glm::vec4(1, 0, 0, 1));
+  EXPECT_EQ(v[2].color, glm::vec4(0, 0, 1, 0));
+  EXPECT_NEAR(v[1].color.a, 32768.0f / 65535.0f, 1e-6f);
+  EXPECT_EQ(v[2].uv, glm::vec2(0, 1));
+  EXPECT_EQ(v[1].uv, glm::vec2(1, 0));
   EXPECT_EQ(m.primitives[0].base_color, glm::vec4(0.5f, 1.0f, 1.0f, 1.0f));
 }
 
@@ -258,7 +276,7 @@ TEST(Behaviour, UnusedVerticesDoNotCountInTheBox) {
   j["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = add_accessor(j, add_view(j, bin, raw(pos)), 5126, 5, "VEC3");
   const gd::Model m = load_json(j);
   EXPECT_EQ(check_model_invariants(m), "");
-  EXPECT_EQ(m.primitives[0].vertices.size(), 12u);
+  EXPECT_EQ(m.primitives[0].vertices.size(), 4u);  // the fifth position is not used
 }
 
 TEST(Behaviour, AccessorWithoutBufferViewReadsZeros) {

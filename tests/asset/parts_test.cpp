@@ -135,11 +135,9 @@ TEST(Normals, FlatAndSmooth) {
   const std::vector<glm::vec3> smooth = asset::smooth_normals(v, idx);
   EXPECT_NEAR(glm::length(smooth[0]), 1.0f, 1e-6f);
   EXPECT_EQ(smooth[2], glm::vec3(0, 0, 1));
-  asset::make_flat(v, idx);
-  ASSERT_EQ(v.size(), 6u);
-  EXPECT_EQ(idx, (std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5}));
-  EXPECT_EQ(v[0].normal, glm::vec3(0, 0, 1));
-  EXPECT_EQ(v[3].normal, glm::vec3(0, 1, 0));
+  // Face normals follow the counter-clockwise winding.
+  EXPECT_EQ(asset::face_normal(v[0].position, v[1].position, v[2].position), glm::vec3(0, 0, 1));
+  EXPECT_EQ(asset::face_normal(v[0].position, v[3].position, v[1].position), glm::vec3(0, 1, 0));
 }
 
 TEST(Accessors, NormalizedAndStridedReads) {

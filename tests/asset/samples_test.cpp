@@ -151,11 +151,13 @@ TEST(Samples, TriangleWithoutIndicesGetsIndicesAndAFlatNormal) {
   ASSERT_EQ(m.primitives.size(), 1u);
   ASSERT_EQ(m.primitives[0].indices.size(), 3u);
   ASSERT_EQ(m.primitives[0].vertices.size(), 3u);
-  // The triangle lies in z = 0, counter-clockwise seen from +z: its computed normal is +z.
-  for (const gd::Vertex& v : m.primitives[0].vertices) {
-    EXPECT_NEAR(v.normal.z, 1.0f, 1e-6f);
-    EXPECT_NEAR(v.position.z, 0.0f, 1e-6f);
-  }
+  // The triangle lies in z = 0, counter-clockwise seen from +z: flat, with the face normal +z.
+  const gd::Primitive& p = m.primitives[0];
+  EXPECT_TRUE(p.flat_normals);
+  for (const gd::Vertex& v : p.vertices) EXPECT_NEAR(v.position.z, 0.0f, 1e-6f);
+  const glm::vec3 a = p.vertices[p.indices[0]].position, b = p.vertices[p.indices[1]].position,
+                  c = p.vertices[p.indices[2]].position;
+  EXPECT_GT(glm::cross(b - a, c - a).z, 0.0f);
   EXPECT_EQ(check_model_invariants(m), "");
 }
 

@@ -1,0 +1,145 @@
+#include "render/mesh_pass.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "render/shapes.h"
+
+namespace gd {
+
+namespace {
+
+GLuint upload_texture(const Image& img) {
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  // Rows go up top row first: glTF's uv (0,0) is the image's top-left, so no flip is needed.
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+               img.rgba.data());
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  return t;
+}
+
+// The generated shapes in MeshId order, from RingOuter on.
+std::vector<Primitive> make_shapes() {
+  std::vector<Primitive> s;
+  for (float r : kRingRadius) s.push_back(make_torus(r, kRingTube, 128, 12));
+  for (float r : kRingRadius) s.push_back(make_torus(r, kHaloTube, 128, 12));
+  s.push_back(make_cylinder(16));
+  s.push_back(make_cone(24));
+  s.push_back(make_sphere(10, 16));
+  return s;
+}
+
+}  // namespace
+
+MeshPass::MeshPass(const Model& model) {
+  {
+    const std::vector<Primitive> shapes = make_shapes();
+    std::vector<const Primitive*> parts;
+    for (const Primitive& p : shapes) parts.push_back(&p);
+    buffers_.emplace_back(parts, MeshLayout{});
+  }
+  for (const Image& img : model.images) textures_.push_back(upload_texture(img));
+  // One buffer per layout the model uses (usually one for the whole model).
+  std::vector<std::vector<const Primitive*>> groups;
+  std::vector<MeshLayout> layouts;
+  for (const Primitive& p : model.primitives) {
+    const MeshLayout l = layout_of(p);
+    std::size_t g = 0;
+    while (g < layouts.size() && !(layouts[g] == l)) ++g;
+    if (g == layouts.size()) {
+      layouts.push_back(l);
+      groups.emplace_back();
+    }
+    const GLuint tex = p.image >= 0 && p.image < static_cast<int>(textures_.size())
+                           ? textures_[static_cast<std::size_t>(p.image)]
+                           : 0;
+    model_parts_.push_back({1 + g, groups[g].size(), p.base_color, tex, p.double_sided});
+    groups[g].push_back(&p);
+  }
+  for (std::size_t g = 0; g < groups.size(); ++g) buffers_.emplace_back(groups[g], layouts[g]);
+}
+
+MeshPass::~MeshPass() {
+  for (GLuint t : textures_) glDeleteTextures(1, &t);
+}
+
+MeshProgram& MeshPass::use(MeshLayout layout) {
+  MeshProgram& p = programs_.get(layout);
+  if (&p != program_) {
+    glUseProgram(p.program.id());
+    program_ = &p;
+  }
+  if (p.frame != frame_number_) {  // first use in this draw(): the frame's view and light
+    p.frame = frame_number_;
+    const glm::mat4 vp = frame_->proj * frame_->view;
+    glUniformMatrix4fv(p.view_proj, 1, GL_FALSE, glm::value_ptr(vp));
+    glUniform3fv(p.light_dir, 1, glm::value_ptr(glm::normalize(frame_->light_dir)));
+    if (p.texture >= 0) glUniform1i(p.texture, 0);
+    glUniform1f(p.min_alpha, translucent_ ? 0.0f : 1.0f);
+  }
+  return p;
+}
+
+void MeshPass::set_culling(bool on, GLenum front) {
+  if (on != cull_) {
+    if (on) glEnable(GL_CULL_FACE);
+    else glDisable(GL_CULL_FACE);
+    cull_ = on;
+  }
+  if (on && front != front_) {
+    glFrontFace(front);
+    front_ = front;
+  }
+}
+
+void MeshPass::draw_item(const DrawItem& item, bool translucent) {
+  const glm::mat3 linear(item.model);
+  const glm::mat3 nm = glm::transpose(glm::inverse(linear));
+  // A mirroring matrix (det < 0) turns counter-clockwise front faces clockwise on screen.
+  const GLenum front = glm::determinant(linear) < 0.0f ? GL_CW : GL_CCW;
+  const auto draw_range = [&](std::size_t buffer, std::size_t range, const glm::vec4& color,
+                              bool cull) {
+    const MeshBuffer& b = buffers_[buffer];
+    const MeshProgram& p = use(b.layout());
+    glUniformMatrix4fv(p.model, 1, GL_FALSE, glm::value_ptr(item.model));
+    if (p.normal_matrix >= 0) glUniformMatrix3fv(p.normal_matrix, 1, GL_FALSE, glm::value_ptr(nm));
+    glUniform4fv(p.color, 1, glm::value_ptr(color));
+    set_culling(cull, front);
+    if (&b != bound_) {
+      b.bind();
+      bound_ = &b;
+    }
+    b.draw(range);
+  };
+  if (item.mesh != MeshId::Model) {
+    draw_range(0, static_cast<std::size_t>(item.mesh) - 1, item.color, !translucent);
+    return;
+  }
+  for (const Part& part : model_parts_) {
+    if (part.texture != 0) glBindTexture(GL_TEXTURE_2D, part.texture);
+    draw_range(part.buffer, part.range, part.base_color * item.color,
+               !translucent && !part.double_sided);
+  }
+}
+
+void MeshPass::draw(const FrameData& frame, bool translucent) {
+  frame_ = &frame;
+  translucent_ = translucent;
+  ++frame_number_;
+  program_ = nullptr;
+  bound_ = nullptr;
+  glActiveTexture(GL_TEXTURE0);
+  for (const DrawItem& item : frame.items)
+    if ((item.color.a < 1.0f) == translucent) draw_item(item, translucent);
+  set_culling(false, GL_CCW);
+  glFrontFace(GL_CCW);
+  front_ = GL_CCW;
+}
+
+}  // namespace gd

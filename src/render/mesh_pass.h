@@ -1,0 +1,55 @@
+// The lit meshes of a frame: the model's parts and the generated shapes (rings, halos, axles,
+// arrows), uploaded once, drawn per DrawItem with the shader variant each mesh needs.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "asset/model.h"
+#include "render/frame_data.h"
+#include "render/gpu_mesh.h"
+#include "render/mesh_programs.h"
+
+namespace gd {
+
+class MeshPass {
+ public:
+  // Uploads the model (its images as textures) and the shapes. Needs a current context.
+  explicit MeshPass(const Model& model);
+  ~MeshPass();
+  MeshPass(const MeshPass&) = delete;
+  MeshPass& operator=(const MeshPass&) = delete;
+
+  // Draws the opaque items (alpha 1) or the translucent ones of `frame`, in their order, with the
+  // depth and blend state the caller set. Opaque items cull back faces (unless the model's
+  // material is double-sided); translucent ones show both sides. Leaves culling off.
+  void draw(const FrameData& frame, bool translucent);
+
+ private:
+  struct Part {
+    std::size_t buffer;  // index into buffers_
+    std::size_t range;   // part within that buffer
+    glm::vec4 base_color;
+    GLuint texture;
+    bool double_sided;
+  };
+  MeshProgram& use(MeshLayout layout);
+  void set_culling(bool on, GLenum front);
+  void draw_item(const DrawItem& item, bool translucent);
+
+  MeshPrograms programs_;
+  std::vector<MeshBuffer> buffers_;  // [0]: the shapes, by MeshId - 1; then the model's layouts
+  std::vector<Part> model_parts_;    // in the model's order
+  std::vector<GLuint> textures_;
+
+  // Per draw() call: what is bound, so that nothing is set twice.
+  const FrameData* frame_ = nullptr;
+  bool translucent_ = false;
+  unsigned frame_number_ = 0;
+  const MeshProgram* program_ = nullptr;
+  const MeshBuffer* bound_ = nullptr;
+  bool cull_ = false;
+  GLenum front_ = GL_CCW;
+};
+
+}  // namespace gd
