@@ -17,6 +17,9 @@ uniform vec3 u_light_dir;   // towards the light, world space, unit length
 // 1 in the opaque pass: the image stays opaque whatever the material's alpha, and writing all four
 // channels lets llvmpipe store a fragment without reading the pixel first (a colour mask would not).
 uniform float u_min_alpha;
+// The grid and world axes are drawn with this program too, unlit (the plain colour), so a frame
+// needs one program fewer to compile: on llvmpipe each one costs JIT time at the first frame.
+uniform bool u_unlit;
 
 out vec4 o_color;
 
@@ -40,6 +43,6 @@ void main() {
 #endif
   float diffuse = max(dot(n, u_light_dir), 0.0);
   float sky = 0.5 + 0.5 * n.y;  // a little more light from above than below
-  vec3 lit = base.rgb * (0.28 + 0.14 * sky + 0.62 * diffuse);
+  vec3 lit = u_unlit ? base.rgb : base.rgb * (0.28 + 0.14 * sky + 0.62 * diffuse);
   o_color = vec4(lit, max(base.a, u_min_alpha));
 }

@@ -1,7 +1,6 @@
 # GL 3.3 core renderer: consumes FrameData and plain meshes. No GLFW, EGL or OSMesa here.
 set(GIMBAL_SHADERS
   ${CMAKE_SOURCE_DIR}/shaders/mesh.vert ${CMAKE_SOURCE_DIR}/shaders/mesh.frag
-  ${CMAKE_SOURCE_DIR}/shaders/line.vert ${CMAKE_SOURCE_DIR}/shaders/line.frag
   ${CMAKE_SOURCE_DIR}/shaders/hud.vert ${CMAKE_SOURCE_DIR}/shaders/hud.frag)
 set(shader_cpp ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
 # '|' separates the files: a ';' list would be split by the shell.

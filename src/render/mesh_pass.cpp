@@ -63,10 +63,25 @@ MeshPass::MeshPass(const Model& model) {
     groups[g].push_back(&p);
   }
   for (std::size_t g = 0; g < groups.size(); ++g) buffers_.emplace_back(groups[g], layouts[g]);
+
+  // Lines use the plain layout (position, normal), so they share the shapes' vertex code too.
+  glGenVertexArrays(1, &line_vao_);
+  glGenBuffers(1, &line_vbo_);
+  glBindVertexArray(line_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, line_vbo_);
+  const GLsizei stride = MeshLayout{}.stride();
+  glEnableVertexAttribArray(kAttribPosition);
+  glVertexAttribPointer(kAttribPosition, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+  glEnableVertexAttribArray(kAttribNormal);
+  glVertexAttribPointer(kAttribNormal, 3, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(3 * sizeof(float)));
+  glBindVertexArray(0);
 }
 
 MeshPass::~MeshPass() {
   for (GLuint t : textures_) glDeleteTextures(1, &t);
+  glDeleteBuffers(1, &line_vbo_);
+  glDeleteVertexArrays(1, &line_vao_);
 }
 
 MeshProgram& MeshPass::use(MeshLayout layout) {
@@ -82,6 +97,7 @@ MeshProgram& MeshPass::use(MeshLayout layout) {
     glUniform3fv(p.light_dir, 1, glm::value_ptr(glm::normalize(frame_->light_dir)));
     if (p.texture >= 0) glUniform1i(p.texture, 0);
     glUniform1f(p.min_alpha, translucent_ ? 0.0f : 1.0f);
+    glUniform1i(p.unlit, unlit_);
   }
   return p;
 }
@@ -128,12 +144,43 @@ void MeshPass::draw_item(const DrawItem& item, bool translucent) {
   }
 }
 
-void MeshPass::draw(const FrameData& frame, bool translucent) {
+void MeshPass::begin(const FrameData& frame, bool translucent, bool unlit) {
   frame_ = &frame;
   translucent_ = translucent;
+  unlit_ = unlit;
   ++frame_number_;
   program_ = nullptr;
   bound_ = nullptr;
+}
+
+void MeshPass::draw_lines(const FrameData& frame) {
+  if (frame.lines.empty()) return;
+  begin(frame, false, true);
+  line_data_.clear();
+  for (const LineVertex& v : frame.lines)
+    line_data_.insert(line_data_.end(), {v.position.x, v.position.y, v.position.z, 0, 1, 0});
+  glBindVertexArray(line_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, line_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(line_data_.size() * sizeof(float)),
+               line_data_.data(), GL_STREAM_DRAW);
+  const MeshProgram& p = use(MeshLayout{});
+  const glm::mat4 id(1.0f);
+  glUniformMatrix4fv(p.model, 1, GL_FALSE, glm::value_ptr(id));
+  // One draw per run of segments of one colour (each segment is one colour), in the frame's order.
+  const std::size_t n = frame.lines.size() / 2 * 2;
+  for (std::size_t first = 0; first < n;) {
+    const glm::vec4& c = frame.lines[first].color;
+    std::size_t end = first + 2;
+    while (end < n && frame.lines[end].color == c && frame.lines[end + 1].color == c) end += 2;
+    glUniform4fv(p.color, 1, glm::value_ptr(c));
+    glDrawArrays(GL_LINES, static_cast<GLint>(first), static_cast<GLsizei>(end - first));
+    first = end;
+  }
+  glBindVertexArray(0);
+}
+
+void MeshPass::draw(const FrameData& frame, bool translucent) {
+  begin(frame, translucent, false);
   glActiveTexture(GL_TEXTURE0);
   for (const DrawItem& item : frame.items)
     if ((item.color.a < 1.0f) == translucent) draw_item(item, translucent);

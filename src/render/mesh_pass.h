@@ -24,6 +24,9 @@ class MeshPass {
   // depth and blend state the caller set. Opaque items cull back faces (unless the model's
   // material is double-sided); translucent ones show both sides. Leaves culling off.
   void draw(const FrameData& frame, bool translucent);
+  // The frame's lines (grid, world axes), unlit, with the opaque pass's state: the same program
+  // and, on llvmpipe, the same compiled fragment code as the opaque meshes.
+  void draw_lines(const FrameData& frame);
 
  private:
   struct Part {
@@ -34,6 +37,7 @@ class MeshPass {
     bool double_sided;
   };
   MeshProgram& use(MeshLayout layout);
+  void begin(const FrameData& frame, bool translucent, bool unlit);
   void set_culling(bool on, GLenum front);
   void draw_item(const DrawItem& item, bool translucent);
 
@@ -41,10 +45,13 @@ class MeshPass {
   std::vector<MeshBuffer> buffers_;  // [0]: the shapes, by MeshId - 1; then the model's layouts
   std::vector<Part> model_parts_;    // in the model's order
   std::vector<GLuint> textures_;
+  GLuint line_vao_ = 0, line_vbo_ = 0;  // streamed: position and an unused normal per vertex
+  std::vector<float> line_data_;
 
   // Per draw() call: what is bound, so that nothing is set twice.
   const FrameData* frame_ = nullptr;
   bool translucent_ = false;
+  bool unlit_ = false;
   unsigned frame_number_ = 0;
   const MeshProgram* program_ = nullptr;
   const MeshBuffer* bound_ = nullptr;

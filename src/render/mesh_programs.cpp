@@ -31,7 +31,8 @@ MeshProgram::MeshProgram(MeshLayout layout, const std::string& defines)
       color(program.uniform("u_color")),
       texture(layout.uvs ? program.uniform("u_texture") : -1),
       light_dir(program.uniform("u_light_dir")),
-      min_alpha(program.uniform("u_min_alpha")) {}
+      min_alpha(program.uniform("u_min_alpha")),
+      unlit(program.uniform("u_unlit")) {}
 
 MeshProgram& MeshPrograms::get(MeshLayout layout) {
   std::unique_ptr<MeshProgram>& p = programs_[static_cast<std::size_t>(layout.key())];

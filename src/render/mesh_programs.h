@@ -26,7 +26,7 @@ struct MeshLayout {
 struct MeshProgram {
   MeshProgram(MeshLayout layout, const std::string& defines);
   ShaderProgram program;
-  GLint view_proj, model, normal_matrix, color, texture, light_dir, min_alpha;  // -1: not here
+  GLint view_proj, model, normal_matrix, color, texture, light_dir, min_alpha, unlit;  // -1: none
   unsigned frame = 0;  // the frame whose view and light this program was last given
 };
 

@@ -21,7 +21,7 @@ struct HudVertex {
   glm::vec2 uv;
 };
 
-// A streamed vertex buffer for lines and HUD quads, refilled each frame.
+// A streamed vertex buffer for HUD quads, refilled each frame.
 class StreamBuffer {
  public:
   template <typename Setup>
@@ -63,14 +63,9 @@ struct FontTexture {
 
 struct Renderer::Impl {
   MeshPass meshes;
-  ShaderProgram line{"line", shaders::line_vert, shaders::line_frag};
   ShaderProgram hud{"hud", shaders::hud_vert, shaders::hud_frag};
-  GLint line_view_proj = -1, hud_screen = -1, hud_font = -1;
+  GLint hud_screen = -1, hud_font = -1;
 
-  StreamBuffer lines{[] {
-    float_attrib(kAttribPosition, 3, sizeof(LineVertex), offsetof(LineVertex, position));
-    float_attrib(kAttribColor, 4, sizeof(LineVertex), offsetof(LineVertex, color));
-  }};
   StreamBuffer quads{[] {
     float_attrib(kAttribPosition, 2, sizeof(HudVertex), offsetof(HudVertex, position));
     float_attrib(kAttribColor, 4, sizeof(HudVertex), offsetof(HudVertex, color));
@@ -83,7 +78,6 @@ struct Renderer::Impl {
 
   Impl(const Model& model, const std::string& font)
       : meshes(model), font_file(read_font_file(font)), font_path(font) {
-    line_view_proj = line.uniform("u_view_proj");
     hud_screen = hud.uniform("u_screen");
     hud_font = hud.uniform("u_font");
   }
@@ -209,7 +203,6 @@ void Renderer::draw(const FrameData& frame) {
   glDepthMask(GL_TRUE);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
-  const glm::mat4 vp = frame.proj * frame.view;
 
   // 1. Opaque meshes. They write alpha 1: the image stays opaque even where a model's material
   // has an alpha below 1 (every clear is opaque too).
@@ -217,9 +210,7 @@ void Renderer::draw(const FrameData& frame) {
   r.meshes.draw(frame, false);
 
   // 2. Grid and world axes.
-  glUseProgram(r.line.id());
-  glUniformMatrix4fv(r.line_view_proj, 1, GL_FALSE, glm::value_ptr(vp));
-  r.lines.draw(frame.lines, GL_LINES);
+  r.meshes.draw_lines(frame);
 
   // 3. Translucent meshes (lock halos) over the opaque scene, without writing depth.
   glEnable(GL_BLEND);

@@ -5,8 +5,6 @@
 namespace gd::shaders {
 extern const char* const mesh_vert;
 extern const char* const mesh_frag;
-extern const char* const line_vert;
-extern const char* const line_frag;
 extern const char* const hud_vert;
 extern const char* const hud_frag;
 }  // namespace gd::shaders
