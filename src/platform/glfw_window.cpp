@@ -46,6 +46,8 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title)
   glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // X11/Windows HiDPI: the window grows
   // No multisampling: the window shows the same pixels as the headless goldens and screenshots.
   glfwWindowHint(GLFW_SAMPLES, 0);
+  // Nothing uses a stencil buffer; without one llvmpipe writes depth without keeping stencil bits.
+  glfwWindowHint(GLFW_STENCIL_BITS, 0);
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (window_ == nullptr) {
     const std::string why = glfw_last_error();

@@ -3,6 +3,7 @@
 # the rest builds and the headless path works without it.
 add_library(gimbal_viewer STATIC
   ${CMAKE_SOURCE_DIR}/src/platform/glfw_window.cpp
+  frame_clock.cpp
   glfw_input.cpp
   screenshot.cpp
   viewer.cpp)

@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
 
 #include "app/scene_builder.h"
 #include "app/session.h"
@@ -14,6 +17,7 @@
 #include "platform/offscreen.h"
 #include "platform/png_writer.h"
 #include "render/renderer.h"
+#include "viewer/frame_clock.h"
 #include "viewer/glfw_input.h"
 #include "viewer/screenshot.h"
 
@@ -24,38 +28,51 @@ namespace {
 constexpr double kMessageSeconds = 4.0;  // how long a passing message stays
 constexpr double kMaxFrameGap = 0.25;    // longer stalls do not make an animation jump ahead
 
-// Draws states into an offscreen framebuffer of the window's pixel size, then copies it to the
-// window: the window shows exactly the pixels a screenshot (or --headless) writes.
+// Draws frames straight into the window's back buffer, and screenshots into an offscreen
+// framebuffer of the same pixel size (made at the first screenshot) that is read back. Both are
+// the same frames through the same renderer, so the window shows the pixels a screenshot (or
+// --headless) writes. (Drawing every frame offscreen and copying it to the window cost llvmpipe
+// as much as the frame itself: a 9 ms glBlitFramebuffer in a 22 ms frame at 1280x720 under Xvfb.)
 class FrameTarget {
  public:
-  FrameTarget(Renderer& renderer, int width, int height)
-      : renderer_(renderer), target_(std::max(1, width), std::max(1, height)) {}
+  FrameTarget(Renderer& renderer, int width, int height) : renderer_(renderer) {
+    resize(width, height);
+  }
 
   void resize(int width, int height) {
-    if (width != target_.width() || height != target_.height()) target_.resize(width, height);
+    width_ = std::max(1, width);
+    height_ = std::max(1, height);
   }
-  int width() const { return target_.width(); }
-  int height() const { return target_.height(); }
+  int width() const { return width_; }
+  int height() const { return height_; }
 
-  void draw(const DemoState& s, const Overlay& overlay) {
-    target_.bind();
-    for (const FrameData& f : build_frames(s, target_.width(), target_.height(), overlay))
-      renderer_.draw(f);
-  }
-  std::vector<std::uint8_t> read() const { return target_.read_rgba(); }
-
-  void present(GlfwWindow& window) {
-    // target_.bind() left it bound for reading; draw into the window's back buffer.
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, target_.width(), target_.height(), 0, 0, target_.width(),
-                      target_.height(), GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  void present(GlfwWindow& window, const DemoState& s, const Overlay& overlay) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    draw(s, overlay);
     gl_check("drawing a frame");
     window.swap_buffers();
   }
 
+  // RGBA, rows bottom-up.
+  std::vector<std::uint8_t> shoot(const DemoState& s, const Overlay& overlay) {
+    if (!shot_) shot_ = std::make_unique<Offscreen>(width_, height_);
+    shot_->resize(width_, height_);  // binds it
+    draw(s, overlay);
+    gl_check("drawing a screenshot");
+    std::vector<std::uint8_t> rgba = shot_->read_rgba();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return rgba;
+  }
+
  private:
+  void draw(const DemoState& s, const Overlay& overlay) {
+    glViewport(0, 0, width_, height_);
+    for (const FrameData& f : build_frames(s, width_, height_, overlay)) renderer_.draw(f);
+  }
+
   Renderer& renderer_;
-  Offscreen target_;
+  int width_ = 1, height_ = 1;
+  std::unique_ptr<Offscreen> shot_;
 };
 
 }  // namespace
@@ -93,10 +110,8 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
   const auto screenshot = [&](const DemoState& s, const std::string& path) {
     Overlay clean = overlay;
     clean.status.clear();
-    target.draw(s, clean);
-    gl_check("drawing a screenshot");
     // Opaque as the window shows it: the renderer never leaves alpha below 1.
-    const std::vector<std::uint8_t> rgba = target.read();
+    const std::vector<std::uint8_t> rgba = target.shoot(s, clean);
     try {
       std::string written = path;
       if (path == "*")
@@ -110,13 +125,26 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
     }
   };
 
+  // GIMBAL_FRAME_STATS=1: when an animation ends, print how many frames it presented and how
+  // evenly (tests/bench/run_benchmarks.sh reads this).
+  const char* stats_env = std::getenv("GIMBAL_FRAME_STATS");
+  const bool report_frames = stats_env && std::strcmp(stats_env, "1") == 0;
+  FrameStats stats;
+  const auto report = [&] {
+    const std::string line = stats.finish();
+    if (report_frames && !line.empty()) {
+      std::printf("gimbal-demo: %s\n", line.c_str());
+      std::fflush(stdout);
+    }
+  };
+
   // 4. Events -> commands -> state; time -> the script; draw only when something changed.
   // The starting script's untimed lines run first, before any key that is already queued.
   if (const Session::Result r = session.advance(0, screenshot); !r.message.empty())
     show(r.message, true);
   bool dirty = true;
   std::string last_status;
-  double last = glfwGetTime(), pending_ticks = 0.0;
+  FrameClock clock(kTicksPerSecond, kMaxFrameGap);
   while (!glfwWindowShouldClose(window.handle())) {
     for (const Command& c : input.take()) {
       const Session::Result r = session.handle(c);
@@ -129,16 +157,9 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
     if (input.take_redraw()) dirty = true;
 
     const double now = glfwGetTime();
-    const double dt = std::min(now - last, kMaxFrameGap);
-    last = now;
     long long ticks = 0;
-    if (session.needs_time()) {
-      pending_ticks += dt * kTicksPerSecond;
-      ticks = static_cast<long long>(pending_ticks);
-      pending_ticks -= static_cast<double>(ticks);
-    } else {
-      pending_ticks = 0.0;
-    }
+    if (session.needs_time()) ticks = clock.take(now);
+    else clock.stop();
     const Session::Result r = session.advance(ticks, screenshot);
     if (!r.message.empty()) show(r.message, true);
     dirty = dirty || r.changed;
@@ -155,19 +176,25 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
       target.resize(fw, fh);
       overlay.status = {status, message};
       if (status.empty() && message.empty()) overlay.status.clear();
-      target.draw(session.state(), overlay);
-      target.present(window);
+      target.present(window, session.state(), overlay);
       dirty = false;
+      if (ticks > 0) stats.presented(glfwGetTime());
     }
+    if (!session.needs_time()) report();
 
-    // An idle demo sleeps in the event queue; only animations and waits tick at 60 Hz.
-    if (session.needs_time())
-      glfwWaitEventsTimeout(1.0 / kTicksPerSecond);
-    else if (!message.empty())
+    // An idle demo sleeps in the event queue. Animations and waits sleep until the next tick is
+    // due, counted from the tick grid rather than from the end of the last frame; with vsync the
+    // swap itself waits for the display.
+    if (session.needs_time()) {
+      const double wait = clock.until_next(glfwGetTime());
+      if (wait > 0.0) glfwWaitEventsTimeout(wait);
+      else glfwPollEvents();
+    } else if (!message.empty())
       glfwWaitEventsTimeout(std::max(0.01, message_until - now));
     else
       glfwWaitEvents();
   }
+  report();
   return 0;
 }
 
