@@ -172,21 +172,24 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
       dirty = true;
     }
     window.framebuffer_size(fw, fh);
+    bool presented = false;
     if (dirty && fw > 0 && fh > 0) {  // a minimised window has no pixels
       target.resize(fw, fh);
       overlay.status = {status, message};
       if (status.empty() && message.empty()) overlay.status.clear();
       target.present(window, session.state(), overlay);
       dirty = false;
+      presented = true;
       if (ticks > 0) stats.presented(glfwGetTime());
     }
     if (!session.needs_time()) report();
 
-    // An idle demo sleeps in the event queue. Animations and waits sleep until the next tick is
-    // due, counted from the tick grid rather than from the end of the last frame; with vsync the
-    // swap itself waits for the display.
+    // An idle demo sleeps in the event queue. While time passes, right after a frame the loop
+    // only polls (with vsync the swap already waited for the display, and the next refresh needs
+    // the next frame now); otherwise it sleeps until the next tick is due on the tick grid, not a
+    // full tick after the frame.
     if (session.needs_time()) {
-      const double wait = clock.until_next(glfwGetTime());
+      const double wait = presented ? 0.0 : clock.until_next(glfwGetTime());
       if (wait > 0.0) glfwWaitEventsTimeout(wait);
       else glfwPollEvents();
     } else if (!message.empty())
