@@ -32,7 +32,7 @@ std::vector<std::string> scene_titles() {
 int run_headless(const Options& o) {
   // 1. Everything that can be wrong with the input is found before any context or file exists.
   Offscreen::validate_size(o.width, o.height);
-  const Model model = load_model(model_path(o));
+  Model model = load_model(model_path(o));
   DemoState state;
   Script script;
   if (!o.script.empty()) script = load_script(o.script, state.mode);
@@ -48,6 +48,7 @@ int run_headless(const Options& o) {
   }
   Offscreen target(o.width, o.height);
   Renderer renderer(model, GIMBAL_FONT);
+  model = Model();  // uploaded: the CPU copy of a large model need not stay for the frames
   Overlay overlay;
   overlay.scenes = scene_titles();  // the help overlay lists them as the viewer does
 

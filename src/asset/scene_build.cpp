@@ -109,9 +109,7 @@ struct Builder {
     if (triangles == 0) return;
     const bool has_normals = prim.attributes.count("NORMAL") != 0;
     reserve(std::min(n, triangles * 3), triangles * 3);
-    std::vector<std::uint32_t> tris = triangle_list(prim.mode, source);
-    source.clear();
-    source.shrink_to_fit();
+    std::vector<std::uint32_t> tris = triangle_list(prim.mode, std::move(source));
 
     const glm::dmat3 linear(world);
     if (glm::determinant(linear) < 0.0) {

@@ -17,13 +17,13 @@ std::size_t triangle_count(int mode, std::size_t n) {
   }
 }
 
-std::vector<std::uint32_t> triangle_list(int mode, const std::vector<std::uint32_t>& v) {
+std::vector<std::uint32_t> triangle_list(int mode, std::vector<std::uint32_t> v) {
   const std::size_t n = v.size();
   if (mode == kModeTriangles) {
     if (n % 3 != 0) {
       fail("TRIANGLES primitive has " + std::to_string(n) + " indices, not a multiple of 3");
     }
-    return v;
+    return v;  // moved out: a large model's indices are not copied
   }
   std::vector<std::uint32_t> out;
   if (mode != kModeTriangleStrip && mode != kModeTriangleFan) return out;

@@ -22,7 +22,8 @@ constexpr int kModeTriangleFan = 6;
 std::size_t triangle_count(int mode, std::size_t vertex_count);
 
 // Indices of the triangles, 3 per triangle. TRIANGLES input must be a multiple of 3 long (Problem
-// otherwise); strips and fans shorter than 3 give no triangles.
-std::vector<std::uint32_t> triangle_list(int mode, const std::vector<std::uint32_t>& indices);
+// otherwise) and comes back as it is, without a copy; strips and fans shorter than 3 give no
+// triangles.
+std::vector<std::uint32_t> triangle_list(int mode, std::vector<std::uint32_t> indices);
 
 }  // namespace gd::asset

@@ -79,7 +79,7 @@ class FrameTarget {
 
 int run_viewer(const Options& o, const std::string& model_path, const std::string& scenes_dir) {
   // 1. Everything that can be wrong with the input is found before a window opens.
-  const Model model = load_model(model_path);
+  Model model = load_model(model_path);
   Session session(list_scenes(scenes_dir));
   if (!o.script.empty()) session.play(load_script(o.script, Mode::Euler));
 
@@ -87,6 +87,7 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
   GlfwWindow window(o.width, o.height, "gimbal-demo");
   InputQueue input(window.handle());
   Renderer renderer(model, GIMBAL_FONT);
+  model = Model();  // uploaded: the CPU copy of a large model need not stay for the lecture
   int fw = 0, fh = 0;
   window.framebuffer_size(fw, fh);
   FrameTarget target(renderer, fw, fh);

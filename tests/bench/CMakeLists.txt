@@ -20,6 +20,10 @@ target_link_libraries(bench_floor_process PRIVATE gimbal_platform gimbal_warning
 add_executable(bench_spawn spawn.cpp)
 target_link_libraries(bench_spawn PRIVATE gimbal_warnings)
 
+# UV spheres of N triangles as .glb, for the scale benchmark.
+add_executable(bench_make_sphere make_sphere.cpp)
+target_link_libraries(bench_make_sphere PRIVATE gimbal_warnings)
+
 # Per-step cost of quaternion and matrix accumulation (Google Benchmark).
 add_executable(accumulate_bench accumulate_bench.cpp)
 target_link_libraries(accumulate_bench PRIVATE gimbal_core benchmark::benchmark gimbal_warnings)
