@@ -1,6 +1,7 @@
 // Normals: the matrix that carries them through a node transform, face normals, and smooth normals
-// where given ones are unusable. (Flat normals, which glTF asks for when a primitive has none, are the
-// renderer's: it shades such a primitive with each triangle's own normal, so no vertex is copied.)
+// where given ones are unusable. (Flat normals, which glTF asks for when a primitive has none, are
+// the renderer's: it shades such a primitive with each triangle's own normal, so no vertex is
+// copied.)
 #pragma once
 
 #include <cstdint>

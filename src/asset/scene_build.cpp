@@ -1,7 +1,8 @@
-// See scene_build.h. Per primitive instance: read and range-check the indices, unroll strips and fans,
-// keep only the vertices the triangles use, carry positions through the node's world matrix and normals
-// through its normal matrix (flipping the winding when the matrix mirrors, as glTF requires), and mark a
-// primitive without normals flat (the renderer shades it with its face normals, glTF's flat normals).
+// See scene_build.h. Per primitive instance: read and range-check the indices, unroll strips and
+// fans, keep only the vertices the triangles use, carry positions through the node's world matrix
+// and normals through its normal matrix (flipping the winding when the matrix mirrors, as glTF
+// requires), and mark a primitive without normals flat (the renderer shades it with its face
+// normals, glTF's flat normals).
 #include "asset/scene_build.h"
 
 #include <algorithm>

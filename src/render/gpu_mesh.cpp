@@ -52,8 +52,8 @@ MeshBuffer::MeshBuffer(const std::vector<const Primitive*>& parts, MeshLayout la
     : layout_(layout) {
   std::size_t vertices = 0, indices = 0;
   for (const Primitive* p : parts) {
-    ranges_.push_back({static_cast<GLsizei>(p->indices.size()), indices,
-                       static_cast<GLint>(vertices)});
+    ranges_.push_back(
+        {static_cast<GLsizei>(p->indices.size()), indices, static_cast<GLint>(vertices)});
     vertices += p->vertices.size();
     indices += p->indices.size();
   }

@@ -30,7 +30,7 @@ class FrameClock {
   double rate_;
   long long max_gap_ticks_;
   bool running_ = false;
-  double origin_ = 0.0;     // time of tick 0
+  double origin_ = 0.0;      // time of tick 0
   long long delivered_ = 0;  // ticks handed out since origin_
 };
 

@@ -75,6 +75,48 @@ class FrameTarget {
   std::unique_ptr<Offscreen> shot_;
 };
 
+// GIMBAL_FRAME_STATS=1: when an animation ends, print how many frames it presented and how
+// evenly (tests/bench/run_benchmarks.sh reads this).
+class FrameReport {
+ public:
+  FrameReport() {
+    const char* env = std::getenv("GIMBAL_FRAME_STATS");
+    on_ = env && std::strcmp(env, "1") == 0;
+  }
+  void presented(double now) { stats_.presented(now); }
+  void animation_ended() {
+    const std::string line = stats_.finish();
+    if (on_ && !line.empty()) {
+      std::printf("gimbal-demo: %s\n", line.c_str());
+      std::fflush(stdout);
+    }
+  }
+
+ private:
+  bool on_ = false;
+  FrameStats stats_;
+};
+
+// An idle demo sleeps in the event queue (until a passing message expires, if one shows). While
+// time passes, right after a frame the loop only polls (with vsync the swap already waited for
+// the display, and the next refresh needs the next frame now); otherwise it sleeps until the next
+// tick is due on the tick grid, not a full tick after the frame.
+void wait_for_events(bool needs_time, bool presented, const FrameClock& clock, bool message_shows,
+                     double message_until) {
+  const double now = glfwGetTime();
+  if (needs_time) {
+    const double wait = presented ? 0.0 : clock.until_next(now);
+    if (wait > 0.0)
+      glfwWaitEventsTimeout(wait);
+    else
+      glfwPollEvents();
+  } else if (message_shows) {
+    glfwWaitEventsTimeout(std::max(0.01, message_until - now));
+  } else {
+    glfwWaitEvents();
+  }
+}
+
 }  // namespace
 
 int run_viewer(const Options& o, const std::string& model_path, const std::string& scenes_dir) {
@@ -126,19 +168,6 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
     }
   };
 
-  // GIMBAL_FRAME_STATS=1: when an animation ends, print how many frames it presented and how
-  // evenly (tests/bench/run_benchmarks.sh reads this).
-  const char* stats_env = std::getenv("GIMBAL_FRAME_STATS");
-  const bool report_frames = stats_env && std::strcmp(stats_env, "1") == 0;
-  FrameStats stats;
-  const auto report = [&] {
-    const std::string line = stats.finish();
-    if (report_frames && !line.empty()) {
-      std::printf("gimbal-demo: %s\n", line.c_str());
-      std::fflush(stdout);
-    }
-  };
-
   // 4. Events -> commands -> state; time -> the script; draw only when something changed.
   // The starting script's untimed lines run first, before any key that is already queued.
   if (const Session::Result r = session.advance(0, screenshot); !r.message.empty())
@@ -146,6 +175,7 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
   bool dirty = true;
   std::string last_status;
   FrameClock clock(kTicksPerSecond, kMaxFrameGap);
+  FrameReport report;
   while (!glfwWindowShouldClose(window.handle())) {
     for (const Command& c : input.take()) {
       const Session::Result r = session.handle(c);
@@ -159,8 +189,10 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
 
     const double now = glfwGetTime();
     long long ticks = 0;
-    if (session.needs_time()) ticks = clock.take(now);
-    else clock.stop();
+    if (session.needs_time())
+      ticks = clock.take(now);
+    else
+      clock.stop();
     const Session::Result r = session.advance(ticks, screenshot);
     if (!r.message.empty()) show(r.message, true);
     dirty = dirty || r.changed;
@@ -181,24 +213,12 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
       target.present(window, session.state(), overlay);
       dirty = false;
       presented = true;
-      if (ticks > 0) stats.presented(glfwGetTime());
+      if (ticks > 0) report.presented(glfwGetTime());
     }
-    if (!session.needs_time()) report();
-
-    // An idle demo sleeps in the event queue. While time passes, right after a frame the loop
-    // only polls (with vsync the swap already waited for the display, and the next refresh needs
-    // the next frame now); otherwise it sleeps until the next tick is due on the tick grid, not a
-    // full tick after the frame.
-    if (session.needs_time()) {
-      const double wait = presented ? 0.0 : clock.until_next(glfwGetTime());
-      if (wait > 0.0) glfwWaitEventsTimeout(wait);
-      else glfwPollEvents();
-    } else if (!message.empty())
-      glfwWaitEventsTimeout(std::max(0.01, message_until - now));
-    else
-      glfwWaitEvents();
+    if (!session.needs_time()) report.animation_ended();
+    wait_for_events(session.needs_time(), presented, clock, !message.empty(), message_until);
   }
-  report();
+  report.animation_ended();
   return 0;
 }
 

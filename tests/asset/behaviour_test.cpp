@@ -13,8 +13,9 @@
 namespace gd::test {
 namespace {
 
-// Tetrahedron corners (vertex i of a loaded tetrahedron is corner i: every corner is used, and vertices
-// stay shared and in accessor order, flat or not), and the corners of the base model's triangles.
+// Tetrahedron corners (vertex i of a loaded tetrahedron is corner i: every corner is used, and
+// vertices stay shared and in accessor order, flat or not), and the corners of the base model's
+// triangles.
 const glm::vec3 kCorner[4] = {{0, 0, 0}, {2, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 const int kTetraIndex[12] = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
 
@@ -114,7 +115,8 @@ TEST(Behaviour, ParentTimesChildTimesTranslateRotateScale) {
   const auto& b = m.primitives[1].vertices;
   ASSERT_EQ(a.size(), 4u);
   ASSERT_EQ(b.size(), 4u);
-  const float scale = glm::length(a[1].position - a[0].position) / 2.0f;  // file units -> output units
+  const float scale =
+      glm::length(a[1].position - a[0].position) / 2.0f;  // file units -> output units
   const glm::dquat q(h, 0.0, 0.0, h);
   for (std::size_t k = 0; k < 4; ++k) {
     const glm::dvec3 p(kCorner[k]);

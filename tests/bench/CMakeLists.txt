@@ -24,6 +24,18 @@ target_link_libraries(bench_spawn PRIVATE gimbal_warnings)
 add_executable(bench_make_sphere make_sphere.cpp)
 target_link_libraries(bench_make_sphere PRIVATE gimbal_warnings)
 
+# Phases and peak memory of a one-shot render of one (large) model, in one process.
+add_executable(scale_bench scale_bench.cpp)
+target_link_libraries(scale_bench PRIVATE gimbal_app gimbal_asset gimbal_platform gimbal_render
+                      gimbal_warnings)
+
+# The viewer's frame-rate floor: a window that only clears and swaps (needs GLFW and a display).
+if(GIMBAL_HAVE_GLFW)
+  add_executable(bench_window_floor window_floor.cpp)
+  target_link_libraries(bench_window_floor PRIVATE gimbal_glad PkgConfig::GLFW gimbal_warnings)
+  target_compile_definitions(bench_window_floor PRIVATE GLFW_INCLUDE_NONE)
+endif()
+
 # Per-step cost of quaternion and matrix accumulation (Google Benchmark).
 add_executable(accumulate_bench accumulate_bench.cpp)
 target_link_libraries(accumulate_bench PRIVATE gimbal_core benchmark::benchmark gimbal_warnings)
@@ -32,6 +44,7 @@ add_test(NAME bench.smoke
          COMMAND ${CMAKE_COMMAND} -DFRAME_BENCH=$<TARGET_FILE:frame_bench>
                  -DFLOOR=$<TARGET_FILE:bench_floor_process> -DSPAWN=$<TARGET_FILE:bench_spawn>
                  -DACCUMULATE=$<TARGET_FILE:accumulate_bench> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+                 -DSPHERE=$<TARGET_FILE:bench_make_sphere> -DSCALE=$<TARGET_FILE:scale_bench>
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke.cmake)
 set_tests_properties(bench.smoke PROPERTIES LABELS bench-smoke SKIP_REGULAR_EXPRESSION "SKIPPED:"
                      TIMEOUT 60)

@@ -2,16 +2,20 @@
 // Same backend, a context, an offscreen framebuffer of the same size, one clear, the same readback,
 // gd::gl_check, and gd::write_png at gimbal-demo's default compression level.
 //
-//   bench_floor_process --backend egl|osmesa|auto --size WxH --out FILE.png
+//   bench_floor_process --backend egl|osmesa|auto --size WxH --out FILE.png|--no-png
+//
+// --no-png stops after the readback: the floor of everything but the PNG (issue 15's warm target).
 //
 // Note: a cleared image is one colour, so its PNG is cheaper to filter and deflate than a scene's;
 // the floor is a floor, not a like-for-like encode.
 #include <glad/gl.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "bench_util.h"
 #include "platform/context.h"
@@ -22,8 +26,18 @@
 int main(int argc, char** argv) {
   std::string backend_text = "auto", out;
   gd::bench::Size size{1280, 720};
-  for (int i = 1; i + 1 < argc; i += 2) {
+  bool png = true;
+  for (int i = 1; i < argc; i += 2) {
     const std::string f = argv[i];
+    if (f == "--no-png") {
+      png = false;
+      --i;  // takes no value
+      continue;
+    }
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "bench_floor_process: %s needs a value\n", f.c_str());
+      return 2;
+    }
     if (f == "--backend") {
       backend_text = argv[i + 1];
     } else if (f == "--size") {
@@ -41,9 +55,10 @@ int main(int argc, char** argv) {
     }
   }
   const auto backend = gd::parse_backend(backend_text);
-  if (!backend || out.empty() || argc % 2 == 0) {
-    std::fprintf(
-        stderr, "usage: bench_floor_process --backend egl|osmesa|auto --size WxH --out FILE.png\n");
+  if (!backend || out.empty() == png) {
+    std::fprintf(stderr,
+                 "usage: bench_floor_process --backend egl|osmesa|auto --size WxH "
+                 "--out FILE.png|--no-png\n");
     return 2;
   }
   try {
@@ -53,7 +68,9 @@ int main(int argc, char** argv) {
     glClearColor(0.11f, 0.12f, 0.15f, 1.0f);  // FrameData's default clear colour
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gd::gl_check("clearing");
-    gd::write_png(out, size.width, size.height, target.read_rgba());
+    const std::vector<std::uint8_t> rgba = target.read_rgba();
+    gd::gl_check("reading back");
+    if (png) gd::write_png(out, size.width, size.height, rgba);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_floor_process: %s\n", e.what());

@@ -62,21 +62,21 @@ std::string json_for(const Mesh& m, std::size_t vertices) {
   const std::size_t pos_bytes = m.positions.size() * 4, nrm_bytes = m.normals.size() * 4,
                     idx_bytes = m.indices.size() * 4;
   const bool normals = !m.normals.empty();
-  std::string views = "{\"buffer\":0,\"byteOffset\":0,\"byteLength\":" + std::to_string(pos_bytes) +
-                      ",\"target\":34962},{\"buffer\":0,\"byteOffset\":" +
-                      std::to_string(pos_bytes + nrm_bytes) + ",\"byteLength\":" +
-                      std::to_string(idx_bytes) + ",\"target\":34963}";
+  std::string views =
+      "{\"buffer\":0,\"byteOffset\":0,\"byteLength\":" + std::to_string(pos_bytes) +
+      ",\"target\":34962},{\"buffer\":0,\"byteOffset\":" + std::to_string(pos_bytes + nrm_bytes) +
+      ",\"byteLength\":" + std::to_string(idx_bytes) + ",\"target\":34963}";
   if (normals)
     views += ",{\"buffer\":0,\"byteOffset\":" + std::to_string(pos_bytes) +
              ",\"byteLength\":" + std::to_string(nrm_bytes) + ",\"target\":34962}";
-  std::string accessors = "{\"bufferView\":0,\"componentType\":5126,\"count\":" +
-                          std::to_string(vertices) +
-                          ",\"type\":\"VEC3\",\"min\":[-1,-1,-1],\"max\":[1,1,1]},"
-                          "{\"bufferView\":1,\"componentType\":5125,\"count\":" +
-                          std::to_string(m.indices.size()) + ",\"type\":\"SCALAR\"}";
+  std::string accessors =
+      "{\"bufferView\":0,\"componentType\":5126,\"count\":" + std::to_string(vertices) +
+      ",\"type\":\"VEC3\",\"min\":[-1,-1,-1],\"max\":[1,1,1]},"
+      "{\"bufferView\":1,\"componentType\":5125,\"count\":" +
+      std::to_string(m.indices.size()) + ",\"type\":\"SCALAR\"}";
   if (normals)
-    accessors += ",{\"bufferView\":2,\"componentType\":5126,\"count\":" +
-                 std::to_string(vertices) + ",\"type\":\"VEC3\"}";
+    accessors += ",{\"bufferView\":2,\"componentType\":5126,\"count\":" + std::to_string(vertices) +
+                 ",\"type\":\"VEC3\"}";
   return "{\"asset\":{\"version\":\"2.0\",\"generator\":\"bench_make_sphere\"},\"scene\":0,"
          "\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0}],\"meshes\":[{\"primitives\":[{"
          "\"attributes\":{\"POSITION\":0" +
@@ -94,9 +94,12 @@ int main(int argc, char** argv) {
   std::string out;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--triangles" && i + 1 < argc) triangles = std::atol(argv[++i]);
-    else if (a == "--normals") normals = true;
-    else out = a;
+    if (a == "--triangles" && i + 1 < argc)
+      triangles = std::atol(argv[++i]);
+    else if (a == "--normals")
+      normals = true;
+    else
+      out = a;
   }
   if (triangles < 8 || triangles > 20'000'000 || out.empty()) {
     std::fprintf(stderr, "usage: bench_make_sphere --triangles N (8..2e7) [--normals] OUT.glb\n");

@@ -1,6 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 # bench.smoke: every benchmark program runs once, for one iteration, and exits 0. No figures.
-#   cmake -DFRAME_BENCH=... -DFLOOR=... -DSPAWN=... -DACCUMULATE=... -DWORK=dir -P smoke.cmake
+#   cmake -DFRAME_BENCH=... -DFLOOR=... -DSPAWN=... -DACCUMULATE=... -DSPHERE=... -DSCALE=...
+#         -DWORK=dir -P smoke.cmake
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   set(rc ${rc} PARENT_SCOPE)
@@ -14,7 +15,10 @@ endfunction()
 
 run(${ACCUMULATE} --benchmark_min_time=0 --benchmark_filter=Step)
 run(${FRAME_BENCH} --smoke)
-if(rc EQUAL 0)  # the floor process needs a context too
+run(${SPHERE} --triangles 200 ${WORK}/smoke_sphere.glb)
+if(rc EQUAL 0)  # the floor process and the scale phases need a context too
   run(${SPAWN} --reps 1 --warmup 0
-      "floor=${FLOOR} --backend auto --size 64x36 --out ${WORK}/smoke_floor.png")
+      "floor=${FLOOR} --backend auto --size 64x36 --out ${WORK}/smoke_floor.png"
+      "nopng=${FLOOR} --backend auto --size 64x36 --no-png")
+  run(${SCALE} --model ${WORK}/smoke_sphere.glb --backend egl --size 64x36 --frames 1)
 endif()

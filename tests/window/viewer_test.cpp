@@ -107,7 +107,7 @@ TEST(FrameClock, SlowFramesGetEveryTickAndStallsAreCut) {
     total += t;
   }
   EXPECT_EQ(total, 60);
-  EXPECT_EQ(clock.take(3.0), 15);  // a 2 s stall counts as 0.25 s
+  EXPECT_EQ(clock.take(3.0), 15);         // a 2 s stall counts as 0.25 s
   EXPECT_EQ(clock.take(3.0 + kTick), 1);  // and time goes on from there
   clock.stop();
   EXPECT_FALSE(clock.running());
