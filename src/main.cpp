@@ -9,6 +9,7 @@
 #include "app/script.h"
 #include "app/state.h"
 #include "headless.h"
+#include "platform/heap.h"
 #if GIMBAL_HAVE_GLFW
 #include "viewer/viewer.h"
 #endif
@@ -30,6 +31,7 @@ int print_state(const gd::Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  gd::keep_freed_memory();
   // 1. Command line.
   const gd::CliResult cli = gd::parse_cli(std::vector<std::string>(argv + 1, argv + argc));
   if (!cli.options) {

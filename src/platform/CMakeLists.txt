@@ -6,6 +6,7 @@ add_library(gimbal_platform STATIC
   offscreen.cpp
   png_writer.cpp
   gl_check.cpp
+  heap.cpp
 )
 target_include_directories(gimbal_platform PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(gimbal_platform

@@ -27,6 +27,7 @@
 #include "bench_util.h"
 #include "platform/context.h"
 #include "platform/gl_check.h"
+#include "platform/heap.h"
 #include "platform/offscreen.h"
 #include "render/renderer.h"
 
@@ -86,6 +87,7 @@ Args parse_args(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  gd::keep_freed_memory();  // as gimbal-demo does
   const Args args = parse_args(argc, argv);
   const std::string& model_path = args.model_path;
   const gd::bench::Size size = args.size;
