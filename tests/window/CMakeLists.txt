@@ -18,7 +18,7 @@ add_test(NAME window.no_display COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_disp
 set_tests_properties(window.no_display PROPERTIES LABELS window)
 
 # The same comparison as the headless goldens (tests/golden/CMakeLists.txt explains the numbers);
-# the window draws into the same kind of framebuffer object, with llvmpipe through GLX.
+# the screenshot is drawn into the same kind of framebuffer object, with llvmpipe through GLX.
 set(tolerance ${GIMBAL_GOLDEN_TOLERANCE})
 set(max_share ${GIMBAL_GOLDEN_MAX_SHARE})
 set(max_mean ${GIMBAL_GOLDEN_MAX_MEAN})

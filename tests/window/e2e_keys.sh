@@ -59,9 +59,9 @@ grep -q "^not a screenshot$" gimbal-demo-0001.png || fail "gimbal-demo-0001.png 
 grep -q "wrote $shot" demo.log || fail "the viewer did not report writing $shot"
 shot_at=$(date +%s.%N)
 
-# 4. Compare with the golden: the headless suite's tool and thresholds. The window draws into
-#    the same kind of framebuffer object as --headless and copies it to the screen, and llvmpipe
-#    through GLX rasterises like llvmpipe through EGL, so on one machine the image is exact; the
+# 4. Compare with the golden: the headless suite's tool and thresholds. The screenshot is drawn
+#    into the same kind of framebuffer object as --headless, and llvmpipe through GLX rasterises
+#    like llvmpipe through EGL, so on one machine the image is exact; the
 #    tolerances (passed in from tests/golden) absorb LLVM's rounding differences across CPUs.
 if [ "${GIMBAL_UPDATE_GOLDENS:-0}" = 1 ]; then
   cp "$shot" "$golden" && echo "updated $golden: open it and check it shows what tests/window/README.md says"
