@@ -41,8 +41,10 @@ bool looks_like_json_object(const unsigned char* data, std::size_t size) {
   return i < size && data[i] == '{';
 }
 
+// `owned`, when given, holds `data` and is freed once tinygltf has its own copy of the buffers: a
+// large model then builds its meshes in the memory the file bytes had (no new pages to fault in).
 Model load_bytes(const unsigned char* data, std::size_t size, const std::string& name,
-                 const std::string& base_dir) {
+                 const std::string& base_dir, std::vector<unsigned char>* owned = nullptr) {
   if (data == nullptr || size == 0) fail("file is empty");
   if (size > asset::kMaxFileBytes) {
     fail("file is too large (" + std::to_string(size) + " bytes; the limit is " +
@@ -86,6 +88,7 @@ Model load_bytes(const unsigned char* data, std::size_t size, const std::string&
     const std::string line = asset::first_line(err);
     fail("tinygltf: " + (line.empty() ? std::string("failed without a message") : line));
   }
+  if (owned != nullptr) std::vector<unsigned char>().swap(*owned);
 
   asset::validate_model(parsed);
   Model model;
@@ -126,7 +129,7 @@ Model load_model(const std::string& path) {
     // External files live next to the model; "model.gltf" alone means the current folder.
     std::string base = std::filesystem::path(path).parent_path().string();
     if (base.empty()) base = ".";
-    return load_bytes(bytes.data(), bytes.size(), path, base);
+    return load_bytes(bytes.data(), bytes.size(), path, base, &bytes);
   });
 }
 
