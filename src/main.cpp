@@ -12,6 +12,7 @@
 #include "app/layout.h"
 #include "app/script.h"
 #include "app/state.h"
+#include "platform/heap.h"
 #include "run_headless.h"
 #if GIMBAL_HAVE_GLFW
 #include "viewer/viewer.h"
@@ -47,6 +48,7 @@ int print_layout(const gd::Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  gd::keep_freed_memory();
   // 1. Command line.
   const gd::CliResult cli = gd::parse_cli(std::vector<std::string>(argv + 1, argv + argc));
   if (!cli.options) {

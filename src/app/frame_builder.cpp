@@ -170,6 +170,104 @@ FrameData build_view(const DemoState& s, Mode shown, const FontFace& font, const
   return f;
 }
 
+// What every frame shares: the text sizes, and the window-wide panels placed first (caption,
+// help), which the views are framed around.
+struct Window {
+  const DemoState& s;
+  const FontFace& font;
+  const Overlay& overlay;
+  int width, height;
+  TextSizes t;
+  float margin;
+  float bottom_reserve;  // the caption's band at the bottom (the HUD stays above it)
+  FrameData over;        // the window-wide panels
+
+  std::vector<Rect> shared(float dx) const {
+    std::vector<Rect> r;
+    for (const NamedRect& p : over.panels) r.push_back(Rect::of(p.rect).moved(-dx, 0.0f));
+    return r;
+  }
+  void add_side_panels(float left, float edge, bool from_bottom) {
+    for (const HudBlock& b : side_panels(s, font, t, width, height, left, edge, from_bottom))
+      add_panel(over, b, b.lines.front().text.rfind("FOUR", 0) == 0 ? "forms" : "vector");
+  }
+};
+
+Window window_panels(const DemoState& s, const FontFace& font, const Overlay& overlay, int width,
+                     int height) {
+  Window w{s, font, overlay, width, height, text_sizes(s, font, height), 0.0f, 0.0f, {}};
+  w.margin = font.metrics(w.t.min).margin;
+  w.over.width = width;
+  w.over.height = height;
+  w.over.clear_first = false;
+  w.bottom_reserve = 2 * w.margin;
+  // The help is modal: while it shows, it takes the caption's place too.
+  if (s.hud && !s.caption.empty() && !s.help) {
+    const HudBlock c = caption_block(s, font, w.t, width, height);
+    w.bottom_reserve = static_cast<float>(height) - c.rect.y + w.margin;
+    add_panel(w.over, c, "caption");
+  }
+  if (s.help) add_panel(w.over, help_block(overlay, font, w.t, width, height), "help");
+  return w;
+}
+
+// One view: the status line and the side panels go right of the HUD (or the help), so the view
+// (and its HUD) is placed first without them, then again around them.
+FrameData single_view(Window& w) {
+  FrameData f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0),
+                           w.bottom_reserve, "");
+  if (!w.overlay.status.empty() || w.s.forms || w.s.vector) {
+    float left = 0.0f;
+    for (const NamedRect& p : f.panels) left = std::max(left, p.rect.z);
+    for (const NamedRect& p : w.over.panels) if (p.name == "help") left = std::max(left, p.rect.z);
+    float top = 0.0f;
+    if (!w.overlay.status.empty()) {
+      add_panel(w.over, status_block(w.overlay, w.font, w.t, w.width, w.height, left), "status");
+      top = w.over.panels.back().rect.w;
+    }
+    w.add_side_panels(left, top, false);
+    f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0),
+                   w.bottom_reserve, "");
+  }
+  for (const HudBlock& b : w.over.hud) f.hud.push_back(b);
+  for (const NamedRect& p : w.over.panels) f.panels.push_back(p);
+  return f;
+}
+
+// Split: a dark background shows as a two-pixel divider between the halves; the status and the
+// side panels go at the bottom, above the caption (the top belongs to the halves' HUDs).
+std::vector<FrameData> split_views(Window& w) {
+  const float half = 0.5f * static_cast<float>(w.width);
+  if (!w.overlay.status.empty()) {
+    HudBlock b = status_block(w.overlay, w.font, w.t, w.width, w.height, half);
+    b.anchor = Anchor::BottomLeft;
+    b.offset.y = -(w.bottom_reserve - 2 * w.margin);
+    place_block(b, w.font, w.width, w.height);
+    add_panel(w.over, b, "status");
+  }
+  w.add_side_panels(half, w.bottom_reserve - w.margin, true);
+  std::vector<FrameData> frames(1);
+  frames[0].width = w.width;
+  frames[0].height = w.height;
+  frames[0].clear = {0.04f, 0.04f, 0.05f, 1.0f};
+  const int left_w = std::max(1, w.width / 2 - 1);
+  const int right_x = std::min(w.width - 1, w.width / 2 + 1);
+  const struct {
+    Mode mode;
+    int x, w;
+  } halves[] = {{Mode::Euler, 0, left_w}, {Mode::Quaternion, right_x, w.width - right_x}};
+  for (const auto& h : halves) {
+    const std::string name = mode_name(h.mode);
+    frames.push_back(build_view(w.s, h.mode, w.font, w.t, h.x, h.w, w.height,
+                                w.shared(static_cast<float>(h.x)), w.bottom_reserve, name + ": "));
+    frames.back().panels.insert(
+        frames.back().panels.begin(),
+        {"view " + name, {0, 0, static_cast<float>(h.w), static_cast<float>(w.height)}});
+  }
+  frames.push_back(std::move(w.over));
+  return frames;
+}
+
 }  // namespace
 
 std::vector<FrameData> build_frames(const DemoState& s, const FontFace& font, int width,
@@ -181,83 +279,9 @@ std::vector<FrameData> build_frames(const DemoState& s, const FontFace& font, in
     black.clear = {0.0f, 0.0f, 0.0f, 1.0f};
     return {black};
   }
-  const TextSizes t = text_sizes(s, font, height);
-  const float margin = font.metrics(t.min).margin;
-  // Window-wide panels first: the views are framed around them.
-  FrameData over;
-  over.width = width;
-  over.height = height;
-  over.clear_first = false;
-  float bottom_reserve = 2 * margin;
-  // The help is modal: while it shows, it takes the caption's place too.
-  if (s.hud && !s.caption.empty() && !s.help) {
-    const HudBlock c = caption_block(s, font, t, width, height);
-    bottom_reserve = static_cast<float>(height) - c.rect.y + margin;
-    add_panel(over, c, "caption");
-  }
-  if (s.help) add_panel(over, help_block(overlay, font, t, width, height), "help");
-  std::vector<FrameData> frames;
-  if (s.mode != Mode::Split) {
-    std::vector<Rect> shared;
-    for (const NamedRect& p : over.panels) shared.push_back(Rect::of(p.rect));
-    // The status line goes right of the HUD: place the view (and its HUD) first without it.
-    FrameData f = build_view(s, s.mode, font, t, 0, width, height, shared, bottom_reserve, "");
-    if (!overlay.status.empty() || s.forms || s.vector) {
-      float left = 0.0f;  // right of the HUD or the help, whichever is there
-      for (const NamedRect& p : f.panels) left = std::max(left, p.rect.z);
-      for (const NamedRect& p : over.panels) if (p.name == "help") left = std::max(left, p.rect.z);
-      float top = 0.0f;
-      if (!overlay.status.empty()) {
-        add_panel(over, status_block(overlay, font, t, width, height, left), "status");
-        shared.push_back(Rect::of(over.panels.back().rect));
-        top = over.panels.back().rect.w;
-      }
-      for (const HudBlock& b : side_panels(s, font, t, width, height, left, top, false)) {
-        add_panel(over, b, b.lines.front().text.rfind("FOUR", 0) == 0 ? "forms" : "vector");
-        shared.push_back(Rect::of(b.rect));
-      }
-      f = build_view(s, s.mode, font, t, 0, width, height, shared, bottom_reserve, "");
-    }
-    for (const HudBlock& b : over.hud) f.hud.push_back(b);
-    for (const NamedRect& p : over.panels) f.panels.push_back(p);
-    frames.push_back(std::move(f));
-    return frames;
-  }
-  // Split: a dark background shows as a two-pixel divider between the halves; the status goes
-  // bottom left, above the caption (top right belongs to the quaternion half's HUD).
-  if (!overlay.status.empty()) {
-    HudBlock b = status_block(overlay, font, t, width, height, 0.5f * static_cast<float>(width));
-    b.anchor = Anchor::BottomLeft;
-    b.offset.y = -(bottom_reserve - 2 * margin);
-    place_block(b, font, width, height);
-    add_panel(over, b, "status");
-  }
-  for (const HudBlock& b : side_panels(s, font, t, width, height, 0.5f * static_cast<float>(width),
-                                       bottom_reserve - margin, true))
-    add_panel(over, b, b.lines.front().text.rfind("FOUR", 0) == 0 ? "forms" : "vector");
-  FrameData back;
-  back.width = width;
-  back.height = height;
-  back.clear = {0.04f, 0.04f, 0.05f, 1.0f};
-  frames.push_back(back);
-  const int left_w = std::max(1, width / 2 - 1);
-  const int right_x = std::min(width - 1, width / 2 + 1);
-  const struct {
-    Mode mode;
-    int x, w;
-  } halves[] = {{Mode::Euler, 0, left_w}, {Mode::Quaternion, right_x, width - right_x}};
-  for (const auto& h : halves) {
-    std::vector<Rect> shared;
-    for (const NamedRect& p : over.panels)
-      shared.push_back(Rect::of(p.rect).moved(-static_cast<float>(h.x), 0.0f));
-    const std::string name = mode_name(h.mode);
-    frames.push_back(
-        build_view(s, h.mode, font, t, h.x, h.w, height, shared, bottom_reserve, name + ": "));
-    frames.back().panels.insert(frames.back().panels.begin(),
-                                {"view " + name, {0, 0, static_cast<float>(h.w), static_cast<float>(height)}});
-  }
-  frames.push_back(std::move(over));
-  return frames;
+  Window w = window_panels(s, font, overlay, width, height);
+  if (s.mode == Mode::Split) return split_views(w);
+  return {single_view(w)};
 }
 
 }  // namespace gd
