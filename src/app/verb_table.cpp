@@ -27,35 +27,25 @@ Verb driver_verb(const char* name, const char* usage, const char* help,
   return v;
 }
 
-Verb Verb::moving() const {
-  Verb v = *this;
-  v.moves = true;
+namespace {
+// A copy of the row with one field set: the modifiers below, each one row of a row's sentence.
+template <typename T, typename V>
+Verb with(const Verb& row, T Verb::*field, V value) {
+  Verb v = row;
+  v.*field = value;
   return v;
 }
+}  // namespace
+
+Verb Verb::moving() const { return with(*this, &Verb::moves, true); }
+Verb Verb::checked(CheckFn f) const { return with(*this, &Verb::check, f); }
+Verb Verb::saying(SaysFn f) const { return with(*this, &Verb::says, f); }
+Verb Verb::changes_mode(NextModeFn f) const { return with(*this, &Verb::next_mode, f); }
 
 Verb Verb::only_in(ModeSet m, const char* why, const char* hint) const {
-  Verb v = *this;
-  v.modes = m;
+  Verb v = with(*this, &Verb::modes, m);
   v.mode_why = why;
   v.mode_hint = hint;
-  return v;
-}
-
-Verb Verb::checked(CheckFn f) const {
-  Verb v = *this;
-  v.check = f;
-  return v;
-}
-
-Verb Verb::saying(SaysFn f) const {
-  Verb v = *this;
-  v.says = f;
-  return v;
-}
-
-Verb Verb::changes_mode(NextModeFn f) const {
-  Verb v = *this;
-  v.next_mode = f;
   return v;
 }
 

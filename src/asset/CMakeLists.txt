@@ -19,7 +19,7 @@ add_library(gimbal_asset STATIC
   accessor_read.cpp   # bounds-checked accessor views and reads
   triangulate.cpp     # strips and fans -> triangle lists
   normals.cpp         # normal matrix, flat and smooth normals
-  scene_build.cpp     # node walk -> world-space primitives
+  node_walk.cpp     # node walk -> world-space primitives
   fit.cpp             # centre and scale to a largest extent of 1
 )
 target_include_directories(gimbal_asset PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -23,7 +23,7 @@
 #include "asset/json_prescan.h"
 #include "asset/limits.h"
 #include "asset/problem.h"
-#include "asset/scene_build.h"
+#include "asset/node_walk.h"
 
 namespace gd {
 

@@ -1,9 +1,9 @@
-// See scene_build.h. Per primitive instance: read and range-check the indices, unroll strips and
+// See node_walk.h. Per primitive instance: read and range-check the indices, unroll strips and
 // fans, keep only the vertices the triangles use, carry positions through the node's world matrix
 // and normals through its normal matrix (flipping the winding when the matrix mirrors, as glTF
 // requires), and mark a primitive without normals flat (the renderer shades it with its face
 // normals, glTF's flat normals).
-#include "asset/scene_build.h"
+#include "asset/node_walk.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,6 +23,22 @@
 namespace gd::asset {
 
 namespace {
+
+// Reads `count` floats of each used vertex of an attribute (missing components stay 1: glTF's
+// colours without alpha), refusing NaN and infinities by the attribute's name; `set(j, v)`
+// stores what vertex j got.
+template <typename Set>
+void read_vertices(const AccessorView& a, const std::vector<std::uint32_t>& used, int count,
+                   const std::string& what, const std::string& name, Set set) {
+  for (std::size_t j = 0; j < used.size(); ++j) {
+    float v[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+    read_floats(a, used[j], v, count);
+    for (int k = 0; k < count; ++k)
+      if (!std::isfinite(v[k]))
+        fail(what + ": " + name + " of vertex " + std::to_string(used[j]) + " is NaN or infinite");
+    set(j, v);
+  }
+}
 
 std::string str(std::size_t i) { return std::to_string(i); }
 
@@ -136,45 +152,32 @@ struct Builder {
 
     gd::Primitive outp;
     outp.vertices.resize(used.size());
-    for (std::size_t j = 0; j < used.size(); ++j) {
-      float v[3];
-      read_floats(pos, used[j], v, 3);
-      if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) {
-        fail(what + ": POSITION of vertex " + str(used[j]) + " is NaN or infinite");
-      }
+    read_vertices(pos, used, 3, what, "POSITION", [&](std::size_t j, const float* v) {
       const glm::dvec4 w = world * glm::dvec4(v[0], v[1], v[2], 1.0);
       const glm::vec3 p(w);
-      if (!finite3(p)) fail(what + ": POSITION of vertex " + str(used[j]) + " is not finite after the node transforms");
+      if (!finite3(p))
+        fail(what + ": POSITION of vertex " + str(used[j]) +
+             " is not finite after the node transforms");
       outp.vertices[j].position = p;
-    }
+    });
 
     bool bad_normals = false;
     if (has_normals) {
       const AccessorView nv = view_accessor(model, prim.attributes.at("NORMAL"));
       const glm::dmat3 nm = normal_matrix(linear);
       const glm::vec3 kBad(0.0f);
-      for (std::size_t j = 0; j < used.size(); ++j) {
-        float v[3];
-        read_floats(nv, used[j], v, 3);
-        if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) {
-          fail(what + ": NORMAL of vertex " + str(used[j]) + " is NaN or infinite");
-        }
+      read_vertices(nv, used, 3, what, "NORMAL", [&](std::size_t j, const float* v) {
         const glm::vec3 u = unit_or(nm * glm::dvec3(v[0], v[1], v[2]), kBad);
         bad_normals = bad_normals || u == kBad;
         outp.vertices[j].normal = u;
-      }
+      });
     }
 
     if (auto it = prim.attributes.find("COLOR_0"); it != prim.attributes.end()) {
       const AccessorView cv = view_accessor(model, it->second);
-      for (std::size_t j = 0; j < used.size(); ++j) {
-        float c[4] = {1.0f, 1.0f, 1.0f, 1.0f};
-        read_floats(cv, used[j], c, cv.components);
-        for (float x : c) {
-          if (!std::isfinite(x)) fail(what + ": COLOR_0 of vertex " + str(used[j]) + " is NaN or infinite");
-        }
+      read_vertices(cv, used, cv.components, what, "COLOR_0", [&](std::size_t j, const float* c) {
         outp.vertices[j].color = glm::vec4(c[0], c[1], c[2], c[3]);
-      }
+      });
     }
 
     int texcoord_set = 0;
@@ -194,14 +197,8 @@ struct Builder {
     }
     if (auto it = prim.attributes.find(texcoord_name(texcoord_set)); it != prim.attributes.end()) {
       const AccessorView tv = view_accessor(model, it->second);
-      for (std::size_t j = 0; j < used.size(); ++j) {
-        float t[2];
-        read_floats(tv, used[j], t, 2);
-        if (!std::isfinite(t[0]) || !std::isfinite(t[1])) {
-          fail(what + ": " + texcoord_name(texcoord_set) + " of vertex " + str(used[j]) + " is NaN or infinite");
-        }
-        outp.vertices[j].uv = glm::vec2(t[0], t[1]);
-      }
+      read_vertices(tv, used, 2, what, texcoord_name(texcoord_set),
+                    [&](std::size_t j, const float* t) { outp.vertices[j].uv = glm::vec2(t[0], t[1]); });
     }
 
     outp.indices = std::move(tris);
