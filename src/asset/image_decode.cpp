@@ -12,7 +12,7 @@ namespace gd::asset {
 namespace {
 
 bool is_png(const unsigned char* b, int size) {
-  static const unsigned char kMagic[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  static constexpr unsigned char kMagic[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   return size >= 8 && std::memcmp(b, kMagic, 8) == 0;
 }
 

@@ -93,9 +93,9 @@ std::uint64_t required_size(const json& obj, const char* key, const std::string&
 
 // A top-level array: empty when absent; must be an array of objects no longer than `limit`.
 const json& top_array(const json& root, const char* key, std::size_t limit) {
-  static const json kEmpty = json::array();
+  static const json empty = json::array();
   const json* v = member(root, key);
-  if (!v) return kEmpty;
+  if (!v) return empty;
   if (!v->is_array()) fail(std::string("'") + key + "' must be an array, not " + describe(*v));
   if (v->size() > limit) {
     fail("too many " + std::string(key) + ": " + std::to_string(v->size()) + " (limit " +

@@ -165,10 +165,10 @@ struct Builder {
     if (has_normals) {
       const AccessorView nv = view_accessor(model, prim.attributes.at("NORMAL"));
       const glm::dmat3 nm = normal_matrix(linear);
-      const glm::vec3 kBad(0.0f);
+      const glm::vec3 no_normal(0.0f);
       read_vertices(nv, used, 3, what, "NORMAL", [&](std::size_t j, const float* v) {
-        const glm::vec3 u = unit_or(nm * glm::dvec3(v[0], v[1], v[2]), kBad);
-        bad_normals = bad_normals || u == kBad;
+        const glm::vec3 u = unit_or(nm * glm::dvec3(v[0], v[1], v[2]), no_normal);
+        bad_normals = bad_normals || u == no_normal;
         outp.vertices[j].normal = u;
       });
     }
