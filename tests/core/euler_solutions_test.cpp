@@ -13,7 +13,7 @@ namespace {
 
 using test::max_diff;
 
-constexpr double kRebuild = 1e-6;  // every solution rebuilds the matrix to this (issue 10)
+constexpr double kRebuild = 1e-6;  // every solution rebuilds the matrix to this
 
 // Lock angles of the middle gimbal, degrees.
 std::vector<double> lock_angles(const EulerOrder& o) {
