@@ -12,6 +12,7 @@ option(GIMBAL_WERROR "Treat compiler warnings as errors" OFF)
 option(GIMBAL_WITH_EGL "Build the EGL headless backend" ON)
 option(GIMBAL_WITH_OSMESA "Build the OSMesa headless backend (Mesa < 25.1 only)" ON)
 option(GIMBAL_WITH_GLFW "Build the GLFW window viewer" ON)
+option(GIMBAL_WITH_FFMPEG "Record MP4, WebM and GIF through FFmpeg's libraries" ON)
 option(GIMBAL_BUILD_TESTS "Build the tests" ON)
 option(GIMBAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 

@@ -3,14 +3,15 @@ add_subdirectory(asset)
 add_subdirectory(app)
 add_subdirectory(platform)
 add_subdirectory(render)
+add_subdirectory(record)
 add_subdirectory(tools)
 if(GIMBAL_HAVE_GLFW)
   add_subdirectory(viewer)
 endif()
 
 add_executable(gimbal-demo main.cpp headless.cpp)
-target_link_libraries(gimbal-demo PRIVATE gimbal_app gimbal_asset gimbal_platform gimbal_render
-                      gimbal_warnings)
+target_link_libraries(gimbal-demo PRIVATE gimbal_app gimbal_asset gimbal_platform gimbal_record
+                      gimbal_render gimbal_warnings)
 target_compile_definitions(gimbal-demo PRIVATE GIMBAL_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")
 if(GIMBAL_HAVE_GLFW)
   target_link_libraries(gimbal-demo PRIVATE gimbal_viewer)

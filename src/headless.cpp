@@ -11,6 +11,7 @@
 #include "platform/gl_check.h"
 #include "platform/offscreen.h"
 #include "platform/png_writer.h"
+#include "record/record_scene.h"
 #include "render/renderer.h"
 
 namespace gd {
@@ -36,6 +37,7 @@ int run_headless(const Options& o) {
   DemoState state;
   Script script;
   if (!o.script.empty()) script = load_script(o.script, state.mode);
+  if (!o.record.empty()) check_recording(record_request(o));
 
   // 2. Context, framebuffer, renderer.
   const Backend backend = parse_backend(o.backend).value_or(Backend::Auto);
@@ -51,15 +53,24 @@ int run_headless(const Options& o) {
   Overlay overlay;
   overlay.scenes = scene_titles();  // the help overlay lists them as the viewer does
 
-  const auto render_to = [&](const DemoState& s, const std::string& path) {
+  const auto draw = [&](const DemoState& s) {
     target.bind();
     for (const FrameData& f : build_frames(s, o.width, o.height, overlay))
       renderer.draw(f);
     gl_check("drawing the scene");
-    write_png(path, o.width, o.height, target.read_rgba());
+    return target.read_rgba();
+  };
+  const auto render_to = [&](const DemoState& s, const std::string& path) {
+    write_png(path, o.width, o.height, draw(s));
   };
 
-  // 3. The script, with its screenshots, then the final state to --out.
+  // 3a. --record: the script in scene time, every frame to the video (record/record_scene.h).
+  if (!o.record.empty()) {
+    record_scene(record_request(o), script, state, draw, render_to);
+    return 0;
+  }
+
+  // 3b. The script, with its screenshots, then the final state to --out.
   run_script(script, state, render_to);
   render_to(state, o.out);
   return 0;

@@ -1,6 +1,8 @@
 #include "app/cli.h"
 
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 
 namespace gd {
 
@@ -17,7 +19,38 @@ bool parse_side(const std::string& s, int& out) {
   return true;
 }
 
+bool parse_seconds(const std::string& s, double& out) {
+  if (s.empty() || s.size() > 12) return false;
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && std::isfinite(out);
+}
+
 CliResult fail(std::string e) { return {std::nullopt, std::move(e)}; }
+
+// The options of --record; "" when fine, else the error.
+std::string parse_record_option(const std::string& a, const std::vector<std::string>& args,
+                                size_t& i, Options& o) {
+  const bool has_value = i + 1 < args.size() && !args[i + 1].empty();
+  if (!has_value)
+    return a == "--record" ? "--record needs a file name: OUT.mp4, OUT.webm, OUT.gif or DIR/"
+                           : a + " needs a value";
+  const std::string v = args[++i];
+  if (a == "--record") {
+    o.record = v;
+  } else if (a == "--fps") {
+    if (!parse_side(v, o.fps) || o.fps < 1 || o.fps > kMaxRecordFps)
+      return "--fps '" + v + "': expected a whole number of frames a second from 1 to " +
+             std::to_string(kMaxRecordFps);
+    o.fps_given = true;
+  } else {
+    if (!parse_seconds(v, o.step_hold) || o.step_hold < 0 || o.step_hold > kMaxStepHoldSeconds)
+      return "--step-hold '" + v + "': expected seconds from 0 to " +
+             std::to_string(static_cast<int>(kMaxStepHoldSeconds));
+    o.step_hold_given = true;
+  }
+  return {};
+}
 
 }  // namespace
 
@@ -27,12 +60,18 @@ std::string help_text() {
 Usage:
   gimbal-demo [--model FILE] [--script FILE]                 open the viewer window
   gimbal-demo --headless --out FILE.png [--backend B] [--size WxH] [--model FILE] [--script FILE]
+  gimbal-demo --headless --record OUT [--fps N] [--step-hold S] [--size WxH] [--script FILE] ...
   gimbal-demo --script FILE --print-state                    run a script, print the state as JSON
 
 Options:
   --headless         render without a window (EGL or OSMesa) and write PNG files
   --out FILE.png     headless: the image of the final state (screenshot lines in the script
                      write further images)
+  --record OUT       headless: play the script in scene time and record it to OUT.mp4 (H.264),
+                     OUT.webm (VP9), OUT.gif, or DIR/ (numbered PNGs); waits and animations
+                     take their time, the final state holds 2 s
+  --fps N            --record: frames a second, 1 to 240 [30]
+  --step-hold S      --record: seconds each `step` of the script holds, 0 to 60 [1.5]
   --backend B        headless context: auto (EGL, then OSMesa), egl or osmesa [auto]
   --size WxH         image or window size in pixels, 1 to 8192 each [1280x720]
   --model FILE       a glTF 2.0 model (.gltf or .glb) instead of the bundled aircraft
@@ -89,6 +128,8 @@ CliResult parse_cli(const std::vector<std::string>& args) {
       if (!value(o.script)) return fail("--script needs a file name");
     } else if (a == "--out") {
       if (!value(o.out)) return fail("--out needs a file name");
+    } else if (a == "--record" || a == "--fps" || a == "--step-hold") {
+      if (std::string e = parse_record_option(a, args, i, o); !e.empty()) return fail(e);
     } else {
       return fail("unknown option '" + a + "' (see --help)");
     }
@@ -96,7 +137,13 @@ CliResult parse_cli(const std::vector<std::string>& args) {
   if (o.help || o.version) return {o, {}};
   if (o.print_state && o.script.empty()) return fail("--print-state needs --script FILE");
   if (o.print_state && o.headless) return fail("--print-state and --headless do not go together");
-  if (o.headless && o.out.empty()) return fail("--headless needs --out FILE.png");
+  if (o.headless && o.out.empty() && o.record.empty())
+    return fail("--headless needs --out FILE.png or --record FILE");
+  if (!o.record.empty() && !o.headless) return fail("--record is for --headless");
+  if (!o.record.empty() && !o.out.empty())
+    return fail("--out and --record do not go together (the recording ends on the --out image)");
+  if (o.record.empty() && (o.fps_given || o.step_hold_given))
+    return fail(std::string(o.fps_given ? "--fps" : "--step-hold") + " is for --record");
   if (!o.out.empty() && !o.headless) return fail("--out is for --headless");
   if (!o.out.empty() && (o.out.size() < 5 || o.out.substr(o.out.size() - 4) != ".png"))
     return fail("--out '" + o.out + "': the file name must end in .png");

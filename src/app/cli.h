@@ -19,9 +19,16 @@ struct Options {
   std::string model;   // empty: the bundled aircraft
   std::string script;  // empty: the default scene
   std::string out;     // headless PNG
+  std::string record;  // headless video: OUT.mp4, OUT.webm, OUT.gif, or DIR/ for numbered PNGs
+  int fps = 30;                // --record frames a second
+  double step_hold = 1.5;      // --record: seconds each `step` of the script holds
+  bool fps_given = false;
+  bool step_hold_given = false;
 };
 
 constexpr int kMaxImageSide = 8192;
+constexpr int kMaxRecordFps = 240;
+constexpr double kMaxStepHoldSeconds = 60.0;
 
 struct CliResult {
   std::optional<Options> options;
