@@ -20,8 +20,8 @@ struct Options {
   std::string script;  // empty: the default scene
   std::string out;     // headless PNG
   std::string record;  // headless video: OUT.mp4, OUT.webm, OUT.gif, or DIR/ for numbered PNGs
-  int fps = 30;                // --record frames a second
-  double step_hold = 1.5;      // --record: seconds each `step` of the script holds
+  int fps = 30;        // --record frames a second
+  double step_hold = 1.5;  // --record: seconds each `step` of the script holds
   bool fps_given = false;
   bool step_hold_given = false;
 };

@@ -39,7 +39,7 @@ TEST(Cli, Errors) {
   EXPECT_EQ(error_of({"--size"}), "--size needs a value like 1280x720");
   EXPECT_EQ(error_of({"--backend", "vulkan"}), "--backend 'vulkan': expected auto, egl or osmesa");
   EXPECT_EQ(error_of({"--print-state"}), "--print-state needs --script FILE");
-  EXPECT_EQ(error_of({"--headless"}), "--headless needs --out FILE.png");
+  EXPECT_EQ(error_of({"--headless"}), "--headless needs --out FILE.png or --record FILE");
   EXPECT_EQ(error_of({"--headless", "--out", "a.jpg"}), "--out 'a.jpg': the file name must end in .png");
   EXPECT_EQ(error_of({"--out", "a.png"}), "--out is for --headless");
   EXPECT_EQ(error_of({"--model"}), "--model needs a file name");
