@@ -13,3 +13,21 @@ if(GIMBAL_HAVE_FFMPEG)
   target_compile_definitions(record_tests PRIVATE GIMBAL_HAVE_FFMPEG=1)
 endif()
 gtest_discover_tests(record_tests TEST_PREFIX "record.")
+
+set(lock_scene ${CMAKE_SOURCE_DIR}/assets/scenes/01-gimbal-lock.txt)
+set(ex31_scene ${CMAKE_SOURCE_DIR}/assets/scenes/02-example-3-1.txt)
+add_test(NAME record.mp4_gimbal_lock
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mp4_test.sh $<TARGET_FILE:gimbal-demo>
+                 $<TARGET_FILE:compare_png> ${lock_scene} ${CMAKE_CURRENT_BINARY_DIR}/mp4)
+add_test(NAME record.formats
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/formats_test.sh $<TARGET_FILE:gimbal-demo>
+                 $<TARGET_FILE:compare_png> ${ex31_scene} ${CMAKE_CURRENT_BINARY_DIR}/formats)
+add_test(NAME record.sigint_leaves_no_file
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signal_test.sh $<TARGET_FILE:gimbal-demo>
+                 ${CMAKE_CURRENT_BINARY_DIR}/sigint)
+add_test(NAME record.disk_full_leaves_no_file
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_test.sh $<TARGET_FILE:gimbal-demo>
+                 ${lock_scene} ${CMAKE_CURRENT_BINARY_DIR}/disk_full)
+set_tests_properties(record.mp4_gimbal_lock record.formats record.sigint_leaves_no_file
+                     record.disk_full_leaves_no_file
+                     PROPERTIES LABELS record SKIP_RETURN_CODE 77 TIMEOUT 300)
