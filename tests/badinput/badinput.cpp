@@ -11,7 +11,7 @@
 // contains the expected text (with @IN etc. replaced); stdout is empty; no signal (a crash, or a
 // sanitizer abort); nothing at all left in out/ (no PNG, no temporary file). A row that expects
 // success must leave exactly the PNG it was asked for. Exit 0 pass, 1 fail, 77 skipped (the row
-// needs a GL context and none can be made here).
+// needs a GL context and none can be made here, or a video encoder and the build has none).
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -315,6 +315,9 @@ std::string show(const std::string& s) {
   return out;
 }
 
+// What gimbal-demo says to --record OUT.mp4 when it was built without FFmpeg's libraries.
+constexpr const char* kNoVideoEncoder = "this build has no video encoder";
+
 bool is_context_failure(const std::string& err) {
   for (const char* p : {"gimbal-demo: egl: ", "gimbal-demo: osmesa: ", "gimbal-demo: auto: "}) {
     if (err.rfind(p, 0) == 0) return true;
@@ -374,6 +377,12 @@ int run_row(const Row& r, const std::string& demo, const fs::path& inputs, const
               show(res.err.substr(0, 2000)).c_str());
   if (!problems.empty() && is_context_failure(res.err) && expected.find("egl") == std::string::npos) {
     std::printf("SKIPPED: %s needs a GL context, and none can be made here\n", r.name.c_str());
+    return kSkip;
+  }
+  if (!problems.empty() && res.err.find(kNoVideoEncoder) != std::string::npos &&
+      expected.find(kNoVideoEncoder) == std::string::npos) {
+    std::printf("SKIPPED: %s needs a video encoder, and this build has none (no FFmpeg)\n",
+                r.name.c_str());
     return kSkip;
   }
   if (problems.empty()) {
