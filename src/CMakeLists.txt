@@ -16,3 +16,14 @@ target_compile_definitions(gimbal-demo PRIVATE GIMBAL_ASSET_DIR="${CMAKE_SOURCE_
 if(GIMBAL_HAVE_GLFW)
   target_link_libraries(gimbal-demo PRIVATE gimbal_viewer)
 endif()
+
+# The README's recording of the gimbal-lock scene (docs/images/gimbal-lock.gif). Run it again
+# whenever the scene's look changes, and look at the result: cmake --build BUILD --target
+# update-readme-media
+add_custom_target(update-readme-media
+                  COMMAND gimbal-demo --headless
+                          --script ${CMAKE_SOURCE_DIR}/assets/scenes/01-gimbal-lock.txt
+                          --size 640x360 --fps 10
+                          --record ${CMAKE_SOURCE_DIR}/docs/images/gimbal-lock.gif
+                  DEPENDS gimbal-demo
+                  COMMENT "Recording docs/images/gimbal-lock.gif" VERBATIM)

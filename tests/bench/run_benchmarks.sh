@@ -8,7 +8,8 @@
 # reported; BENCH_GOLDEN_REPS (default 3) runs of the golden suite; BENCH_SIZE_ONESHOT (default
 # 1280x720). Needs: the build's gimbal-demo and tests/bench programs; for the f3d comparison f3d
 # and Xvfb (apt-get install -y f3d xvfb), skipped with a note when absent. About 2-3 minutes on
-# 2 cores.
+# 2 cores, then the recording benchmark (tests/bench/record_bench.sh, BENCH_RECORD_REPS) about 3
+# more.
 set -euo pipefail
 
 if [[ $# -ne 1 || ! -d $1 ]]; then
@@ -220,3 +221,7 @@ awk -F, '/_median"?,/ {
 echo
 printf 'whole run: %.0f s\n' "$(awk -v a="$T_START" -v b="$T_END" 'BEGIN {print b - a}')"
 echo "================================================================================================"
+
+# ---------------------------------------------------------------------------------------------
+section "recording (tests/bench/record_bench.sh)"
+bash "$SRC/tests/bench/record_bench.sh" "$BUILD"
