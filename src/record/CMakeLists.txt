@@ -9,9 +9,12 @@ add_library(gimbal_record STATIC
   progress.cpp
   record_scene.cpp
   scene_clock.cpp
+  threaded_sink.cpp
   timed_recorder.cpp)
+find_package(Threads REQUIRED)
 target_include_directories(gimbal_record PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(gimbal_record PUBLIC gimbal_app PRIVATE gimbal_platform gimbal_warnings)
+target_link_libraries(gimbal_record PUBLIC gimbal_app PRIVATE gimbal_platform Threads::Threads
+                      gimbal_warnings)
 if(GIMBAL_HAVE_FFMPEG)
   target_sources(gimbal_record PRIVATE av_sink.cpp)
   target_link_libraries(gimbal_record PRIVATE PkgConfig::FFMPEG)

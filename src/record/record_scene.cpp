@@ -7,6 +7,7 @@
 #include "app/player.h"
 #include "record/interrupt.h"
 #include "record/progress.h"
+#include "record/threaded_sink.h"
 
 namespace gd {
 
@@ -44,7 +45,8 @@ long long record_scene(const RecordRequest& request, const Script& script, DemoS
   const long long total = count_frames(script, state, request.timing);
   if (const int sig = signals.caught()) interrupted(path, sig);
 
-  const std::unique_ptr<FrameSink> sink = open_sink(request.sink);
+  // Encoding on its own thread: the next frame is drawn while this one is encoded.
+  const std::unique_ptr<FrameSink> sink = std::make_unique<ThreadedSink>(open_sink(request.sink));
   Player player(script);
   SceneClock clock(player, state, request.timing, shot);
   Progress progress(path, total, request.sink.fps);
