@@ -27,6 +27,7 @@ void ThreadedSink::work() {
       failure = std::current_exception();
     }
     lock.lock();
+    if (spare_.size() <= kQueued) spare_.push_back(std::move(frame));
     busy_ = false;
     if (failure) failure_ = failure;
     changed_.notify_all();
@@ -38,10 +39,18 @@ void ThreadedSink::rethrow_failure() {
 }
 
 void ThreadedSink::encode(const std::vector<std::uint8_t>& rgba) {
+  std::vector<std::uint8_t> copy;
   std::unique_lock<std::mutex> lock(mutex_);
   changed_.wait(lock, [&] { return failure_ || queue_.size() < kQueued; });
   rethrow_failure();
-  queue_.push_back(rgba);
+  if (!spare_.empty()) {
+    copy = std::move(spare_.back());
+    spare_.pop_back();
+  }
+  lock.unlock();
+  copy.assign(rgba.begin(), rgba.end());  // within a reused buffer's capacity: no allocation
+  lock.lock();
+  queue_.push_back(std::move(copy));
   changed_.notify_all();
 }
 

@@ -37,6 +37,7 @@ class ThreadedSink : public FrameSink {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<std::vector<std::uint8_t>> queue_;
+  std::vector<std::vector<std::uint8_t>> spare_;  // encoded frames' buffers, reused (no allocation)
   bool busy_ = false;      // the worker is encoding a frame it took from the queue
   bool closing_ = false;   // no more frames: the worker ends when the queue is empty
   bool stopping_ = false;  // abort: the worker ends now
