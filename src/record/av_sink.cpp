@@ -179,6 +179,7 @@ void AvSink::open_file() {
   e = avformat_write_header(format_, &options);
   av_dict_free(&options);
   if (e < 0) fail("cannot write the header", e);
+  header_written_ = true;
 }
 
 const std::uint8_t* AvSink::padded(const std::uint8_t* rgba) {
@@ -242,6 +243,7 @@ void AvSink::send(const AVFrame* frame) {
 void AvSink::close_and_rename() {
   send(nullptr);
   int e = av_write_trailer(format_);
+  header_written_ = false;
   if (e >= 0) {
     avio_flush(format_->pb);
     e = format_->pb->error;
@@ -271,6 +273,10 @@ void AvSink::release() noexcept {
 }
 
 void AvSink::discard() noexcept {
+  // FFmpeg 5.1's GIF muxer holds the last packet until its trailer (it has no deinit), so an
+  // aborted GIF gets a trailer too, into the file that is removed next; other muxers need none.
+  if (kind_ == SinkKind::Gif && header_written_ && file_open_) av_write_trailer(format_);
+  header_written_ = false;
   release();
   if (!temp_.empty()) ::unlink(temp_.c_str());
   temp_.clear();

@@ -56,6 +56,7 @@ class AvSink : public FrameSink {
   std::vector<std::uint8_t> pad_;        // an odd-sized frame, padded
   long long next_pts_ = 0;
   bool file_open_ = false;
+  bool header_written_ = false;
 };
 
 }  // namespace gd
