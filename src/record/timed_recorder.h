@@ -16,7 +16,14 @@
 //
 // The window size is fixed when the recording starts (open the sink with pad_odd = true: a user
 // sizes a window by hand, and H.264 needs even sides); a frame of another size ends the
-// recording with a RecordError (the file is removed).
+// recording with a RecordError (the file is removed). Wrap the sink in a ThreadedSink
+// (record/threaded_sink.h) so that encoding does not hold up the window's redraws:
+//
+//   SinkSpec spec{path, width, height, 30, /*pad_odd=*/true};
+//   TimedRecorder rec(std::make_unique<ThreadedSink>(open_sink(spec)));
+//   ... after each redraw: rec.add(width, height, target.read(), glfwGetTime());
+//   ... while idle, every half second or so: rec.advance(glfwGetTime());
+//   ... on `record stop`: rec.stop(glfwGetTime());
 #pragma once
 
 #include <cstdint>
