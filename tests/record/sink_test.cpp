@@ -9,6 +9,8 @@
 
 #include "record/frame_sink.h"
 #include "record/png_folder_sink.h"
+#include "record/threaded_sink.h"
+#include "record/timed_recorder.h"
 #include "test_util.h"
 #if GIMBAL_HAVE_FFMPEG
 #include "record/av_sink.h"
@@ -245,6 +247,24 @@ TEST(AvSink, AnUnwritableFolderIsOneLine) {
     EXPECT_EQ(std::string(e.what()),
               t.file("no/such/a.mp4") + ": cannot write (No such file or directory)");
   }
+}
+
+TEST(AvSink, AWindowRecordingLastsAsLongAsItRan) {
+  // The viewer's composition: irregular window frames, an odd window size, the encoding thread.
+  TempDir t;
+  SinkSpec s = spec(t.file("window.mp4"), 63, 35, 10);
+  s.pad_odd = true;
+  TimedRecorder rec(std::make_unique<ThreadedSink>(open_sink(s)));
+  const double times[] = {100.0, 100.03, 100.5, 100.52, 101.7};
+  int k = 0;
+  for (const double at : times) rec.add(63, 35, picture(63, 35, k++), at);
+  rec.advance(101.9);
+  rec.stop(102.0);  // 2 s at 10 fps
+  const Probe p = probe(t.file("window.mp4"));
+  EXPECT_EQ(p.frames, 20);
+  EXPECT_EQ(p.width, 64);
+  EXPECT_EQ(p.height, 36);
+  EXPECT_EQ(t.files(), std::vector<std::string>{"window.mp4"});
 }
 
 TEST(AvSink, AFolderByTheNameIsRefused) {
