@@ -9,7 +9,8 @@
 # 1280x720); BENCH_WINDOW_REPS (default 3) viewer runs per window figure; BENCH_SCALE_REPS
 # (default 3) runs per scale figure. Needs: the build's gimbal-demo and tests/bench programs; for
 # the window figures Xvfb and xdotool, for the f3d comparison f3d and Xvfb (apt-get install -y
-# f3d xvfb xdotool), each skipped with a note when absent. About 4-6 minutes on 2 cores.
+# f3d xvfb xdotool), each skipped with a note when absent. About 4-6 minutes on 2 cores, then the
+# recording benchmark (tests/bench/record_bench.sh, BENCH_RECORD_REPS) about 3 more.
 set -euo pipefail
 
 if [[ $# -ne 1 || ! -d $1 ]]; then
@@ -364,3 +365,7 @@ awk -F, '/_median"?,/ {
 echo
 printf 'whole run: %.0f s\n' "$(awk -v a="$T_START" -v b="$T_END" 'BEGIN {print b - a}')"
 echo "================================================================================================"
+
+# ---------------------------------------------------------------------------------------------
+section "recording (tests/bench/record_bench.sh)"
+bash "$SRC/tests/bench/record_bench.sh" "$BUILD"

@@ -4,14 +4,16 @@
 add_executable(platform_tests
   context_test.cpp
   png_writer_test.cpp
-  png_read.cpp
 )
 # libspng reads back what write_png wrote, strictly, and zlib checks every chunk CRC
-# (png_read.cpp): a second, independent codec.
+# (png_read.cpp): a second, independent codec. The recording tests read their PNGs with it too.
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 find_package(ZLIB REQUIRED)
-target_link_libraries(platform_tests PRIVATE gimbal_platform PkgConfig::SPNG ZLIB::ZLIB
-                      GTest::gtest_main gimbal_warnings)
+add_library(test_png_read STATIC png_read.cpp)
+target_include_directories(test_png_read PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_png_read PUBLIC PkgConfig::SPNG ZLIB::ZLIB PRIVATE gimbal_warnings)
+target_link_libraries(platform_tests PRIVATE gimbal_platform test_png_read GTest::gtest_main
+                      gimbal_warnings)
 
 # Mesa leaks on its own (measured on 22.3.6: 480 bytes per OSMesa context, 112 per scissored clear
 # on llvmpipe), and its frames cannot be unwound cheaply enough for a suppression file to match. So
