@@ -10,6 +10,7 @@ add_library(gimbal_app STATIC
   frame_builder.cpp
   lecture_scenes.cpp
   script.cpp
+  script_source.cpp
   session.cpp
   state.cpp
   verb_args.cpp

@@ -1,19 +1,12 @@
 #include "app/script.h"
 
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
 #include "app/player.h"
+#include "app/script_source.h"
 
 namespace gd {
-
-namespace {
-// A script is a hand-written text file; this bound keeps a wrong file (a model, a video) from
-// being read whole into memory.
-constexpr std::streamoff kMaxScriptBytes = 4 << 20;
-}  // namespace
 
 int Script::screenshots() const {
   int n = 0;
@@ -47,19 +40,8 @@ Script parse_script(const std::string& text, const std::string& name, Mode start
 }
 
 Script load_script(const std::string& path, Mode start_mode) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw ScriptError(path + ": cannot read script file: it is a folder");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw ScriptError(path + ": cannot open script file");
-  f.seekg(0, std::ios::end);
-  const std::streamoff size = f.tellg();
-  if (size < 0) throw ScriptError(path + ": cannot read script file (is it a folder?)");
-  if (size > kMaxScriptBytes) throw ScriptError(path + ": script file is larger than 4 MiB");
-  f.seekg(0);
-  std::string text(static_cast<size_t>(size), '\0');
-  if (!f.read(text.data(), size)) throw ScriptError(path + ": cannot read script file");
-  return parse_script(text, path, start_mode);
+  const ScriptSource src = read_script_source(path);
+  return parse_script(src.text, src.name, start_mode);
 }
 
 void run_script(const Script& script, DemoState& state, const ScreenshotFn& on_screenshot) {

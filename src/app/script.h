@@ -35,6 +35,7 @@ struct Script {
 // Parses text and checks every command against the mode it will run in, starting from
 // `start_mode`. Throws ScriptError for the first bad line.
 Script parse_script(const std::string& text, const std::string& name, Mode start_mode);
+// `path` may be a file, a pipe or `-` (standard input), read with the caps of app/script_source.h.
 Script load_script(const std::string& path, Mode start_mode);
 
 // Runs a parsed script to its end, as headless does: waits and steps pass at once and every

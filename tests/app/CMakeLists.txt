@@ -21,3 +21,8 @@ add_custom_target(update-readme-commands
 add_test(NAME cli.commands_lists_every_verb
          COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:gimbal-demo> -DREADME=${CMAKE_SOURCE_DIR}/README.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/commands_listing_test.cmake)
+
+# --script -, <(...), a FIFO, an endless pipe and /dev/zero through the real binary.
+add_test(NAME cli.script_from_stdin_and_pipes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/script_pipes.sh $<TARGET_FILE:gimbal-demo>)
+set_tests_properties(cli.script_from_stdin_and_pipes PROPERTIES TIMEOUT 60)

@@ -2,6 +2,9 @@
 
 #include <fstream>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "app/script.h"
 
 namespace gd {
@@ -149,14 +152,64 @@ TEST(Script, LoadErrorsNameTheFile) {
     load_script("/nonexistent/dir/s.txt", Mode::Euler);
     FAIL();
   } catch (const ScriptError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/dir/s.txt: cannot open script file");
+    EXPECT_STREQ(e.what(),
+                 "/nonexistent/dir/s.txt: cannot open script file (No such file or directory)");
   }
   try {
     load_script("/tmp", Mode::Euler);
     FAIL();
   } catch (const ScriptError& e) {
-    EXPECT_NE(std::string(e.what()).find("/tmp: cannot read script file"), std::string::npos);
+    EXPECT_STREQ(e.what(), "/tmp: cannot read script file: it is a folder");
   }
+}
+
+// Devices and pipes have no size; they are read with the same caps as a file.
+TEST(Script, DevZeroStopsAtTheFirstNulByte) {
+  try {
+    load_script("/dev/zero", Mode::Euler);
+    FAIL();
+  } catch (const ScriptError& e) {
+    EXPECT_STREQ(e.what(), "/dev/zero:1: not a text file (NUL byte)");
+  }
+}
+
+TEST(Script, APipeIsRead) {
+  int fds[2];
+  ASSERT_EQ(pipe(fds), 0);
+  const std::string text = "euler 30 90 0\nturn inner 5\n";
+  ASSERT_EQ(write(fds[1], text.data(), text.size()), static_cast<ssize_t>(text.size()));
+  close(fds[1]);
+  const std::string path = "/dev/fd/" + std::to_string(fds[0]);
+  const Script sc = load_script(path, Mode::Euler);
+  close(fds[0]);
+  EXPECT_EQ(sc.name, path);
+  EXPECT_EQ(sc.lines.size(), 2u);
+}
+
+TEST(Script, AnEndlessPipeStopsAtTheSizeCap) {
+  int fds[2];
+  ASSERT_EQ(pipe(fds), 0);
+  // A writer that never ends: `yes reset | gimbal-demo --script -`.
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    close(fds[0]);
+    const std::string line(4096, '#');
+    while (write(fds[1], line.data(), line.size()) > 0) {
+    }
+    _exit(0);
+  }
+  close(fds[1]);
+  try {
+    load_script("/dev/fd/" + std::to_string(fds[0]), Mode::Euler);
+    ADD_FAILURE() << "an endless pipe was accepted";
+  } catch (const ScriptError& e) {
+    EXPECT_NE(std::string(e.what()).find(": script file is larger than 4 MiB"), std::string::npos)
+        << e.what();
+  }
+  close(fds[0]);  // the writer gets SIGPIPE / EPIPE and ends
+  int status = 0;
+  waitpid(child, &status, 0);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/mount.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -26,6 +27,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -134,13 +136,13 @@ std::string unescape(const Row& r, const std::string& s) {
 }
 
 struct Places {
-  std::string in, out, outdir, blocked, work;
+  std::string in, out, outdir, blocked, work, full;
 };
 
 std::string expand(std::string s, const Places& p) {
   const std::pair<const char*, const std::string*> names[] = {
       {"@OUTDIR", &p.outdir}, {"@OUT", &p.out}, {"@IN", &p.in}, {"@BLOCKED", &p.blocked},
-      {"@WORK", &p.work}};
+      {"@WORK", &p.work}, {"@FULL", &p.full}};
   for (const auto& [key, value] : names) {
     for (size_t at = s.find(key); at != std::string::npos; at = s.find(key, at + value->size()))
       s.replace(at, std::strlen(key), *value);
@@ -223,6 +225,45 @@ std::vector<std::string> split_args(const Row& r, const std::string& s) {
   }
   return out;
 }
+
+// --- @FULL: a full file system ----------------------------------------------------------------
+
+// A 64 KiB tmpfs mounted at `dir` and filled to its last block by the file `filler`, so that any
+// write there fails with ENOSPC (creating a file still works: tmpfs counts inodes apart).
+// Mounting needs root (CAP_SYS_ADMIN); where it is refused the row is skipped with the reason.
+class FullDisk {
+ public:
+  static constexpr const char* kFiller = "filler";
+  explicit FullDisk(const fs::path& dir) : dir_(dir) {
+    fs::create_directories(dir_);
+    if (mount("tmpfs", dir_.c_str(), "tmpfs", MS_NOSUID | MS_NODEV | MS_NOEXEC, "size=64k") != 0) {
+      why_ = "cannot mount a 64 KiB tmpfs at " + dir_.string() + " (" + std::strerror(errno) +
+             "): a full file system needs root";
+      return;
+    }
+    mounted_ = true;
+    const int fd = open((dir_ / kFiller).c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const std::string block(4096, 'x');
+    ssize_t n = 0;
+    while (fd >= 0 && (n = write(fd, block.data(), block.size())) > 0) {
+    }
+    const int err = errno;
+    if (fd >= 0) close(fd);
+    if (fd < 0 || n >= 0 || err != ENOSPC)
+      throw std::runtime_error(dir_.string() + ": could not fill the tmpfs (" + std::strerror(err) + ")");
+  }
+  ~FullDisk() {
+    if (mounted_) umount2(dir_.c_str(), MNT_DETACH);
+  }
+  FullDisk(const FullDisk&) = delete;
+  FullDisk& operator=(const FullDisk&) = delete;
+  const std::string& why_not() const { return why_; }
+
+ private:
+  fs::path dir_;
+  bool mounted_ = false;
+  std::string why_;
+};
 
 // --- Running the binary ------------------------------------------------------------------------
 
@@ -338,6 +379,15 @@ int run_row(const Row& r, const std::string& demo, const fs::path& inputs, const
   write_file(dir / "indices.bin", std::string("\0\0\1\0\2\0\0\0", 8));
   std::string in_name = r.input == "-" ? "unused" : r.input.substr(0, r.input.find(" = "));
   p.in = (dir / "in" / in_name).string();
+  p.full = (dir / "full").string();
+  std::unique_ptr<FullDisk> full;
+  if ((r.input + r.args + r.message).find("@FULL") != std::string::npos) {
+    full = std::make_unique<FullDisk>(p.full);
+    if (!full->why_not().empty()) {
+      std::printf("SKIPPED: %s: %s\n", r.name.c_str(), full->why_not().c_str());
+      return kSkip;
+    }
+  }
   make_input(r, inputs, p);
 
   std::vector<std::string> args = split_args(r, r.args);
@@ -366,6 +416,11 @@ int run_row(const Row& r, const std::string& demo, const fs::path& inputs, const
   }
   if (!res.out.empty()) problem("stdout not empty: '" + show(res.out.substr(0, 200)) + "'");
   if (read_file(p.blocked) != "a file, not a folder\n") problem("the blocking file was changed");
+  if (full) {
+    for (const std::string& f : files_below(p.full))
+      if (f != FullDisk::kFiller) problem("left behind on the full file system: " + f);
+    full.reset();
+  }
 
   std::printf("row %s (cases.txt:%d)\n  command: gimbal-demo", r.name.c_str(), r.line);
   for (const std::string& a : args) std::printf(" %s", a.empty() ? "''" : a.c_str());
@@ -378,6 +433,7 @@ int run_row(const Row& r, const std::string& demo, const fs::path& inputs, const
   }
   if (problems.empty()) {
     std::printf("PASS %s\n", r.name.c_str());
+    full.reset();
     fs::remove_all(dir);
     return 0;
   }
@@ -412,7 +468,9 @@ std::string markdown(const std::vector<Row>& rows) {
       "text that occurs exactly once, `cut` keeps the first N bytes, `poke` overwrites bytes at an\n"
       "offset, `text:` is the whole file with C escapes; the base files are in\n"
       "`tests/badinput/inputs/`), `@OUT` is `out.png` in an empty folder `@OUTDIR` (also the working\n"
-      "folder), `@BLOCKED` is a regular file (so nothing can be created below it, even by root).\n"
+      "folder), `@BLOCKED` is a regular file (so nothing can be created below it, even by root),\n"
+      "`@FULL` a folder on a 64 KiB tmpfs filled to its last block (rows with it need root to mount\n"
+      "it and are skipped, with the reason, elsewhere).\n"
       "A file `indices.bin` sits one folder above `@IN`, so a `..` URI is refused, not missing.\n\n"
       "| # | case | what is wrong | input | arguments | exit | stderr contains |\n"
       "|---|------|---------------|-------|-----------|------|-----------------|\n";
