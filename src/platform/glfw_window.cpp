@@ -6,6 +6,8 @@
 
 #include <mutex>
 
+#include "platform/x11_display_lost.h"
+
 namespace gd {
 
 namespace {
@@ -33,6 +35,7 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title)
     throw NoDisplayError("no display (" + (why.empty() ? "glfwInit failed" : why) +
                          "): use --headless --out FILE.png");
   }
+  exit_when_display_is_lost();
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);

@@ -3,7 +3,10 @@
 # the rest builds and the headless path works without it.
 add_library(gimbal_viewer STATIC
   ${CMAKE_SOURCE_DIR}/src/platform/glfw_window.cpp
+  ${CMAKE_SOURCE_DIR}/src/platform/x11_display_lost.cpp
+  frame_target.cpp
   glfw_input.cpp
+  render_size.cpp
   screenshot.cpp
   viewer.cpp)
 target_include_directories(gimbal_viewer PUBLIC ${CMAKE_SOURCE_DIR}/src)
@@ -12,3 +15,7 @@ target_link_libraries(gimbal_viewer
   PRIVATE PkgConfig::GLFW gimbal_warnings)
 # GLFW must not pull in a GL header: glad provides GL.
 target_compile_definitions(gimbal_viewer PRIVATE GLFW_INCLUDE_NONE PUBLIC GIMBAL_HAVE_GLFW=1)
+if(X11_FOUND)
+  target_link_libraries(gimbal_viewer PRIVATE PkgConfig::X11)
+  target_compile_definitions(gimbal_viewer PRIVATE GIMBAL_HAVE_X11=1)
+endif()

@@ -40,8 +40,16 @@ std::string save_numbered_png(const std::string& dir, const std::string& prefix,
                               int& hint) {
   const std::string tmp = (dir.empty() ? std::string(".") : dir) + "/." + prefix + "-writing-" +
                           std::to_string(getpid()) + ".png";
-  write_png(tmp, width, height, rgba_bottom_up);
   const int start = hint >= 1 && hint <= kMaxNumber ? hint : 1;
+  try {
+    write_png(tmp, width, height, rgba_bottom_up);
+  } catch (const OutputError& e) {
+    // The message names the file the user asked for, not our private name (write_png has
+    // removed that already): "gimbal-demo-0003.png: cannot write (No space left on device)".
+    std::string m = e.what();
+    if (m.rfind(tmp, 0) == 0) m.replace(0, tmp.size(), numbered(dir, prefix, start));
+    throw OutputError(m);
+  }
   for (int i = 0; i < kMaxNumber; ++i) {
     const int n = (start - 1 + i) % kMaxNumber + 1;
     const std::string path = numbered(dir, prefix, n);

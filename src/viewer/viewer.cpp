@@ -8,13 +8,10 @@
 #include "app/frame_builder.h"
 #include "app/session.h"
 #include "asset/gltf_loader.h"
-#include "platform/gl_check.h"
 #include "platform/glfw_window.h"
-#include "platform/offscreen.h"
 #include "platform/png_writer.h"
-#include "render/renderer.h"
+#include "viewer/frame_target.h"
 #include "viewer/glfw_input.h"
-#include "viewer/screenshot.h"
 
 namespace gd {
 
@@ -22,37 +19,6 @@ namespace {
 
 constexpr double kMessageSeconds = 4.0;  // how long a passing message stays
 constexpr double kMaxFrameGap = 0.25;    // longer stalls do not make an animation jump ahead
-
-// Draws states into an offscreen framebuffer of the window's pixel size, then copies it to the
-// window: the window shows exactly the pixels a screenshot (or --headless) writes.
-class FrameTarget {
- public:
-  FrameTarget(Renderer& renderer, const FontFace& font, int width, int height)
-      : renderer_(renderer), font_(font), target_(std::max(1, width), std::max(1, height)) {}
-
-  void resize(int width, int height) {
-    if (width != target_.width() || height != target_.height()) target_.resize(width, height);
-  }
-  int width() const { return target_.width(); }
-  int height() const { return target_.height(); }
-
-  void draw(const DemoState& s, const Overlay& overlay) {
-    target_.bind();
-    for (const FrameData& f : build_frames(s, font_, target_.width(), target_.height(), overlay))
-      renderer_.draw(f);
-  }
-  std::vector<std::uint8_t> read() const { return target_.read_rgba(); }
-
-  void present(GlfwWindow& window) {
-    target_.blit_to_window(target_.width(), target_.height());
-    window.swap_buffers();
-  }
-
- private:
-  Renderer& renderer_;
-  const FontFace& font_;
-  Offscreen target_;
-};
 
 }  // namespace
 
@@ -65,11 +31,7 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
   // 2. Window, renderer, the framebuffer frames are drawn into.
   GlfwWindow window(o.width, o.height, "gimbal-demo");
   InputQueue input(window.handle());
-  const std::shared_ptr<const FontFace> font = hud_font();
-  Renderer renderer(model, font);
-  int fw = 0, fh = 0;
-  window.framebuffer_size(fw, fh);
-  FrameTarget target(renderer, *font, fw, fh);
+  FrameTarget target(window, model, hud_font());
   std::printf("gimbal-demo: %s; %zu lecture scenes in %s; H or F1 lists the keys\n",
               window.description().c_str(), session.scenes().size(), scenes_dir.c_str());
   std::fflush(stdout);
@@ -88,20 +50,8 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
   // 3. Screenshots: the state drawn without the viewer's own status lines, read back, written.
   int next_number = 1;
   const auto screenshot = [&](const DemoState& s, const std::string& path) {
-    Overlay clean = overlay;
-    clean.status.clear();
-    target.draw(s, clean);
-    gl_check("drawing a screenshot");
-    // Opaque as the window shows it: the renderer never leaves alpha below 1.
-    const std::vector<std::uint8_t> rgba = target.read();
     try {
-      std::string written = path;
-      if (path == "*")
-        written = save_numbered_png(".", "gimbal-demo", target.width(), target.height(), rgba,
-                                    next_number);
-      else
-        write_png(path, target.width(), target.height(), rgba);
-      show("wrote " + written, false);
+      show("wrote " + target.screenshot(s, overlay, path, next_number), false);
     } catch (const OutputError& e) {
       show(e.what(), true);  // a full disk should not end the lecture
     }
@@ -147,13 +97,12 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
       message.clear();
       dirty = true;
     }
-    window.framebuffer_size(fw, fh);
-    if (dirty && fw > 0 && fh > 0) {  // a minimised window has no pixels
-      target.resize(fw, fh);
+    if (dirty && target.fit()) {  // a minimised window has no pixels
+      if (const std::string note = target.take_note(); !note.empty()) show(note, false);
       overlay.status = {status, message};
       if (status.empty() && message.empty()) overlay.status.clear();
       target.draw(session.state(), overlay);
-      target.present(window);
+      target.present();
       dirty = false;
     }
 

@@ -34,3 +34,11 @@ add_test(NAME window.e2e_keys
                  ${tolerance} ${max_share} ${max_mean})
 # 77: Xvfb or xdotool missing (the reason is printed). Well under a minute: about 3 s here.
 set_tests_properties(window.e2e_keys PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 LABELS window)
+
+# Issue 14's window cases: any size, a full disk, a lost display, a replaced model, the soak.
+add_test(NAME window.sizes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_sizes.sh $<TARGET_FILE:gimbal-demo>
+                 $<TARGET_FILE:compare_png> ${CMAKE_CURRENT_BINARY_DIR}/sizes
+                 ${CMAKE_CURRENT_SOURCE_DIR}/sizes_start.txt ${tolerance} ${max_share} ${max_mean})
+# The 8192x8192 frame and its screenshot take about 20 s on llvmpipe and 1.7 GB of memory.
+set_tests_properties(window.sizes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS window)

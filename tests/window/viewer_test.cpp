@@ -3,10 +3,12 @@
 
 #include <GLFW/glfw3.h>
 
+#include <climits>
 #include <filesystem>
 #include <fstream>
 
 #include "viewer/glfw_input.h"
+#include "viewer/render_size.h"
 #include "viewer/screenshot.h"
 
 namespace gd {
@@ -65,6 +67,65 @@ TEST_F(Screenshots, AnUnwritableFolderIsAnOutputError) {
   int hint = 1;
   EXPECT_THROW(save_numbered_png((dir_ / "missing").string(), "gimbal-demo", 4, 4, px_, hint),
                std::runtime_error);
+}
+
+TEST(RenderSize, TheWindowsOwnSizeWhereItFits) {
+  const RenderSize r = render_size(1280, 720, 8192);
+  EXPECT_EQ(r.width, 1280);
+  EXPECT_EQ(r.height, 720);
+  EXPECT_FALSE(r.scaled);
+  EXPECT_EQ(render_size(1, 1, 8192).width, 1);
+  EXPECT_EQ(render_size(8192, 8192, 8192).width, 8192);
+  EXPECT_FALSE(render_size(8192, 8192, 8192).scaled);
+}
+
+TEST(RenderSize, MinimisedDrawsNothing) {
+  EXPECT_TRUE(render_size(0, 0, 8192).empty());
+  EXPECT_TRUE(render_size(0, 720, 8192).empty());
+  EXPECT_TRUE(render_size(1280, -1, 8192).empty());
+}
+
+TEST(RenderSize, LargerThanTheLimitKeepsTheShape) {
+  const RenderSize sq = render_size(9000, 9000, 8192);
+  EXPECT_EQ(sq.width, 8192);
+  EXPECT_EQ(sq.height, 8192);
+  EXPECT_TRUE(sq.scaled);
+  const RenderSize wide = render_size(16000, 9000, 8192);  // two monitors side by side
+  EXPECT_EQ(wide.width, 8192);
+  EXPECT_EQ(wide.height, 4608);
+  const RenderSize strip = render_size(32767, 1, 4096);  // X11's largest window, one row
+  EXPECT_EQ(strip.width, 4096);
+  EXPECT_EQ(strip.height, 1);
+  const RenderSize hidpi = render_size(5120, 2880, 4096);  // a 2x framebuffer on a small GL
+  EXPECT_EQ(hidpi.width, 4096);
+  EXPECT_EQ(hidpi.height, 2304);
+}
+
+TEST(RenderSize, TheSmallestLimitBindsAndIsNamed) {
+  RenderLimits l;
+  l.max_renderbuffer = 16384;
+  l.max_texture = 4096;
+  l.max_viewport = 16384;
+  l.cap = 8192;
+  EXPECT_EQ(l.max_side(), 4096);
+  EXPECT_EQ(l.why(l.max_side()), "GL_MAX_TEXTURE_SIZE 4096");
+  l.max_texture = 16384;
+  EXPECT_EQ(l.max_side(), 8192);
+  EXPECT_EQ(l.why(l.max_side()), "at most 8192 pixels a side");
+  l.max_viewport = 2048;
+  EXPECT_EQ(l.why(l.max_side()), "GL_MAX_VIEWPORT_DIMS 2048");
+  EXPECT_EQ(RenderLimits{}.max_side(), INT_MAX);  // no limit known
+}
+
+TEST_F(Screenshots, AFailedWriteNamesTheScreenshotNotTheTemporaryFile) {
+  int hint = 3;
+  try {
+    save_numbered_png((dir_ / "missing").string(), "gimbal-demo", 4, 4, px_, hint);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), (dir_ / "missing" / "gimbal-demo-0003.png").string() +
+                                         ": cannot write (No such file or directory)");
+  }
 }
 
 }  // namespace
