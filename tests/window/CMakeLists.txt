@@ -42,3 +42,21 @@ add_test(NAME window.sizes
                  ${CMAKE_CURRENT_SOURCE_DIR}/sizes_start.txt ${tolerance} ${max_share} ${max_mean})
 # The 8192x8192 frame and its screenshot take about 20 s on llvmpipe and 1.7 GB of memory.
 set_tests_properties(window.sizes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS window)
+
+# Built with Xlib (the lost-display handler; grab_window reads what the window shows, for the
+# tests that check an on-screen message). Without it these are not built: Xlib's own handler
+# then prints its message and exits 1.
+if(X11_FOUND)
+  add_test(NAME window.lost_display
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_lost_display.sh
+                   $<TARGET_FILE:gimbal-demo> ${CMAKE_CURRENT_BINARY_DIR}/lost_display)
+  set_tests_properties(window.lost_display PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+                       LABELS window)
+  add_executable(grab_window grab_window.cpp)
+  target_link_libraries(grab_window PRIVATE PkgConfig::X11 PkgConfig::STB gimbal_warnings)
+  add_test(NAME window.screenshot_full_disk
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_full_disk.sh $<TARGET_FILE:gimbal-demo>
+                   $<TARGET_FILE:grab_window> ${CMAKE_CURRENT_BINARY_DIR}/full_disk)
+  set_tests_properties(window.screenshot_full_disk PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+                       LABELS window)
+endif()
