@@ -4,8 +4,10 @@
 add_library(gimbal_viewer STATIC
   ${CMAKE_SOURCE_DIR}/src/platform/glfw_window.cpp
   ${CMAKE_SOURCE_DIR}/src/platform/x11_display_lost.cpp
+  file_watch.cpp
   frame_target.cpp
   glfw_input.cpp
+  model_watch.cpp
   render_size.cpp
   screenshot.cpp
   viewer.cpp)

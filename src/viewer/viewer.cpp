@@ -12,6 +12,7 @@
 #include "platform/png_writer.h"
 #include "viewer/frame_target.h"
 #include "viewer/glfw_input.h"
+#include "viewer/model_watch.h"
 
 namespace gd {
 
@@ -32,6 +33,7 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
   GlfwWindow window(o.width, o.height, "gimbal-demo");
   InputQueue input(window.handle());
   FrameTarget target(window, model, hud_font());
+  ModelWatch model_watch(model_path, target, [] { glfwPostEmptyEvent(); });
   std::printf("gimbal-demo: %s; %zu lecture scenes in %s; H or F1 lists the keys\n",
               window.description().c_str(), session.scenes().size(), scenes_dir.c_str());
   std::fflush(stdout);
@@ -73,6 +75,10 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
       dirty = dirty || r.changed || !r.screenshot.empty();
     }
     if (glfwWindowShouldClose(window.handle())) break;
+    if (const ModelWatch::Result m = model_watch.poll(); !m.message.empty()) {
+      show(m.message, m.error);
+      dirty = true;
+    }
     if (input.take_redraw()) dirty = true;
 
     const double now = glfwGetTime();

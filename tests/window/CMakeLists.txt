@@ -59,4 +59,12 @@ if(X11_FOUND)
                    $<TARGET_FILE:grab_window> ${CMAKE_CURRENT_BINARY_DIR}/full_disk)
   set_tests_properties(window.screenshot_full_disk PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
                        LABELS window)
+  add_test(NAME window.model_replaced
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_model_replaced.sh
+                   $<TARGET_FILE:gimbal-demo> $<TARGET_FILE:compare_png> $<TARGET_FILE:grab_window>
+                   ${CMAKE_CURRENT_BINARY_DIR}/model_replaced ${CMAKE_SOURCE_DIR}/assets/aircraft.glb
+                   ${CMAKE_SOURCE_DIR}/tests/badinput/inputs/triangle.glb
+                   ${tolerance} ${max_share} ${max_mean})
+  set_tests_properties(window.model_replaced PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+                       LABELS window)
 endif()

@@ -3,10 +3,14 @@
 
 #include <GLFW/glfw3.h>
 
+#include <atomic>
+#include <chrono>
 #include <climits>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
+#include "viewer/file_watch.h"
 #include "viewer/glfw_input.h"
 #include "viewer/render_size.h"
 #include "viewer/screenshot.h"
@@ -126,6 +130,32 @@ TEST_F(Screenshots, AFailedWriteNamesTheScreenshotNotTheTemporaryFile) {
     EXPECT_EQ(std::string(e.what()), (dir_ / "missing" / "gimbal-demo-0003.png").string() +
                                          ": cannot write (No such file or directory)");
   }
+}
+
+// Waits up to 3 s for the watch to report something.
+FileWatch::Change next_change(FileWatch& w) {
+  for (int i = 0; i < 300; ++i) {
+    if (const FileWatch::Change c = w.take(); c != FileWatch::Change::None) return c;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return FileWatch::Change::None;
+}
+
+TEST_F(Screenshots, FileWatchReportsAReplacedAndARemovedFile) {
+  const std::string path = (dir_ / "model.glb").string();
+  std::ofstream(path) << "first";
+  std::atomic<int> wakes{0};
+  FileWatch w(path, [&] { ++wakes; }, 0.02);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(w.take(), FileWatch::Change::None);  // untouched: nothing to report
+  std::ofstream(dir_ / "new.glb") << "second, longer";
+  std::filesystem::rename(dir_ / "new.glb", path);  // as an exporter saves
+  EXPECT_EQ(next_change(w), FileWatch::Change::Changed);
+  EXPECT_GE(wakes.load(), 1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(w.take(), FileWatch::Change::None);  // reported once
+  std::filesystem::remove(path);
+  EXPECT_EQ(next_change(w), FileWatch::Change::Gone);
 }
 
 }  // namespace
