@@ -7,6 +7,7 @@
 
 #include "app/cli.h"
 #include "app/command.h"
+#include "app/keymap.h"
 #include "app/script.h"
 #include "app/state.h"
 #include "run_headless.h"
@@ -44,6 +45,10 @@ int main(int argc, char** argv) {
   }
   if (o.commands) {
     std::fputs(gd::verb_listing().c_str(), stdout);
+    return 0;
+  }
+  if (o.key_table) {
+    std::fputs(gd::key_table_listing().c_str(), stdout);
     return 0;
   }
   if (o.version) {

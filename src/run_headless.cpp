@@ -1,8 +1,5 @@
 #include "run_headless.h"
 
-#include <cstdlib>
-#include <stdexcept>
-
 #include "app/frame_builder.h"
 #include "app/lecture_scenes.h"
 #include "app/script.h"
@@ -42,10 +39,7 @@ int run_headless(const Options& o) {
   const std::unique_ptr<GlContext> context = create_headless_context(backend);
   // GIMBAL_GL_DEBUG=1: KHR_debug reports every GL error inside the call that made it, and the run
   // stops there with the driver's message (non-zero exit) instead of at the next gl_check.
-  if (const char* debug = std::getenv("GIMBAL_GL_DEBUG"); debug && std::string(debug) == "1") {
-    if (!enable_gl_debug_output(true))
-      throw std::runtime_error("GIMBAL_GL_DEBUG=1, but this GL context has no KHR_debug");
-  }
+  enable_gl_debug_from_environment();
   Offscreen target(o.width, o.height);
   const std::shared_ptr<const FontFace> font = hud_font();
   Renderer renderer(model, font);

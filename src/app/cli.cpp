@@ -64,6 +64,8 @@ CliResult parse_cli(const std::vector<std::string>& args) {
       o.version = true;
     } else if (a == "--commands") {
       o.commands = true;
+    } else if (a == "--key-table") {
+      o.key_table = true;
     } else if (a == "--print-state") {
       o.print_state = true;
     } else if (a == "--headless") {
@@ -96,7 +98,7 @@ CliResult parse_cli(const std::vector<std::string>& args) {
       return fail("unknown option '" + a + "' (see --help)");
     }
   }
-  if (o.help || o.version || o.commands) return {o, {}};
+  if (o.help || o.version || o.commands || o.key_table) return {o, {}};
   if (o.print_state && o.script.empty()) return fail("--print-state needs --script FILE");
   if (o.print_state && o.headless) return fail("--print-state and --headless do not go together");
   if (o.headless && o.out.empty()) return fail("--headless needs --out FILE.png");

@@ -11,6 +11,7 @@ struct Options {
   bool help = false;
   bool version = false;
   bool commands = false;  // list the script commands
+  bool key_table = false;  // list the key bindings (not in --help: for tests)
   bool print_state = false;
   bool headless = false;
   std::string backend = "auto";  // auto|egl|osmesa

@@ -214,4 +214,11 @@ std::string repeating_keys() {
   return keys;
 }
 
+std::string key_table_listing() {
+  std::string out;
+  for (const KeyBinding& b : key_bindings())
+    out += key_name(b.key) + "\t" + (b.shift ? "shift" : "-") + "\t" + b.text + "\n";
+  return out;
+}
+
 }  // namespace gd

@@ -69,4 +69,9 @@ std::vector<KeyHelp> key_help();
 // The keys that repeat while held, for the help overlay: "W S A D Q E + -".
 std::string repeating_keys();
 
+// Every binding, one a line, "KEY<TAB>shift|-<TAB>TEXT" (key_name, then the script line or the
+// driver action): `gimbal-demo --key-table`, which tests read so that keys added later are
+// pressed too.
+std::string key_table_listing();
+
 }  // namespace gd

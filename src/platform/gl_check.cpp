@@ -80,6 +80,13 @@ bool enable_gl_debug_output(bool fatal) {
   return true;
 }
 
+void enable_gl_debug_from_environment() {
+  const char* debug = std::getenv("GIMBAL_GL_DEBUG");
+  if (debug == nullptr || std::string(debug) != "1") return;
+  if (!enable_gl_debug_output(true))
+    throw std::runtime_error("GIMBAL_GL_DEBUG=1, but this GL context has no KHR_debug");
+}
+
 int gl_debug_error_count() {
   return debug_errors;
 }

@@ -19,6 +19,11 @@ std::string gl_error_name(unsigned int error);
 // stops at the failing call. Returns false, installing nothing, where KHR_debug is absent.
 bool enable_gl_debug_output(bool fatal);
 
+// GIMBAL_GL_DEBUG=1 in the environment: enable_gl_debug_output(true), so that every GL error
+// stops the program inside the call that made it, with the driver's message. Throws
+// std::runtime_error when it is set and the context has no KHR_debug; does nothing when unset.
+void enable_gl_debug_from_environment();
+
 // What the callback has recorded in this process (all contexts): the number of error messages and
 // the last one ("" if none). gl_debug_reset() sets both back.
 int gl_debug_error_count();

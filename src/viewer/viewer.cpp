@@ -8,6 +8,7 @@
 #include "app/frame_builder.h"
 #include "app/session.h"
 #include "asset/gltf_loader.h"
+#include "platform/gl_check.h"
 #include "platform/glfw_window.h"
 #include "platform/png_writer.h"
 #include "viewer/frame_target.h"
@@ -32,6 +33,7 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
   // 2. Window, renderer, the framebuffer frames are drawn into.
   GlfwWindow window(o.width, o.height, "gimbal-demo");
   InputQueue input(window.handle());
+  enable_gl_debug_from_environment();  // GIMBAL_GL_DEBUG=1, as headless
   FrameTarget target(window, model, hud_font());
   ModelWatch model_watch(model_path, target, [] { glfwPostEmptyEvent(); });
   std::printf("gimbal-demo: %s; %zu lecture scenes in %s; H or F1 lists the keys\n",

@@ -148,5 +148,18 @@ TEST(Keymap, HelpRowsAreDerivedFromTheBindings) {
   EXPECT_EQ(row("P"), "screenshot (numbered)");
 }
 
+// --key-table: every binding once, in table order, so that tests can press every key.
+TEST(Keymap, KeyTableListingHasEveryBinding) {
+  const std::string t = key_table_listing();
+  size_t lines = 0;
+  for (char c : t) lines += c == '\n';
+  EXPECT_EQ(lines, key_bindings().size());
+  EXPECT_EQ(t.rfind("W\t-\tnudge x 5\n", 0), 0u) << t.substr(0, 40);
+  EXPECT_NE(t.find("\nW\tshift\tnudge x 1\n"), std::string::npos);
+  EXPECT_NE(t.find("\nM\tshift\tmode previous\n"), std::string::npos);
+  EXPECT_NE(t.find("\nP\t-\tscreenshot (numbered)\n"), std::string::npos);
+  EXPECT_NE(t.find("\nEsc\t-\tquit\n"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace gd
