@@ -139,26 +139,21 @@ void add_world(FrameData& f) {
 }
 
 
-// A nose trail as rods between its points (at most kMaxSegments, evenly thinned), with a ball
-// where it starts.
+// A nose trail as one tube through its points (at most kMaxSegments, evenly thinned), with a
+// ball where it starts and a smaller one where it ends.
 void add_trail(FrameData& f, const std::vector<glm::vec3>& pts, const glm::vec4& color,
                float radius) {
   constexpr size_t kMaxSegments = 360;
   if (pts.size() < 2) return;
   const size_t stride = (pts.size() - 1 + kMaxSegments - 1) / kMaxSegments;
-  f.items.push_back(ball(glm::mat4(1.0f), pts.front(), radius * 2.2f, color));
-  glm::vec3 from = pts.front();
-  for (size_t i = stride; ; i += stride) {
-    const glm::vec3 to = pts[std::min(i, pts.size() - 1)];
-    const float len = glm::distance(from, to);
-    if (len > 1e-6f) {
-      f.items.push_back(rod(glm::translate(glm::mat4(1.0f), from), (to - from) / len, 0.0f, len,
-                            radius, color));
-      f.items.push_back(ball(glm::mat4(1.0f), to, radius, color));
-    }
-    from = to;
+  Tube tube{{}, radius, color};
+  for (size_t i = 0;; i += stride) {
+    tube.points.push_back(pts[std::min(i, pts.size() - 1)]);
     if (i >= pts.size() - 1) break;
   }
+  f.items.push_back(ball(glm::mat4(1.0f), pts.front(), radius * 2.2f, color));
+  f.items.push_back(ball(glm::mat4(1.0f), pts.back(), radius, color));
+  f.tubes.push_back(std::move(tube));
 }
 
 void add_ghosts(FrameData& f, const DemoState& s) {

@@ -32,6 +32,14 @@ struct DrawItem {
   glm::vec4 color{1.0f};  // multiplies the mesh's own colour (white for shapes)
 };
 
+// A path drawn as one tube (the nose trails): one draw call however long the path is, where
+// a rod and a ball for each segment made thousands of small draws a frame.
+struct Tube {
+  std::vector<glm::vec3> points;  // world
+  float radius = 0.01f;
+  glm::vec4 color{1.0f};
+};
+
 struct LineVertex {
   glm::vec3 position;
   glm::vec4 color;
@@ -75,6 +83,7 @@ struct FrameData {
   glm::mat4 proj{1.0f};
   glm::vec3 light_dir{0.4f, 0.8f, 0.45f};  // towards the light, world space
   std::vector<DrawItem> items;
+  std::vector<Tube> tubes;
   std::vector<LineVertex> lines;  // GL_LINES pairs: grid and world axes
   std::vector<Label> labels;
   std::vector<HudBlock> hud;

@@ -23,4 +23,19 @@ class GpuMesh {
   GLsizei count_ = 0;
 };
 
+// A mesh whose data changes every frame (the trail tubes): one VAO with the Vertex layout of
+// GpuMesh, its buffers refilled by each draw.
+class StreamMesh {
+ public:
+  StreamMesh();
+  ~StreamMesh();
+  StreamMesh(const StreamMesh&) = delete;
+  StreamMesh& operator=(const StreamMesh&) = delete;
+
+  void draw(const Primitive& p);  // uploads p's vertices and indices, draws its triangles
+
+ private:
+  GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;
+};
+
 }  // namespace gd

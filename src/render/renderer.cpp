@@ -95,6 +95,7 @@ struct Renderer::Impl {
   std::vector<ModelPart> model_parts;
   std::vector<GLuint> model_textures;
   std::vector<std::unique_ptr<GpuMesh>> shapes;  // indexed by MeshId (Model slot empty)
+  StreamMesh tube_mesh;
 
   StreamBuffer lines{[] {
     float_attrib(kAttribPosition, 3, sizeof(LineVertex), offsetof(LineVertex, position));
@@ -182,6 +183,18 @@ struct Renderer::Impl {
     glUniform4fv(mu.color, 1, glm::value_ptr(item.color));
     glUniform1i(mu.textured, 0);
     shapes[static_cast<size_t>(item.mesh)]->draw();
+  }
+
+  // A tube is meshed in world space: identity model and normal matrices.
+  void draw_tube(const Tube& t) {
+    constexpr int kTubeSides = 16;  // as the Cylinder the rods used
+    const glm::mat4 model(1.0f);
+    const glm::mat3 normal_matrix(1.0f);
+    glUniformMatrix4fv(mu.model, 1, GL_FALSE, glm::value_ptr(model));
+    glUniformMatrix3fv(mu.normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
+    glUniform4fv(mu.color, 1, glm::value_ptr(t.color));
+    glUniform1i(mu.textured, 0);
+    tube_mesh.draw(make_tube(t.points, t.radius, kTubeSides));
   }
 
   void add_text(std::vector<HudVertex>& v, const FontAtlas& atlas, const std::string& text,
@@ -277,6 +290,8 @@ void Renderer::draw(const FrameData& frame) {
   glActiveTexture(GL_TEXTURE0);
   for (const DrawItem& item : frame.items)
     if (item.color.a >= 1.0f) r.draw_item(item);
+  for (const Tube& t : frame.tubes)
+    if (t.color.a >= 1.0f) r.draw_tube(t);
 
   // 2. Grid and world axes.
   glUseProgram(r.line.id());
@@ -293,6 +308,8 @@ void Renderer::draw(const FrameData& frame) {
   glUseProgram(r.mesh.id());
   for (const DrawItem& item : frame.items)
     if (item.color.a < 1.0f) r.draw_item(item);
+  for (const Tube& t : frame.tubes)
+    if (t.color.a < 1.0f) r.draw_tube(t);
 
   // 4. Labels and HUD on top.
   glDisable(GL_DEPTH_TEST);

@@ -100,4 +100,54 @@ Primitive make_sphere(int rings, int segments) {
   return p;
 }
 
+namespace {
+
+// A unit vector perpendicular to `t`.
+glm::vec3 any_perpendicular(const glm::vec3& t) {
+  const glm::vec3 other = std::fabs(t.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+  return glm::normalize(glm::cross(t, other));
+}
+
+std::vector<glm::vec3> distinct_points(const std::vector<glm::vec3>& path) {
+  std::vector<glm::vec3> pts;
+  for (const glm::vec3& p : path)
+    if (pts.empty() || glm::distance(pts.back(), p) > 1e-6f) pts.push_back(p);
+  return pts;
+}
+
+}  // namespace
+
+Primitive make_tube(const std::vector<glm::vec3>& path, float radius, int sides) {
+  Primitive p;
+  const std::vector<glm::vec3> pts = distinct_points(path);
+  if (pts.size() < 2 || sides < 3) return p;
+  const size_t n = pts.size();
+  glm::vec3 normal(0.0f);
+  for (size_t i = 0; i < n; ++i) {
+    // The tangent at a joint halves the bend; at the ends it is the end segment's direction.
+    const glm::vec3 in = i > 0 ? glm::normalize(pts[i] - pts[i - 1]) : glm::vec3(0.0f);
+    const glm::vec3 out = i + 1 < n ? glm::normalize(pts[i + 1] - pts[i]) : glm::vec3(0.0f);
+    glm::vec3 t = in + out;
+    t = glm::length(t) > 1e-6f ? glm::normalize(t) : (i > 0 ? in : out);
+    // Parallel transport: the last ring's normal, made perpendicular to the new tangent.
+    normal = i == 0 ? any_perpendicular(t) : normal - glm::dot(normal, t) * t;
+    if (glm::length(normal) < 1e-4f) normal = any_perpendicular(t);
+    normal = glm::normalize(normal);
+    const glm::vec3 binormal = glm::cross(t, normal);
+    for (int k = 0; k < sides; ++k) {
+      const float a = kTau * static_cast<float>(k) / static_cast<float>(sides);
+      const glm::vec3 dir = std::cos(a) * normal + std::sin(a) * binormal;
+      p.vertices.push_back({pts[i] + radius * dir, dir});
+    }
+  }
+  const auto at = [&](size_t ring, int k) {
+    return static_cast<std::uint32_t>(ring * static_cast<size_t>(sides) +
+                                      static_cast<size_t>(k % sides));
+  };
+  // Counter-clockwise seen from outside: the mesh shader's two-sided lighting keys on that.
+  for (size_t i = 0; i + 1 < n; ++i)
+    for (int k = 0; k < sides; ++k) add_quad(p, at(i, k), at(i, k + 1), at(i + 1, k + 1), at(i + 1, k));
+  return p;
+}
+
 }  // namespace gd

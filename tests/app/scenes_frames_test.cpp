@@ -2,6 +2,8 @@
 // its end, reaches the lecture's results, and its captions fit a 1280x720 frame on one line.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "app/hud.h"
 #include "app/frame_builder.h"
 #include "app/lecture_scenes.h"
@@ -156,13 +158,32 @@ TEST(Frames, NewLinesOnlyWhenTheirFlagIsOn) {
   const FrameData f = build_frame(s, *hud_font(), 640, 360);
   EXPECT_EQ(f.hud[0].lines.size(), plain + 2);
   EXPECT_EQ(f.hud[0].lines.back().text, "note");
-  EXPECT_GT(f.items.size(), plain_items + 2);
+  EXPECT_EQ(f.items.size(), plain_items + 3);  // the ghost, the trail's start and end balls
+  ASSERT_EQ(f.tubes.size(), 1u);
+  EXPECT_EQ(f.tubes[0].points, s.trail_stack);
   // A caption that does not fit is broken into lines; one that fits stays one line.
   s.caption = std::string(100, 'x') + " " + std::string(20, 'y');
   const TextMetrics m = hud_font()->metrics(28.0f);
   EXPECT_EQ(hud_caption(s, m, caption_width(1280, m)).lines.size(), 2u);
   s.caption = "short";
   EXPECT_EQ(hud_caption(s, m, caption_width(1280, m)).lines.size(), 1u);
+}
+
+// However long a trail, it is one tube of at most 361 points: a frame's draw calls and triangles
+// do not grow with it (they made the viewer's memory grow in a long session).
+TEST(Frames, ALongTrailIsOneThinnedTube) {
+  DemoState s;
+  s.trail = true;
+  for (int i = 0; i < static_cast<int>(kMaxTrailPoints); ++i)
+    s.trail_stack.push_back({std::cos(i * 0.01f), std::sin(i * 0.01f), 0.6f});
+  const size_t plain_items = build_frame(DemoState{}, *hud_font(), 640, 360).items.size();
+  const FrameData f = build_frame(s, *hud_font(), 640, 360);
+  ASSERT_EQ(f.tubes.size(), 1u);
+  EXPECT_LE(f.tubes[0].points.size(), 361u);
+  EXPECT_GE(f.tubes[0].points.size(), 300u);
+  EXPECT_EQ(f.tubes[0].points.front(), s.trail_stack.front());
+  EXPECT_EQ(f.tubes[0].points.back(), s.trail_stack.back());
+  EXPECT_EQ(f.items.size(), plain_items + 2);
 }
 
 }  // namespace

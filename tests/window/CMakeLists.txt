@@ -68,3 +68,12 @@ if(X11_FOUND)
   set_tests_properties(window.model_replaced PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
                        LABELS window)
 endif()
+
+# Three minutes of random keys in the real window (GIMBAL_SOAK_SECONDS=40 for a quick local run).
+add_test(NAME window.soak
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak.sh $<TARGET_FILE:gimbal-demo>
+                 $<TARGET_FILE:compare_png> ${CMAKE_CURRENT_BINARY_DIR}/soak
+                 ${CMAKE_CURRENT_SOURCE_DIR}/soak_start.txt
+                 3 ${CMAKE_SOURCE_DIR}/assets/scenes/03-three-orders.txt 180
+                 ${tolerance} ${max_share} ${max_mean})
+set_tests_properties(window.soak PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS "window;soak")

@@ -1,0 +1,115 @@
+#!/usr/bin/env bash
+# Soak: the real window driven for SECONDS with random keys from the whole key table (read from
+# the program, `gimbal-demo --key-table`, so keys added later are pressed too; all but Esc),
+# 20 a second, trails on at the start, lecture scenes started and left, screenshots taken, and
+# GIMBAL_GL_DEBUG=1, so any GL error stops the viewer inside the failing call. Checks: the
+# viewer runs throughout; its resident memory grows less than 5 MiB from 30 s to the end; no
+# GL error; the last screenshot, taken after keys that set a known state (HUD to its smallest,
+# then lecture scene N played to its end with Space, then P followed at once by more keys),
+# matches a headless render of that state. Prints the RSS at 30 s and at the end.
+#
+#   soak.sh DEMO COMPARE WORKDIR START_SCRIPT SCENE_NUMBER SCENE_FILE SECONDS TOLERANCE MAX_SHARE MAX_MEAN
+#
+# GIMBAL_SOAK_SECONDS overrides SECONDS (local runs: 40; the long run: 1800, see
+# tests/window/README.md); GIMBAL_SOAK_SEED repeats a run's key sequence (it prints its seed).
+set -u
+demo=$(realpath -m "$1") compare=$(realpath -m "$2") work=$(realpath -m "$3")
+start=$(realpath -m "$4") scene_number=$5 scene_file=$(realpath -m "$6")
+seconds=${GIMBAL_SOAK_SECONDS:-$7} tolerance=$8 max_share=$9 max_mean=${10}
+. "$(dirname "$0")/lib.sh"
+need Xvfb xdotool
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || fail "cannot make $work"
+[ "$seconds" -ge 40 ] || fail "a soak needs at least 40 s (memory is compared from 30 s on)"
+readonly kMaxGrowthKiB=5120
+seed=${GIMBAL_SOAK_SEED:-$(( $(date +%s) % 32768 ))}
+RANDOM=$seed
+
+# 1. The key table, as xdotool key names. A key name this list lacks fails the test: add it.
+keysym() {
+  case "$1" in
+    [A-Z]) printf '%s' "$1" | tr A-Z a-z ;;
+    [0-9] | F[0-9] | F1[0-2] | Home | End | Tab) printf '%s' "$1" ;;
+    Space) echo space ;;
+    Enter) echo Return ;;
+    Esc) echo Escape ;;
+    +) echo equal ;;  # the viewer takes '=' (unshifted '+') and keypad + as +
+    -) echo minus ;;
+    PgUp) echo Prior ;;
+    PgDn) echo Next ;;
+    *) return 1 ;;
+  esac
+}
+plain=() scenes=()
+while IFS=$'\t' read -r key shift text; do
+  sym=$(keysym "$key") || fail "no xdotool name for key '$key' (add it to keysym in soak.sh)"
+  [ "$shift" = shift ] && sym="shift+$sym"
+  case "$text" in
+    quit) ;;
+    scene* | "leave the scene" | "next scene" | "previous scene") scenes+=("$sym") ;;
+    *) plain+=("$sym") ;;
+  esac
+done < <("$demo" --key-table)
+[ ${#plain[@]} -ge 20 ] && [ ${#scenes[@]} -ge 5 ] || fail "the key table looks wrong"
+echo "soak: ${seconds} s, seed $seed, ${#plain[@]} keys + ${#scenes[@]} scene keys: ${plain[*]} ${scenes[*]}"
+
+# 2. The viewer, and its resident memory once a second.
+start_xvfb 1280x800x24
+export GIMBAL_GL_DEBUG=1
+start_demo --size 640x360 --script "$start"
+began=$(date +%s)
+( while kill -0 "$demo_pid" 2>/dev/null; do
+    echo "$(( $(date +%s) - began )) $(awk '/^VmRSS:/ { print $2 }' "/proc/$demo_pid/status" 2>/dev/null)"
+    sleep 1
+  done ) >rss.log &
+sampler=$!
+
+# 3. Random keys, ten each half second; a scene key one time in twelve, so that what a scene
+#    sets up lasts long enough to be played with.
+sent=0 shots_before=0
+while [ $(( $(date +%s) - began )) -lt "$seconds" ]; do
+  batch=()
+  for _ in 1 2 3 4 5 6 7 8 9 10; do
+    if [ $((RANDOM % 12)) -eq 0 ]; then batch+=("${scenes[RANDOM % ${#scenes[@]}]}")
+    else batch+=("${plain[RANDOM % ${#plain[@]}]}"); fi
+  done
+  alive || fail "the viewer ended during the soak, after $sent keys"
+  xdotool key --window "$wid" --delay 50 "${batch[@]}" 2>/dev/null ||
+    fail "xdotool could not send keys"
+  sent=$((sent + 10))
+  # Screenshots pile up (about one a second); keep the folder small on long runs.
+  find . -maxdepth 1 -name 'gimbal-demo-*.png' -mmin +1 -delete
+done
+rss_end=$(tail -n1 rss.log | cut -d' ' -f2)
+shots=$(grep -c '^gimbal-demo: wrote gimbal-demo-' demo.out)
+
+# 4. A known state: the HUD at its smallest (12 steps down from anywhere), lecture scene N from
+#    its start to its end (Space skips each wait, animation and step), then P and at once more
+#    keys, which must not reach the screenshot.
+rm -f gimbal-demo-*.png
+minus=() spaces=()
+for _ in $(seq 12); do minus+=(minus); done
+for _ in $(seq 60); do spaces+=(space); done
+press "${minus[@]}" "$scene_number"
+xdotool key --window "$wid" --delay 150 "${spaces[@]}" || fail "xdotool could not send Space"
+sleep 1
+press p w w w m g
+wait_for_file gimbal-demo-0001.png 30 || fail "no final screenshot"
+quit_demo
+kill "$sampler" 2>/dev/null
+
+# 5. The checks.
+grep -q "GL error\|GL_DEBUG\|KHR_debug" demo.err && fail "a GL error was reported"
+rss30=$(awk '$1 >= 30 { print $2; exit }' rss.log)
+[ -n "$rss30" ] && [ -n "$rss_end" ] || fail "no memory figures (rss.log: $(tail -n3 rss.log))"
+growth=$((rss_end - rss30))
+printf 'soak: %d keys in %d s, %d screenshots; RSS %d KiB at 30 s, %d KiB at the end: %+d KiB (limit %d)\n' \
+  "$sent" "$seconds" "$shots" "$rss30" "$rss_end" "$growth" "$kMaxGrowthKiB"
+[ "$growth" -lt "$kMaxGrowthKiB" ] || fail "resident memory grew by $growth KiB after 30 s"
+{ for _ in $(seq 12); do echo "hud smaller"; done; cat "$scene_file"; } >final.txt
+"$demo" --headless --size 640x360 --script final.txt --out final-headless.png ||
+  fail "the headless render of the final state failed"
+"$compare" gimbal-demo-0001.png final-headless.png final-diff.png --tolerance "$tolerance" \
+  --max-share "$max_share" --max-mean "$max_mean" ||
+  fail "the last screenshot differs from the headless render of the same state (final-diff.png)"
+echo "ok: the last screenshot matches the headless render of the same state"
+exit 0
