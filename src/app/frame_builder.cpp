@@ -138,7 +138,6 @@ void add_world(FrameData& f) {
   }
 }
 
-
 // A nose trail as one tube through its points (at most kMaxSegments, evenly thinned), with a
 // ball where it starts and a smaller one where it ends.
 void add_trail(FrameData& f, const std::vector<glm::vec3>& pts, const glm::vec4& color,

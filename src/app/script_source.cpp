@@ -63,7 +63,8 @@ ScriptSource read_script_source(const std::string& path) {
   for (;;) {
     const ssize_t n = ::read(f.fd, buf, sizeof buf);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) fail(src.name, std::string("cannot read script file (") + std::strerror(errno) + ")");
+    if (n < 0)
+      fail(src.name, std::string("cannot read script file (") + std::strerror(errno) + ")");
     if (n == 0) break;
     if (static_cast<long long>(src.text.size()) + n > kMaxScriptBytes) fail(src.name, too_large());
     src.text.append(buf, static_cast<size_t>(n));

@@ -146,7 +146,8 @@ Primitive make_tube(const std::vector<glm::vec3>& path, float radius, int sides)
   };
   // Counter-clockwise seen from outside: the mesh shader's two-sided lighting keys on that.
   for (size_t i = 0; i + 1 < n; ++i)
-    for (int k = 0; k < sides; ++k) add_quad(p, at(i, k), at(i, k + 1), at(i + 1, k + 1), at(i + 1, k));
+    for (int k = 0; k < sides; ++k)
+      add_quad(p, at(i, k), at(i, k + 1), at(i + 1, k + 1), at(i + 1, k));
   return p;
 }
 

@@ -17,7 +17,8 @@ std::string RenderLimits::why(int side) const {
   if (max_renderbuffer > 0 && max_renderbuffer == side)
     return "GL_MAX_RENDERBUFFER_SIZE " + std::to_string(side);
   if (max_texture > 0 && max_texture == side) return "GL_MAX_TEXTURE_SIZE " + std::to_string(side);
-  if (max_viewport > 0 && max_viewport == side) return "GL_MAX_VIEWPORT_DIMS " + std::to_string(side);
+  if (max_viewport > 0 && max_viewport == side)
+    return "GL_MAX_VIEWPORT_DIMS " + std::to_string(side);
   return "at most " + std::to_string(side) + " pixels a side";
 }
 

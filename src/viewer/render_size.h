@@ -15,7 +15,7 @@ struct RenderLimits {
   int max_texture = 0;
   int max_viewport = 0;
   int cap = 0;
-  int max_side() const;  // the smallest limit; "no limit" is INT_MAX
+  int max_side() const;             // the smallest limit; "no limit" is INT_MAX
   std::string why(int side) const;  // "GL_MAX_RENDERBUFFER_SIZE 8192", ... (the one that binds)
 };
 

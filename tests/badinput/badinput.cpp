@@ -141,8 +141,8 @@ struct Places {
 
 std::string expand(std::string s, const Places& p) {
   const std::pair<const char*, const std::string*> names[] = {
-      {"@OUTDIR", &p.outdir}, {"@OUT", &p.out}, {"@IN", &p.in}, {"@BLOCKED", &p.blocked},
-      {"@WORK", &p.work}, {"@FULL", &p.full}};
+      {"@OUTDIR", &p.outdir},   {"@OUT", &p.out},   {"@IN", &p.in},
+      {"@BLOCKED", &p.blocked}, {"@WORK", &p.work}, {"@FULL", &p.full}};
   for (const auto& [key, value] : names) {
     for (size_t at = s.find(key); at != std::string::npos; at = s.find(key, at + value->size()))
       s.replace(at, std::strlen(key), *value);
@@ -250,7 +250,8 @@ class FullDisk {
     const int err = errno;
     if (fd >= 0) close(fd);
     if (fd < 0 || n >= 0 || err != ENOSPC)
-      throw std::runtime_error(dir_.string() + ": could not fill the tmpfs (" + std::strerror(err) + ")");
+      throw std::runtime_error(dir_.string() + ": could not fill the tmpfs (" + std::strerror(err) +
+                               ")");
   }
   ~FullDisk() {
     if (mounted_) umount2(dir_.c_str(), MNT_DETACH);
@@ -469,8 +470,8 @@ std::string markdown(const std::vector<Row>& rows) {
       "offset, `text:` is the whole file with C escapes; the base files are in\n"
       "`tests/badinput/inputs/`), `@OUT` is `out.png` in an empty folder `@OUTDIR` (also the working\n"
       "folder), `@BLOCKED` is a regular file (so nothing can be created below it, even by root),\n"
-      "`@FULL` a folder on a 64 KiB tmpfs filled to its last block (rows with it need root to mount\n"
-      "it and are skipped, with the reason, elsewhere).\n"
+      "`@FULL` a folder on a 64 KiB tmpfs filled to its last block (rows with it need root to\n"
+      "mount it and are skipped, with the reason, elsewhere).\n"
       "A file `indices.bin` sits one folder above `@IN`, so a `..` URI is refused, not missing.\n\n"
       "| # | case | what is wrong | input | arguments | exit | stderr contains |\n"
       "|---|------|---------------|-------|-----------|------|-----------------|\n";

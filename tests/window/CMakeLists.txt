@@ -70,10 +70,20 @@ if(X11_FOUND)
 endif()
 
 # Three minutes of random keys in the real window (GIMBAL_SOAK_SECONDS=40 for a quick local run).
+# Under the sanitizers it runs one minute, for what ASan and UBSan find; resident memory is not
+# compared there, since ASan's quarantine holds freed memory on purpose.
+set(soak_seconds 180)
+set(soak_env "")
+if(GIMBAL_SANITIZE)
+  set(soak_seconds 60)
+  set(soak_env ENVIRONMENT
+      "GIMBAL_SOAK_NO_MEMORY_CHECK=AddressSanitizer keeps freed memory in its quarantine")
+endif()
 add_test(NAME window.soak
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak.sh $<TARGET_FILE:gimbal-demo>
                  $<TARGET_FILE:compare_png> ${CMAKE_CURRENT_BINARY_DIR}/soak
                  ${CMAKE_CURRENT_SOURCE_DIR}/soak_start.txt
-                 3 ${CMAKE_SOURCE_DIR}/assets/scenes/03-three-orders.txt 180
+                 3 ${CMAKE_SOURCE_DIR}/assets/scenes/03-three-orders.txt ${soak_seconds}
                  ${tolerance} ${max_share} ${max_mean})
-set_tests_properties(window.soak PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS "window;soak")
+set_tests_properties(window.soak PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS "window;soak"
+                     ${soak_env})

@@ -11,7 +11,9 @@
 #   soak.sh DEMO COMPARE WORKDIR START_SCRIPT SCENE_NUMBER SCENE_FILE SECONDS TOLERANCE MAX_SHARE MAX_MEAN
 #
 # GIMBAL_SOAK_SECONDS overrides SECONDS (local runs: 40; the long run: 1800, see
-# tests/window/README.md); GIMBAL_SOAK_SEED repeats a run's key sequence (it prints its seed).
+# tests/window/README.md); GIMBAL_SOAK_SEED repeats a run's key sequence (it prints its seed);
+# GIMBAL_SOAK_NO_MEMORY_CHECK=REASON reports the memory figures without judging them (the
+# sanitizer build).
 set -u
 demo=$(realpath -m "$1") compare=$(realpath -m "$2") work=$(realpath -m "$3")
 start=$(realpath -m "$4") scene_number=$5 scene_file=$(realpath -m "$6")
@@ -63,52 +65,71 @@ began=$(date +%s)
   done ) >rss.log &
 sampler=$!
 
-# 3. Random keys, ten each half second; a scene key one time in twelve, so that what a scene
-#    sets up lasts long enough to be played with.
+# 3. Random keys, twenty a batch (30 ms apart, so with xdotool's own start about 20 a second);
+#    a scene key one time in twelve, so that what a scene sets up lasts long enough to be played
+#    with.
 sent=0 shots_before=0
 while [ $(( $(date +%s) - began )) -lt "$seconds" ]; do
   batch=()
-  for _ in 1 2 3 4 5 6 7 8 9 10; do
+  for _ in $(seq 20); do
     if [ $((RANDOM % 12)) -eq 0 ]; then batch+=("${scenes[RANDOM % ${#scenes[@]}]}")
     else batch+=("${plain[RANDOM % ${#plain[@]}]}"); fi
   done
   alive || fail "the viewer ended during the soak, after $sent keys"
-  xdotool key --window "$wid" --delay 50 "${batch[@]}" 2>/dev/null ||
+  xdotool key --window "$wid" --delay 30 "${batch[@]}" 2>/dev/null ||
     fail "xdotool could not send keys"
-  sent=$((sent + 10))
+  sent=$((sent + 20))
   # Screenshots pile up (about one a second); keep the folder small on long runs.
-  find . -maxdepth 1 -name 'gimbal-demo-*.png' -mmin +1 -delete
+  [ $((sent % 400)) -eq 0 ] && find . -maxdepth 1 -name 'gimbal-demo-*.png' -mmin +1 -delete
 done
-rss_end=$(tail -n1 rss.log | cut -d' ' -f2)
-shots=$(grep -c '^gimbal-demo: wrote gimbal-demo-' demo.out)
+ended=$(( $(date +%s) - began ))
+shots=$(grep -c '^gimbal-demo: wrote ' demo.out)
 
 # 4. A known state: the HUD at its smallest (12 steps down from anywhere), lecture scene N from
 #    its start to its end (Space skips each wait, animation and step), then P and at once more
 #    keys, which must not reach the screenshot.
-rm -f gimbal-demo-*.png
 minus=() spaces=()
 for _ in $(seq 12); do minus+=(minus); done
 for _ in $(seq 60); do spaces+=(space); done
 press "${minus[@]}" "$scene_number"
 xdotool key --window "$wid" --delay 150 "${spaces[@]}" || fail "xdotool could not send Space"
 sleep 1
+wrote=$(grep -c '^gimbal-demo: wrote ' demo.out)
 press p w w w m g
-wait_for_file gimbal-demo-0001.png 30 || fail "no final screenshot"
+for _ in $(seq 600); do
+  [ "$(grep -c '^gimbal-demo: wrote ' demo.out)" -gt "$wrote" ] && break
+  alive || break
+  sleep 0.05
+done
+final=$(grep '^gimbal-demo: wrote ' demo.out | sed -n "$((wrote + 1))s/^gimbal-demo: wrote //p")
+[ -n "$final" ] && [ -f "$final" ] || fail "no final screenshot"
+mv "$final" final-window.png
 quit_demo
 kill "$sampler" 2>/dev/null
 
 # 5. The checks.
 grep -q "GL error\|GL_DEBUG\|KHR_debug" demo.err && fail "a GL error was reported"
-rss30=$(awk '$1 >= 30 { print $2; exit }' rss.log)
+# RSS moves by a few MiB from frame to frame (screenshot buffers, llvmpipe's per-frame memory), so
+# each end is the median of ten one-second samples: 30 to 40 s, and the last ten of the random
+# keys. A leak shows as a steady rise between them.
+median() { awk -v a="$1" -v b="$2" '$1 >= a && $1 < b && $2 != "" { print $2 }' rss.log |
+  sort -n | awk '{ v[NR] = $1 } END { if (NR) print v[int((NR + 1) / 2)] }'; }
+rss30=$(median 30 40)
+rss_end=$(median $((ended - 10)) "$ended")
+rss_max=$(awk -v e="$ended" '$1 >= 30 && $1 < e && $2 > m { m = $2 } END { print m + 0 }' rss.log)
 [ -n "$rss30" ] && [ -n "$rss_end" ] || fail "no memory figures (rss.log: $(tail -n3 rss.log))"
 growth=$((rss_end - rss30))
-printf 'soak: %d keys in %d s, %d screenshots; RSS %d KiB at 30 s, %d KiB at the end: %+d KiB (limit %d)\n' \
-  "$sent" "$seconds" "$shots" "$rss30" "$rss_end" "$growth" "$kMaxGrowthKiB"
-[ "$growth" -lt "$kMaxGrowthKiB" ] || fail "resident memory grew by $growth KiB after 30 s"
+printf 'soak: %d keys in %d s (%d a second), %d screenshots; RSS (median of 10 s) %d KiB at 30 s, %d KiB at the end: %+d KiB (limit %d); highest after 30 s %d KiB\n' \
+  "$sent" "$ended" $((sent / ended)) "$shots" "$rss30" "$rss_end" "$growth" "$kMaxGrowthKiB" "$rss_max"
+if [ -n "${GIMBAL_SOAK_NO_MEMORY_CHECK:-}" ]; then
+  echo "soak: memory growth not checked here: $GIMBAL_SOAK_NO_MEMORY_CHECK"
+else
+  [ "$growth" -lt "$kMaxGrowthKiB" ] || fail "resident memory grew by $growth KiB after 30 s"
+fi
 { for _ in $(seq 12); do echo "hud smaller"; done; cat "$scene_file"; } >final.txt
 "$demo" --headless --size 640x360 --script final.txt --out final-headless.png ||
   fail "the headless render of the final state failed"
-"$compare" gimbal-demo-0001.png final-headless.png final-diff.png --tolerance "$tolerance" \
+"$compare" final-window.png final-headless.png final-diff.png --tolerance "$tolerance" \
   --max-share "$max_share" --max-mean "$max_mean" ||
   fail "the last screenshot differs from the headless render of the same state (final-diff.png)"
 echo "ok: the last screenshot matches the headless render of the same state"

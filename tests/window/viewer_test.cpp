@@ -145,7 +145,8 @@ TEST_F(Screenshots, FileWatchReportsAReplacedAndARemovedFile) {
   const std::string path = (dir_ / "model.glb").string();
   std::ofstream(path) << "first";
   std::atomic<int> wakes{0};
-  FileWatch w(path, [&] { ++wakes; }, 0.02);
+  FileWatch w(
+      path, [&] { ++wakes; }, 0.02);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   EXPECT_EQ(w.take(), FileWatch::Change::None);  // untouched: nothing to report
   std::ofstream(dir_ / "new.glb") << "second, longer";
