@@ -10,6 +10,7 @@
 #include "app/data_paths.h"
 #include "app/frame_builder.h"
 #include "app/layout.h"
+#include "app/keymap.h"
 #include "app/script.h"
 #include "app/state.h"
 #include "platform/heap.h"
@@ -62,6 +63,10 @@ int main(int argc, char** argv) {
   }
   if (o.commands) {
     std::fputs(gd::verb_listing().c_str(), stdout);
+    return 0;
+  }
+  if (o.key_table) {
+    std::fputs(gd::key_table_listing().c_str(), stdout);
     return 0;
   }
   if (o.version) {

@@ -15,6 +15,7 @@ add_library(gimbal_app STATIC
   lecture_geometry.cpp
   lecture_scenes.cpp
   script.cpp
+  script_source.cpp
   session.cpp
   stage.cpp
   state.cpp

@@ -111,6 +111,8 @@ CliResult parse_cli(const std::vector<std::string>& args) {
       o.version = true;
     } else if (a == "--commands") {
       o.commands = true;
+    } else if (a == "--key-table") {
+      o.key_table = true;
     } else if (a == "--print-state") {
       o.print_state = true;
     } else if (a == "--print-layout") {
@@ -153,7 +155,7 @@ CliResult parse_cli(const std::vector<std::string>& args) {
       return fail("unknown option '" + a + "' (see --help)");
     }
   }
-  if (o.help || o.version || o.commands) return {o, {}};
+  if (o.help || o.version || o.commands || o.key_table) return {o, {}};
   if (o.scene && !o.script.empty()) return fail("--scene and --script do not go together");
   if (o.print_state && o.script.empty() && !o.scene)
     return fail("--print-state needs --script FILE (or --scene N)");

@@ -212,7 +212,9 @@ Window window_panels(const DemoState& s, const FontFace& font, const Overlay& ov
 }
 
 // One view: the status line and the side panels go right of the HUD (or the help), so the view
-// (and its HUD) is placed first without them, then again around them.
+// (and its HUD) is placed first without them. A status line that meets nothing placed leaves the
+// stage where it was (a message appearing must not move the aircraft); otherwise, and for the
+// side panels, the view is placed again around them.
 FrameData single_view(Window& w) {
   FrameData f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0),
                            w.bottom_reserve, "");
@@ -221,13 +223,17 @@ FrameData single_view(Window& w) {
     for (const NamedRect& p : f.panels) left = std::max(left, p.rect.z);
     for (const NamedRect& p : w.over.panels) if (p.name == "help") left = std::max(left, p.rect.z);
     float top = 0.0f;
+    bool reframe = w.s.forms || w.s.vector;
     if (!w.overlay.status.empty()) {
       add_panel(w.over, status_block(w.overlay, w.font, w.t, w.width, w.height, left), "status");
+      const Rect status = Rect::of(w.over.panels.back().rect).inset(-w.margin);
       top = w.over.panels.back().rect.w;
+      for (const NamedRect& p : f.placed) reframe |= status.meets(Rect::of(p.rect));
     }
     w.add_side_panels(left, top, false);
-    f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0),
-                   w.bottom_reserve, "");
+    if (reframe)
+      f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0),
+                     w.bottom_reserve, "");
   }
   for (const HudBlock& b : w.over.hud) f.hud.push_back(b);
   for (const NamedRect& p : w.over.panels) f.panels.push_back(p);

@@ -40,11 +40,11 @@ std::string number(double v) {
 KeyBinding bind(Key key, bool shift, bool repeats, const std::string& line, const char* group) {
   const ParsedLine p = parse_line(line);
   if (!p.command()) throw std::logic_error("key table: '" + line + "': " + p.error);
-  return {key, shift, repeats, false, line, *p.command(), group};
+  return {key, shift, repeats, false, false, line, *p.command(), group};
 }
 
 KeyBinding act(Key key, bool shift, const DriverAction& a, const char* group) {
-  return {key, shift, false, false, describe(a), a, group};
+  return {key, shift, false, false, false, describe(a), a, group};
 }
 
 DriverAction action(DriverAction::Kind kind, int scene = 0, int step = 0) {
@@ -120,7 +120,9 @@ std::vector<KeyBinding> make_table() {
   t.push_back(bind(Key::Period, false, false, "blank toggle", "black screen (remote)"));
   t.push_back(bind(Key::H, false, false, "help toggle", "this help"));
   t.push_back(bind(Key::F1, false, false, "help toggle", "this help"));
-  t.push_back(act(Key::Escape, false, action(Kind::Quit), "close the window"));
+  KeyBinding quit = act(Key::Escape, false, action(Kind::Quit), "close the window");
+  quit.on_release = true;
+  t.push_back(quit);
   return t;
 }
 
@@ -157,7 +159,7 @@ const std::vector<KeyBinding>& key_bindings() {
   return table;
 }
 
-std::optional<Input> map_key(Key key, Mods mods, bool repeat) {
+std::optional<Input> map_key(Key key, Mods mods, KeyEvent event) {
   const KeyBinding* found = nullptr;
   for (const KeyBinding& b : key_bindings()) {
     if (b.key != key) continue;
@@ -167,8 +169,10 @@ std::optional<Input> map_key(Key key, Mods mods, bool repeat) {
     }
     if (!b.shift && !found) found = &b;
   }
+  if (!found) return std::nullopt;
+  if (found->on_release != (event == KeyEvent::Release)) return std::nullopt;
   // Only turning keys and HUD size repeat: a held toggle would flicker.
-  if (!found || (repeat && !found->repeats)) return std::nullopt;
+  if (event == KeyEvent::Repeat && !found->repeats) return std::nullopt;
   return found->input;
 }
 
@@ -221,6 +225,13 @@ std::string repeating_keys() {
   for (const KeyBinding& b : key_bindings())
     if (b.repeats && !b.shift) keys += (keys.empty() ? "" : " ") + key_name(b.key);
   return keys;
+}
+
+std::string key_table_listing() {
+  std::string out;
+  for (const KeyBinding& b : key_bindings())
+    out += key_name(b.key) + "\t" + (b.shift ? "shift" : "-") + "\t" + b.text + "\n";
+  return out;
 }
 
 }  // namespace gd

@@ -18,6 +18,7 @@ enum class Key {
   A, B, C, D, E, F, G, H, I, J, K, L, M, N, O, P, Q, R, S, T, U, V, W, X, Y, Z,
   Num0, Num1, Num2, Num3, Num4, Num5, Num6, Num7, Num8, Num9,
   Space, Enter, Escape, Tab, Minus, Plus, F1, Home, PageUp, PageDown, Period,
+  Count  // not a key: the number of them
 };
 std::string key_name(Key k);  // "W", "Space", "Esc", "+", ...
 
@@ -42,6 +43,7 @@ struct KeyBinding {
   bool shift = false;    // with Shift held
   bool repeats = false;  // a key held down repeats it
   bool fine = false;     // a finer step of the same key without Shift (shown beside it)
+  bool on_release = false;  // acts when the key is let go, not when it goes down
   std::string text;      // the script line, or the driver action described
   Input input;
   const char* group = "";  // the help row it is listed in (one row a group)
@@ -49,10 +51,14 @@ struct KeyBinding {
 // The key table, in the order the help overlay shows it.
 const std::vector<KeyBinding>& key_bindings();
 
-// The input for a key press, or nullopt when the key does nothing. `repeat` is a press the
-// keyboard repeats while the key is held. A shifted key with no binding of its own does what the
-// key does without Shift.
-std::optional<Input> map_key(Key key, Mods mods, bool repeat);
+// Press: the key went down; Repeat: the keyboard repeats it while held; Release: it was let go
+// after a press this window saw.
+enum class KeyEvent { Press, Repeat, Release };
+// The input for a key event, or nullopt when the event does nothing. A shifted key with no
+// binding of its own does what the key does without Shift. Esc acts on release: a window that
+// opens while Esc is still held (a key stuck down after the previous window closed on its press
+// repeats into the new one) must not close at once.
+std::optional<Input> map_key(Key key, Mods mods, KeyEvent event);
 
 // Mouse drag by (dx, dy) screen pixels, x right and y down: orbit the camera.
 Command drag_command(double dx, double dy);
@@ -68,5 +74,10 @@ struct KeyHelp {
 std::vector<KeyHelp> key_help();
 // The keys that repeat while held, for the help overlay: "W S A D Q E + -".
 std::string repeating_keys();
+
+// Every binding, one a line, "KEY<TAB>shift|-<TAB>TEXT" (key_name, then the script line or the
+// driver action): `gimbal-demo --key-table`, which tests read so that keys added later are
+// pressed too.
+std::string key_table_listing();
 
 }  // namespace gd

@@ -67,8 +67,10 @@ MeshPass::MeshPass(const Model& model) {
   // Lines use the plain layout (position, normal), so they share the shapes' vertex code too.
   glGenVertexArrays(1, &line_vao_);
   glGenBuffers(1, &line_vbo_);
+  glGenBuffers(1, &line_ibo_);
   glBindVertexArray(line_vao_);
   glBindBuffer(GL_ARRAY_BUFFER, line_vbo_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, line_ibo_);  // the VAO's: tubes are indexed
   const GLsizei stride = MeshLayout{}.stride();
   glEnableVertexAttribArray(kAttribPosition);
   glVertexAttribPointer(kAttribPosition, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
@@ -81,6 +83,7 @@ MeshPass::MeshPass(const Model& model) {
 MeshPass::~MeshPass() {
   for (GLuint t : textures_) glDeleteTextures(1, &t);
   glDeleteBuffers(1, &line_vbo_);
+  glDeleteBuffers(1, &line_ibo_);
   glDeleteVertexArrays(1, &line_vao_);
 }
 
@@ -181,11 +184,44 @@ void MeshPass::draw_lines(const FrameData& frame) {
   glBindVertexArray(0);
 }
 
+// Each trail is one tube, meshed in world space and drawn in one call (a rod and a ball a
+// segment made thousands of small draws a frame).
+void MeshPass::draw_tubes(const FrameData& frame, bool translucent) {
+  constexpr int kTubeSides = 16;  // as the cylinder of the axles
+  for (const Tube& t : frame.tubes) {
+    if ((t.color.a < 1.0f) != translucent) continue;
+    const Primitive tube = make_tube(t.points, t.radius, kTubeSides);
+    if (tube.indices.empty()) continue;
+    line_data_.clear();
+    for (const Vertex& v : tube.vertices)
+      line_data_.insert(line_data_.end(), {v.position.x, v.position.y, v.position.z, v.normal.x,
+                                           v.normal.y, v.normal.z});
+    glBindVertexArray(line_vao_);
+    bound_ = nullptr;
+    glBindBuffer(GL_ARRAY_BUFFER, line_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(line_data_.size() * sizeof(float)),
+                 line_data_.data(), GL_STREAM_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(tube.indices.size() * sizeof(std::uint32_t)),
+                 tube.indices.data(), GL_STREAM_DRAW);
+    const MeshProgram& p = use(MeshLayout{});
+    const glm::mat4 id(1.0f);
+    const glm::mat3 nm(1.0f);
+    glUniformMatrix4fv(p.model, 1, GL_FALSE, glm::value_ptr(id));
+    if (p.normal_matrix >= 0) glUniformMatrix3fv(p.normal_matrix, 1, GL_FALSE, glm::value_ptr(nm));
+    glUniform4fv(p.color, 1, glm::value_ptr(t.color));
+    set_culling(false, GL_CCW);  // open ends: the inside may show
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(tube.indices.size()), GL_UNSIGNED_INT,
+                   nullptr);
+  }
+}
+
 void MeshPass::draw(const FrameData& frame, bool translucent) {
   begin(frame, translucent, false);
   glActiveTexture(GL_TEXTURE0);
   for (const DrawItem& item : frame.items)
     if ((item.color.a < 1.0f) == translucent) draw_item(item, translucent);
+  draw_tubes(frame, translucent);
   set_culling(false, GL_CCW);
   glFrontFace(GL_CCW);
   front_ = GL_CCW;

@@ -40,12 +40,15 @@ class MeshPass {
   void begin(const FrameData& frame, bool translucent, bool unlit);
   void set_culling(bool on, GLenum front);
   void draw_item(const DrawItem& item, bool translucent);
+  void draw_tubes(const FrameData& frame, bool translucent);
 
   MeshPrograms programs_;
   std::vector<MeshBuffer> buffers_;  // [0]: the shapes, by MeshId - 1; then the model's layouts
   std::vector<Part> model_parts_;    // in the model's order
   std::vector<GLuint> textures_;
-  GLuint line_vao_ = 0, line_vbo_ = 0;  // streamed: position and an unused normal per vertex
+  // Streamed each frame: lines (position and an unused normal per vertex), and the trails' tubes
+  // (position and normal, indexed by line_ibo_).
+  GLuint line_vao_ = 0, line_vbo_ = 0, line_ibo_ = 0;
   std::vector<float> line_data_;
 
   // Per draw() call: what is bound, so that nothing is set twice.

@@ -57,7 +57,13 @@ void float_attrib(GLuint loc, GLint n, GLsizei stride, size_t offset) {
 struct FontTexture {
   FontAtlas atlas;
   GLuint texture = 0;
+  unsigned long long used = 0;  // the last frame drawn with it
 };
+
+// Atlases kept for text sizes not drawn in the current frame. A frame uses a handful of sizes,
+// but +/- and window resizes reach new ones all lecture long: unbounded, the atlases grew the
+// viewer's memory by about 0.4 MiB a size (window.soak).
+constexpr size_t kKeptAtlases = 8;
 
 }  // namespace
 
@@ -85,11 +91,29 @@ struct Renderer::Impl {
     for (auto& [size, f] : fonts) glDeleteTextures(1, &f->texture);
   }
 
+  unsigned long long frame_number = 0;
+
+  // The least recently drawn atlas goes, never one the current frame uses.
+  void evict_unused_atlas() {
+    auto oldest = fonts.end();
+    for (auto it = fonts.begin(); it != fonts.end(); ++it)
+      if (it->second->used != frame_number &&
+          (oldest == fonts.end() || it->second->used < oldest->second->used))
+        oldest = it;
+    if (oldest == fonts.end()) return;
+    glDeleteTextures(1, &oldest->second->texture);
+    fonts.erase(oldest);
+  }
+
   FontTexture& font(float em_px) {
     const int key = baked_em_px(em_px);
     auto it = fonts.find(key);
-    if (it != fonts.end()) return *it->second;
-    auto f = std::make_unique<FontTexture>(FontTexture{FontAtlas(*face, em_px), 0});
+    if (it != fonts.end()) {
+      it->second->used = frame_number;
+      return *it->second;
+    }
+    if (fonts.size() >= kKeptAtlases) evict_unused_atlas();
+    auto f = std::make_unique<FontTexture>(FontTexture{FontAtlas(*face, em_px), 0, frame_number});
     glGenTextures(1, &f->texture);
     glBindTexture(GL_TEXTURE_2D, f->texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -200,8 +224,11 @@ Renderer::Renderer(const Model& model, std::shared_ptr<const FontFace> font)
 
 Renderer::~Renderer() = default;
 
+size_t Renderer::text_atlases() const { return impl_->fonts.size(); }
+
 void Renderer::draw(const FrameData& frame) {
   Impl& r = *impl_;
+  ++r.frame_number;
   glViewport(frame.x, frame.y, frame.width, frame.height);
   // The scissor keeps the clear inside this viewport (the other half of a split view stays).
   if (frame.clear_first) {

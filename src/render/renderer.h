@@ -23,6 +23,8 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   void draw(const FrameData& frame);
+  // Text sizes baked into atlases now: those of the last frame, and at most a few more.
+  size_t text_atlases() const;
 
  private:
   struct Impl;

@@ -4,9 +4,13 @@
 add_library(gimbal_viewer STATIC
   ${CMAKE_SOURCE_DIR}/src/platform/glfw_window.cpp
   frame_clock.cpp
+  ${CMAKE_SOURCE_DIR}/src/platform/x11_display_lost.cpp
+  file_watch.cpp
+  frame_target.cpp
   glfw_input.cpp
+  model_watch.cpp
+  render_size.cpp
   screenshot.cpp
-  script_watch.cpp
   viewer.cpp)
 target_include_directories(gimbal_viewer PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(gimbal_viewer
@@ -14,3 +18,7 @@ target_link_libraries(gimbal_viewer
   PRIVATE PkgConfig::GLFW gimbal_warnings)
 # GLFW must not pull in a GL header: glad provides GL.
 target_compile_definitions(gimbal_viewer PRIVATE GLFW_INCLUDE_NONE PUBLIC GIMBAL_HAVE_GLFW=1)
+if(X11_FOUND)
+  target_link_libraries(gimbal_viewer PRIVATE PkgConfig::X11)
+  target_compile_definitions(gimbal_viewer PRIVATE GIMBAL_HAVE_X11=1)
+endif()

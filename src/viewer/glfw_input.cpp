@@ -79,9 +79,20 @@ bool InputQueue::take_redraw() {
 }
 
 void InputQueue::on_key(GLFWwindow* w, int key, int /*scancode*/, int action, int mods) {
-  if (action == GLFW_RELEASE) return;
-  const auto c = map_key(key_from_glfw(key), mods_from_glfw(mods), action == GLFW_REPEAT);
-  if (c) queue_of(w)->queue_.push_back(*c);
+  InputQueue* q = queue_of(w);
+  const Key k = key_from_glfw(key);
+  const size_t i = static_cast<size_t>(k);
+  KeyEvent event = KeyEvent::Press;
+  if (action == GLFW_RELEASE) {
+    // Only a release whose press this window saw: a key held while the window opened does not act.
+    if (!q->down_[i]) return;
+    event = KeyEvent::Release;
+  } else if (action == GLFW_REPEAT) {
+    event = KeyEvent::Repeat;
+  }
+  q->down_[i] = action != GLFW_RELEASE;
+  const auto c = map_key(k, mods_from_glfw(mods), event);
+  if (c) q->queue_.push_back(*c);
 }
 
 void InputQueue::on_button(GLFWwindow* w, int button, int action, int /*mods*/) {

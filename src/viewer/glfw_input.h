@@ -1,6 +1,7 @@
 // GLFW events -> inputs (commands and driver actions), through app/keymap.h. The only file that knows GLFW key codes.
 #pragma once
 
+#include <bitset>
 #include <vector>
 
 #include "app/keymap.h"
@@ -40,6 +41,7 @@ class InputQueue {
   std::vector<Input> queue_;
   bool redraw_ = true;
   bool dragging_ = false;
+  std::bitset<static_cast<size_t>(Key::Count)> down_;  // keys whose press this window saw
   double last_x_ = 0.0, last_y_ = 0.0;
 };
 

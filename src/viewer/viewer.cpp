@@ -1,7 +1,6 @@
 #include "viewer/viewer.h"
 
 #include <GLFW/glfw3.h>
-#include <glad/gl.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -13,14 +12,16 @@
 #include "app/session.h"
 #include "asset/gltf_loader.h"
 #include "platform/gl_check.h"
+#include "platform/heap.h"
 #include "platform/glfw_window.h"
 #include "platform/offscreen.h"
 #include "platform/png_writer.h"
 #include "render/renderer.h"
 #include "viewer/frame_clock.h"
 #include "viewer/glfw_input.h"
-#include "viewer/screenshot.h"
-#include "viewer/script_watch.h"
+#include "viewer/file_watch.h"
+#include "viewer/frame_target.h"
+#include "viewer/model_watch.h"
 
 namespace gd {
 
@@ -28,57 +29,7 @@ namespace {
 
 constexpr double kMessageSeconds = 4.0;  // how long a passing message stays
 constexpr double kNoteSeconds = 2.5;     // how long a key's note ("frame: local") stays
-constexpr double kWatchSeconds = 0.25;   // how often the --script file is looked at
 constexpr double kMaxFrameGap = 0.25;    // longer stalls do not make an animation jump ahead
-
-// Draws frames straight into the window's back buffer, and screenshots into an offscreen
-// framebuffer of the same pixel size (made at the first screenshot) that is read back. Both are
-// the same frames through the same renderer, so the window shows the pixels a screenshot (or
-// --headless) writes. (Drawing every frame offscreen and copying it to the window cost llvmpipe
-// as much as the frame itself: a 9 ms glBlitFramebuffer in a 22 ms frame at 1280x720 under Xvfb.)
-class FrameTarget {
- public:
-  FrameTarget(Renderer& renderer, const FontFace& font, int width, int height)
-      : renderer_(renderer), font_(font) {
-    resize(width, height);
-  }
-
-  void resize(int width, int height) {
-    width_ = std::max(1, width);
-    height_ = std::max(1, height);
-  }
-  int width() const { return width_; }
-  int height() const { return height_; }
-
-  void present(GlfwWindow& window, const DemoState& s, const Overlay& overlay) {
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    draw(s, overlay);
-    gl_check("drawing a frame");
-    window.swap_buffers();
-  }
-
-  // RGBA, rows bottom-up.
-  std::vector<std::uint8_t> shoot(const DemoState& s, const Overlay& overlay) {
-    if (!shot_) shot_ = std::make_unique<Offscreen>(width_, height_);
-    shot_->resize(width_, height_);  // binds it
-    draw(s, overlay);
-    gl_check("drawing a screenshot");
-    std::vector<std::uint8_t> rgba = shot_->read_rgba();
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    return rgba;
-  }
-
- private:
-  void draw(const DemoState& s, const Overlay& overlay) {
-    glViewport(0, 0, width_, height_);
-    for (const FrameData& f : build_frames(s, font_, width_, height_, overlay)) renderer_.draw(f);
-  }
-
-  Renderer& renderer_;
-  const FontFace& font_;
-  int width_ = 1, height_ = 1;
-  std::unique_ptr<Offscreen> shot_;
-};
 
 // GIMBAL_FRAME_STATS=1: when an animation ends, print how many frames it presented and how
 // evenly (tests/bench/run_benchmarks.sh reads this).
@@ -106,7 +57,8 @@ class FrameReport {
 // time passes, right after a frame the loop only polls (with vsync the swap already waited for
 // the display, and the next refresh needs the next frame now); otherwise it sleeps until the next
 // tick is due on the tick grid, not a full tick after the frame.
-// `wake_by` (> 0): wake by then at the latest (a message expires, the script file is looked at).
+// `wake_by` (> 0): wake by then at the latest (a message expires). Files watched wake the loop
+// themselves (glfwPostEmptyEvent).
 void wait_for_events(bool needs_time, bool presented, const FrameClock& clock, double wake_by) {
   const double now = glfwGetTime();
   if (needs_time) {
@@ -127,11 +79,18 @@ void wait_for_events(bool needs_time, bool presented, const FrameClock& clock, d
 // notes), the script file watched for edits, and the clock that hands out script time.
 class Viewer {
  public:
-  Viewer(const Options& o, Session& session, GlfwWindow& window, Renderer& renderer,
-         const FontFace& font)
-      : session_(session), window_(window), input_(window.handle()), watch_(o.script),
-        target_(renderer, font, 1, 1), clock_(kTicksPerSecond, kMaxFrameGap) {
+  Viewer(const Options& o, const std::string& model_path, const Model& model, Session& session,
+         GlfwWindow& window)
+      : session_(session),
+        window_(window),
+        input_(window.handle()),
+        target_(window, model, hud_font()),
+        model_watch_(model_path, target_, [] { glfwPostEmptyEvent(); }),
+        clock_(kTicksPerSecond, kMaxFrameGap) {
     overlay_.scenes = session.scene_titles();
+    if (!o.script.empty())
+      script_watch_ = std::make_unique<FileWatch>(o.script, [] { glfwPostEmptyEvent(); });
+    script_path_ = o.script;
   }
 
   void run() {
@@ -163,25 +122,37 @@ class Viewer {
 
   // The state drawn without the viewer's own status lines, read back, written.
   void screenshot(const DemoState& s, const std::string& path) {
-    Overlay clean = overlay_;
-    clean.status.clear();
-    // Opaque as the window shows it: the renderer never leaves alpha below 1.
-    const std::vector<std::uint8_t> rgba = target_.shoot(s, clean);
     try {
-      std::string written = path;
-      if (path == "*")
-        written = save_numbered_png(".", "gimbal-demo", target_.width(), target_.height(), rgba,
-                                    next_number_);
-      else
-        write_png(path, target_.width(), target_.height(), rgba);
-      show("wrote " + written, false);
+      show("wrote " + target_.screenshot(s, overlay_, path, next_number_), false);
     } catch (const OutputError& e) {
       show(e.what(), true);  // a full disk should not end the lecture
     }
   }
 
-  // Events -> commands -> state; an edited --script file plays again, back at its step (a
-  // broken edit leaves the old one).
+  // An edited --script file plays again, back at its step; a broken edit, or a removed file,
+  // leaves the scene as it was loaded.
+  void look_at_files() {
+    if (const ModelWatch::Result m = model_watch_.poll(); !m.message.empty()) {
+      show(m.message, m.error);
+      dirty_ = true;
+    }
+    if (!script_watch_) return;
+    const FileWatch::Change c = script_watch_->take();
+    if (c == FileWatch::Change::None) return;
+    dirty_ = true;
+    if (c == FileWatch::Change::Gone) {
+      show(script_path_ + ": the script file is gone (the scene as it was goes on)", true);
+      return;
+    }
+    try {
+      if (session_.reload(load_script(script_path_, Mode::Euler)))
+        show("reloaded " + script_path_, false);
+    } catch (const ScriptError& e) {
+      show(std::string(e.what()) + " (the scene as it was goes on)", true);
+    }
+  }
+
+  // Events -> commands -> state.
   void take_input() {
     for (const Input& in : input_.take()) {
       const Session::Result r = session_.handle(in);
@@ -195,15 +166,7 @@ class Viewer {
       dirty_ = dirty_ || r.changed || !r.screenshot.empty() || !r.note.empty();
     }
     if (input_.take_redraw()) dirty_ = true;
-    if (watch_.active() && watch_.changed()) {
-      try {
-        if (session_.reload(load_script(watch_.path(), Mode::Euler)))
-          show("reloaded " + watch_.path(), false);
-      } catch (const ScriptError& e) {
-        show(std::string(e.what()) + " (the scene as it was goes on)", true);
-      }
-      dirty_ = true;
-    }
+    look_at_files();
   }
 
   // Script time passes while a scene needs it; returns the ticks handed out.
@@ -228,32 +191,26 @@ class Viewer {
       message_.clear();
       dirty_ = true;
     }
-    int fw = 0, fh = 0;
-    window_.framebuffer_size(fw, fh);
-    if (!dirty_ || fw <= 0 || fh <= 0) return false;  // a minimised window has no pixels
-    target_.resize(fw, fh);
+    if (!dirty_ || !target_.fit()) return false;  // a minimised window has no pixels
+    if (const std::string note = target_.take_note(); !note.empty()) show(note, false);
     overlay_.status = {status, message_};
     if (status.empty() && message_.empty()) overlay_.status.clear();
-    target_.present(window_, session_.state(), overlay_);
+    target_.draw(session_.state(), overlay_);
+    target_.present();
     dirty_ = false;
     if (ticks > 0) report_.presented(glfwGetTime());
     return true;
   }
 
-  double wake_by() const {
-    double t = message_.empty() ? 0.0 : message_until_;
-    if (watch_.active()) {
-      const double look = glfwGetTime() + kWatchSeconds;
-      t = t > 0.0 ? std::min(t, look) : look;
-    }
-    return t;
-  }
+  double wake_by() const { return message_.empty() ? 0.0 : message_until_; }
 
   Session& session_;
   GlfwWindow& window_;
   InputQueue input_;
-  ScriptWatch watch_;
   FrameTarget target_;
+  ModelWatch model_watch_;
+  std::unique_ptr<FileWatch> script_watch_;
+  std::string script_path_;
   FrameClock clock_;
   FrameReport report_;
   Overlay overlay_;
@@ -271,17 +228,19 @@ int run_viewer(const Options& o, const std::string& model_path, const std::strin
   Session session(list_scenes(scenes_dir));
   if (!o.script.empty()) session.play(load_script(o.script, Mode::Euler));
 
-  // 2. Window and renderer.
+  // 2. Window and renderer (the viewer's frame target holds it; a replaced model file is
+  // loaded again, viewer/model_watch.h).
   GlfwWindow window(o.width, o.height, "gimbal-demo");
-  const std::shared_ptr<const FontFace> font = hud_font();
-  Renderer renderer(model, font);
+  enable_gl_debug_from_environment();  // GIMBAL_GL_DEBUG=1, as headless
+  Viewer viewer(o, model_path, model, session, window);
   model = Model();  // uploaded: the CPU copy of a large model need not stay for the lecture
+  return_freed_memory();
   std::printf("gimbal-demo: %s; %zu lecture scenes in %s; H or F1 lists the keys\n",
               window.description().c_str(), session.scenes().size(), scenes_dir.c_str());
   std::fflush(stdout);
 
   // 3. The lecture: events and time until Esc or the window closes.
-  Viewer(o, session, window, renderer, *font).run();
+  viewer.run();
   return 0;
 }
 

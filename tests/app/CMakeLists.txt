@@ -32,3 +32,8 @@ add_test(NAME cli.help_matches_readme
 add_test(NAME cli.second_half_examples
          COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:gimbal-demo> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/second_half_test.cmake)
+
+# --script -, <(...), a FIFO, an endless pipe and /dev/zero through the real binary.
+add_test(NAME cli.script_from_stdin_and_pipes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/script_pipes.sh $<TARGET_FILE:gimbal-demo>)
+set_tests_properties(cli.script_from_stdin_and_pipes PROPERTIES TIMEOUT 60)

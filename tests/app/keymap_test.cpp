@@ -10,10 +10,12 @@
 namespace gd {
 namespace {
 
-Input press(Key k, bool shift = false, bool repeat = false) {
+Input press(Key k, bool shift = false, KeyEvent event = KeyEvent::Press) {
   Mods m;
   m.shift = shift;
-  const auto in = map_key(k, m, repeat);
+  // Esc acts on release; every other key when it goes down.
+  if (k == Key::Escape && event == KeyEvent::Press) event = KeyEvent::Release;
+  const auto in = map_key(k, m, event);
   EXPECT_TRUE(in) << key_name(k);
   return in ? *in : Input{};
 }
@@ -44,19 +46,30 @@ TEST(Keymap, TurningKeysNudgeInFixedAndFineSteps) {
     EXPECT_DOUBLE_EQ(c.degrees, t.sign * kStepDegrees);
     EXPECT_DOUBLE_EQ(command(t.k, true).degrees, t.sign * kFineStepDegrees);
     // Held down, a turning key repeats.
-    EXPECT_STREQ(std::get<Command>(press(t.k, false, true)).name(), "nudge");
+    EXPECT_STREQ(std::get<Command>(press(t.k, false, KeyEvent::Repeat)).name(), "nudge");
   }
 }
 
 TEST(Keymap, TogglesDoNotRepeat) {
   for (Key k : {Key::M, Key::G, Key::O, Key::R, Key::N, Key::B, Key::F, Key::T, Key::C, Key::P,
-                Key::H, Key::F1, Key::Space, Key::L, Key::Num1, Key::Escape}) {
-    EXPECT_TRUE(map_key(k, {}, false)) << key_name(k);
-    EXPECT_FALSE(map_key(k, {}, true)) << key_name(k);
+                Key::H, Key::F1, Key::Space, Key::L, Key::Num1}) {
+    EXPECT_TRUE(map_key(k, {}, KeyEvent::Press)) << key_name(k);
+    EXPECT_FALSE(map_key(k, {}, KeyEvent::Repeat)) << key_name(k);
+    EXPECT_FALSE(map_key(k, {}, KeyEvent::Release)) << key_name(k);
   }
-  EXPECT_TRUE(map_key(Key::Plus, {}, true));  // HUD size repeats
-  EXPECT_FALSE(map_key(Key::Unknown, {}, false));
-  EXPECT_FALSE(map_key(Key::Tab, {}, false));
+  EXPECT_TRUE(map_key(Key::Plus, {}, KeyEvent::Repeat));  // HUD size repeats
+  EXPECT_FALSE(map_key(Key::Unknown, {}, KeyEvent::Press));
+  EXPECT_FALSE(map_key(Key::Tab, {}, KeyEvent::Press));
+}
+
+// Esc closes the window when let go: its press, or a repeat of a key held since before the
+// window opened, does nothing.
+TEST(Keymap, EscActsOnRelease) {
+  EXPECT_FALSE(map_key(Key::Escape, {}, KeyEvent::Press));
+  EXPECT_FALSE(map_key(Key::Escape, {}, KeyEvent::Repeat));
+  const auto quit = map_key(Key::Escape, {}, KeyEvent::Release);
+  ASSERT_TRUE(quit);
+  EXPECT_EQ(std::get<DriverAction>(*quit).kind, DriverAction::Kind::Quit);
 }
 
 TEST(Keymap, EachKeyMakesItsCommand) {
@@ -152,6 +165,19 @@ TEST(Keymap, HelpRowsAreDerivedFromTheBindings) {
   EXPECT_EQ(row("M / Shift+M"), "mode next / previous");
   EXPECT_EQ(row("1 .. 9"), "scene 1 .. 9");
   EXPECT_EQ(row("P"), "screenshot (numbered)");
+}
+
+// --key-table: every binding once, in table order, so that tests can press every key.
+TEST(Keymap, KeyTableListingHasEveryBinding) {
+  const std::string t = key_table_listing();
+  size_t lines = 0;
+  for (char c : t) lines += c == '\n';
+  EXPECT_EQ(lines, key_bindings().size());
+  EXPECT_EQ(t.rfind("W\t-\tnudge x 5\n", 0), 0u) << t.substr(0, 40);
+  EXPECT_NE(t.find("\nW\tshift\tnudge x 1\n"), std::string::npos);
+  EXPECT_NE(t.find("\nM\tshift\tmode previous\n"), std::string::npos);
+  EXPECT_NE(t.find("\nP\t-\tscreenshot (numbered)\n"), std::string::npos);
+  EXPECT_NE(t.find("\nEsc\t-\tquit\n"), std::string::npos);
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ Script script(const std::string& text) {
 Input key(Key k, bool shift = false) {
   Mods m;
   m.shift = shift;
-  return *map_key(k, m, false);
+  return *map_key(k, m, k == Key::Escape ? KeyEvent::Release : KeyEvent::Press);
 }
 
 TEST(Player, WaitsStepsAndAnimationsTakeTheirTime) {
@@ -164,7 +164,7 @@ class SessionScenes : public ::testing::Test {
     write("02-second.txt", "# Second scene\ncaption second\nstep\ncaption second, later\n");
     write("01-first.txt", "# First scene\nmode matrix\ncaption first\nanimate 1 rotate y 90\n");
     write("notes.md", "not a scene\n");
-    write("03-broken.txt", "# Broken\nspin\n");
+    write("03-broken.txt", "# Broken\nspinn\n");
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   void write(const std::string& name, const std::string& text) {
@@ -219,10 +219,54 @@ TEST_F(SessionScenes, NumberKeysPlayAScene) {
 TEST_F(SessionScenes, BrokenOrMissingScenesAreMessages) {
   Session session(list_scenes(dir_.string()));
   Session::Result r = session.handle(key(Key::Num3));
-  EXPECT_NE(r.message.find("03-broken.txt:2: unknown command 'spin'"), std::string::npos);
+  EXPECT_NE(r.message.find("03-broken.txt:2: unknown command 'spinn'"), std::string::npos);
   r = session.handle(key(Key::Num7));
   EXPECT_EQ(r.message, "no lecture scene 7 (there are 3)");
   EXPECT_TRUE(Session().handle(key(Key::L)).message.find("no lecture scenes") == 0);
+}
+
+// A scene is read whole when it starts: deleting its file mid-scene changes nothing on screen;
+// starting it again says what is wrong with the file.
+TEST_F(SessionScenes, ASceneFileDeletedWhileItPlaysPlaysOn) {
+  Session session(list_scenes(dir_.string()));
+  session.handle(key(Key::Num2));
+  session.advance(0, nullptr);
+  std::filesystem::remove(dir_ / "02-second.txt");
+  session.handle(key(Key::Space));
+  session.advance(0, nullptr);
+  EXPECT_EQ(session.state().caption, "second, later");
+  const Session::Result r = session.handle(key(Key::Num2));
+  EXPECT_NE(r.message.find("02-second.txt"), std::string::npos) << r.message;
+  EXPECT_EQ(session.state().caption, "second, later");  // the viewer goes on as it was
+}
+
+// Keys during a scene: at a step they act and the scene waits there; Space then shows the next
+// step exactly as written (steps are absolute), so the scene's lines never run on a state they
+// were not written for and never fail; a key while it plays takes it to its next step first.
+TEST_F(SessionScenes, KeysDuringASceneNeverMakeItFail) {
+  write("04-modes.txt", "# Modes\nmode euler\nstep\nturn outer 30\nstep\nmode quaternion\n"
+                        "animate 1 nudge x 5\n");
+  Session session(list_scenes(dir_.string()));
+  const Session::Result started = session.handle(key(Key::Num4));
+  ASSERT_TRUE(started.message.empty()) << started.message;
+  session.advance(0, nullptr);
+  for (Key k : {Key::M, Key::W, Key::G, Key::M, Key::O}) {  // to matrix, turned, another order
+    EXPECT_TRUE(session.handle(key(k)).message.empty()) << key_name(k);
+    EXPECT_TRUE(session.advance(0, nullptr).message.empty()) << key_name(k);
+  }
+  EXPECT_EQ(session.state().mode, Mode::Matrix);
+  EXPECT_EQ(session.status(), "scene 4/4 Modes | step 1/2: Space for the next");
+  session.handle(key(Key::Space));
+  EXPECT_TRUE(session.advance(0, nullptr).message.empty());
+  EXPECT_EQ(session.state().mode, Mode::Euler);  // step 2 as written
+  EXPECT_DOUBLE_EQ(session.state().angles.x, 30.0);
+  session.handle(key(Key::Space));
+  EXPECT_TRUE(session.advance(0, nullptr).message.empty());
+  EXPECT_EQ(session.status(), "scene 4/4 Modes | playing (Space skips)");
+  session.handle(key(Key::W));  // mid-animation: the scene goes to its end first
+  EXPECT_TRUE(session.advance(0, nullptr).message.empty());
+  EXPECT_EQ(session.status(), "scene 4/4 Modes | end");
+  EXPECT_EQ(session.state().mode, Mode::Quaternion);
 }
 
 TEST(Session, QuitScreenshotAndStateCommands) {  // NOLINT

@@ -144,5 +144,33 @@ TEST_F(RenderGL, AMirroringItemMatrixKeepsTheOutsideFront) {
   EXPECT_EQ(drawn(render(triangle(false), mirror, glm::vec3(0, 0, -2))), 0);
 }
 
+// Every HUD size the lecturer reaches with +/- bakes an atlas; old ones go, so the viewer's
+// memory stays flat over a lecture, and a size drawn again is baked again and drawn the same.
+TEST_F(RenderGL, TextAtlasesStayFewWhateverSizesAreDrawn) {
+  Renderer renderer(Model{}, hud_font());
+  const auto hud_frame = [](float em) {
+    FrameData f;
+    f.width = kW;
+    f.height = kH;
+    HudBlock b;
+    b.size_px = em;
+    b.lines.push_back({"Wq", glm::vec4(1.0f)});
+    b.rect = {2.0f, 2.0f, 90.0f, 60.0f};
+    f.hud.push_back(b);
+    return f;
+  };
+  target_->bind();
+  renderer.draw(hud_frame(14.0f));
+  const std::vector<std::uint8_t> first = target_->read_rgba();
+  EXPECT_GT(drawn(first), 20);
+  for (int em = 15; em < 60; ++em) {
+    renderer.draw(hud_frame(static_cast<float>(em)));
+    EXPECT_LE(renderer.text_atlases(), 9u) << "after " << em << " px";
+  }
+  renderer.draw(hud_frame(14.0f));
+  EXPECT_EQ(target_->read_rgba(), first);
+  gl_check("drawing text at many sizes");
+}
+
 }  // namespace
 }  // namespace gd

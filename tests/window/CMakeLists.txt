@@ -39,3 +39,57 @@ add_test(NAME window.e2e_scene
                  $<TARGET_FILE:compare_png> ${CMAKE_CURRENT_BINARY_DIR}/e2e_scene
                  ${tolerance} ${max_share} ${max_mean})
 set_tests_properties(window.e2e_scene PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 LABELS window)
+
+# Issue 14's window cases: any size, a full disk, a lost display, a replaced model, the soak.
+add_test(NAME window.sizes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_sizes.sh $<TARGET_FILE:gimbal-demo>
+                 $<TARGET_FILE:compare_png> ${CMAKE_CURRENT_BINARY_DIR}/sizes
+                 ${CMAKE_CURRENT_SOURCE_DIR}/sizes_start.txt ${tolerance} ${max_share} ${max_mean})
+# The 8192x8192 frame and its screenshot take about 20 s on llvmpipe and 1.7 GB of memory.
+set_tests_properties(window.sizes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS window)
+
+# Built with Xlib (the lost-display handler; grab_window reads what the window shows, for the
+# tests that check an on-screen message). Without it these are not built: Xlib's own handler
+# then prints its message and exits 1.
+if(X11_FOUND)
+  add_test(NAME window.lost_display
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_lost_display.sh
+                   $<TARGET_FILE:gimbal-demo> ${CMAKE_CURRENT_BINARY_DIR}/lost_display)
+  # Alone: it times how fast the viewer ends (2 s), which other tests' load would stretch.
+  set_tests_properties(window.lost_display PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+                       LABELS window RUN_SERIAL TRUE)
+  add_executable(grab_window grab_window.cpp)
+  target_link_libraries(grab_window PRIVATE PkgConfig::X11 PkgConfig::STB gimbal_warnings)
+  add_test(NAME window.screenshot_full_disk
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_full_disk.sh $<TARGET_FILE:gimbal-demo>
+                   $<TARGET_FILE:grab_window> ${CMAKE_CURRENT_BINARY_DIR}/full_disk)
+  set_tests_properties(window.screenshot_full_disk PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+                       LABELS window)
+  add_test(NAME window.model_replaced
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_model_replaced.sh
+                   $<TARGET_FILE:gimbal-demo> $<TARGET_FILE:compare_png> $<TARGET_FILE:grab_window>
+                   ${CMAKE_CURRENT_BINARY_DIR}/model_replaced ${CMAKE_SOURCE_DIR}/assets/aircraft.glb
+                   ${CMAKE_SOURCE_DIR}/tests/badinput/inputs/triangle.glb
+                   ${tolerance} ${max_share} ${max_mean})
+  set_tests_properties(window.model_replaced PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+                       LABELS window)
+endif()
+
+# Three minutes of random keys in the real window (GIMBAL_SOAK_SECONDS=40 for a quick local run).
+# Under the sanitizers it runs one minute, for what ASan and UBSan find; resident memory is not
+# compared there, since ASan's quarantine holds freed memory on purpose.
+set(soak_seconds 180)
+set(soak_env "")
+if(GIMBAL_SANITIZE)
+  set(soak_seconds 60)
+  set(soak_env ENVIRONMENT
+      "GIMBAL_SOAK_NO_MEMORY_CHECK=AddressSanitizer keeps freed memory in its quarantine")
+endif()
+add_test(NAME window.soak
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak.sh $<TARGET_FILE:gimbal-demo>
+                 $<TARGET_FILE:compare_png> ${CMAKE_CURRENT_BINARY_DIR}/soak
+                 ${CMAKE_CURRENT_SOURCE_DIR}/soak_start.txt
+                 3 ${CMAKE_SOURCE_DIR}/assets/scenes/03-three-orders.txt ${soak_seconds}
+                 ${tolerance} ${max_share} ${max_mean})
+set_tests_properties(window.soak PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS "window;soak"
+                     ${soak_env})

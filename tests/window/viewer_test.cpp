@@ -4,11 +4,17 @@
 
 #include <GLFW/glfw3.h>
 
+#include <atomic>
+#include <chrono>
+#include <climits>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "viewer/frame_clock.h"
+#include "viewer/file_watch.h"
 #include "viewer/glfw_input.h"
+#include "viewer/render_size.h"
 #include "viewer/screenshot.h"
 
 namespace gd {
@@ -123,6 +129,92 @@ TEST(FrameStats, CountsFramesAndGaps) {
   EXPECT_EQ(stats.finish(), "");  // finished: the next run starts empty
   stats.presented(5.0);
   EXPECT_EQ(stats.finish(), "");  // one frame has no rate
+}
+
+TEST(RenderSize, TheWindowsOwnSizeWhereItFits) {
+  const RenderSize r = render_size(1280, 720, 8192);
+  EXPECT_EQ(r.width, 1280);
+  EXPECT_EQ(r.height, 720);
+  EXPECT_FALSE(r.scaled);
+  EXPECT_EQ(render_size(1, 1, 8192).width, 1);
+  EXPECT_EQ(render_size(8192, 8192, 8192).width, 8192);
+  EXPECT_FALSE(render_size(8192, 8192, 8192).scaled);
+}
+
+TEST(RenderSize, MinimisedDrawsNothing) {
+  EXPECT_TRUE(render_size(0, 0, 8192).empty());
+  EXPECT_TRUE(render_size(0, 720, 8192).empty());
+  EXPECT_TRUE(render_size(1280, -1, 8192).empty());
+}
+
+TEST(RenderSize, LargerThanTheLimitKeepsTheShape) {
+  const RenderSize sq = render_size(9000, 9000, 8192);
+  EXPECT_EQ(sq.width, 8192);
+  EXPECT_EQ(sq.height, 8192);
+  EXPECT_TRUE(sq.scaled);
+  const RenderSize wide = render_size(16000, 9000, 8192);  // two monitors side by side
+  EXPECT_EQ(wide.width, 8192);
+  EXPECT_EQ(wide.height, 4608);
+  const RenderSize strip = render_size(32767, 1, 4096);  // X11's largest window, one row
+  EXPECT_EQ(strip.width, 4096);
+  EXPECT_EQ(strip.height, 1);
+  const RenderSize hidpi = render_size(5120, 2880, 4096);  // a 2x framebuffer on a small GL
+  EXPECT_EQ(hidpi.width, 4096);
+  EXPECT_EQ(hidpi.height, 2304);
+}
+
+TEST(RenderSize, TheSmallestLimitBindsAndIsNamed) {
+  RenderLimits l;
+  l.max_renderbuffer = 16384;
+  l.max_texture = 4096;
+  l.max_viewport = 16384;
+  l.cap = 8192;
+  EXPECT_EQ(l.max_side(), 4096);
+  EXPECT_EQ(l.why(l.max_side()), "GL_MAX_TEXTURE_SIZE 4096");
+  l.max_texture = 16384;
+  EXPECT_EQ(l.max_side(), 8192);
+  EXPECT_EQ(l.why(l.max_side()), "at most 8192 pixels a side");
+  l.max_viewport = 2048;
+  EXPECT_EQ(l.why(l.max_side()), "GL_MAX_VIEWPORT_DIMS 2048");
+  EXPECT_EQ(RenderLimits{}.max_side(), INT_MAX);  // no limit known
+}
+
+TEST_F(Screenshots, AFailedWriteNamesTheScreenshotNotTheTemporaryFile) {
+  int hint = 3;
+  try {
+    save_numbered_png((dir_ / "missing").string(), "gimbal-demo", 4, 4, px_, hint);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), (dir_ / "missing" / "gimbal-demo-0003.png").string() +
+                                         ": cannot write (No such file or directory)");
+  }
+}
+
+// Waits up to 3 s for the watch to report something.
+FileWatch::Change next_change(FileWatch& w) {
+  for (int i = 0; i < 300; ++i) {
+    if (const FileWatch::Change c = w.take(); c != FileWatch::Change::None) return c;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return FileWatch::Change::None;
+}
+
+TEST_F(Screenshots, FileWatchReportsAReplacedAndARemovedFile) {
+  const std::string path = (dir_ / "model.glb").string();
+  std::ofstream(path) << "first";
+  std::atomic<int> wakes{0};
+  FileWatch w(
+      path, [&] { ++wakes; }, 0.02);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(w.take(), FileWatch::Change::None);  // untouched: nothing to report
+  std::ofstream(dir_ / "new.glb") << "second, longer";
+  std::filesystem::rename(dir_ / "new.glb", path);  // as an exporter saves
+  EXPECT_EQ(next_change(w), FileWatch::Change::Changed);
+  EXPECT_GE(wakes.load(), 1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(w.take(), FileWatch::Change::None);  // reported once
+  std::filesystem::remove(path);
+  EXPECT_EQ(next_change(w), FileWatch::Change::Gone);
 }
 
 }  // namespace
