@@ -8,7 +8,10 @@ add_library(gimbal_app STATIC
   hud_text.cpp
   keymap.cpp
   motion.cpp
+  motion_types.cpp
   player.cpp
+  plot_history.cpp
+  plot_panel.cpp
   scene_geometry.cpp
   frame_builder.cpp
   layout.cpp
@@ -20,6 +23,7 @@ add_library(gimbal_app STATIC
   verb_table.cpp
   verbs_camera.cpp
   verbs_display.cpp
+  verbs_motion.cpp
   verbs_orientation.cpp
   verbs_timeline.cpp)
 target_include_directories(gimbal_app PUBLIC ${CMAKE_SOURCE_DIR}/src)

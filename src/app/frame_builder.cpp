@@ -7,6 +7,7 @@
 #include "app/hud.h"
 #include "app/layout.h"
 #include "app/palette.h"
+#include "app/plot_panel.h"
 #include "app/scene_geometry.h"
 #include "core/angles.h"
 
@@ -66,8 +67,13 @@ HudBlock main_block(const DemoState& s, Mode shown, bool compact, const FontFace
   const float max_w = share * static_cast<float>(vw);
   const float max_h = static_cast<float>(vh) - bottom_reserve;
   const float size = s.mode == Mode::Split ? std::max(t.min, t.main * kSplitHudScale) : t.main;
-  return fitted(font, size, t.min, max_w, max_h, vw, vh,
-                [&](float em) { return hud_main(s, shown, em, compact); });
+  HudBlock b = fitted(font, size, t.min, max_w, max_h, vw, vh,
+                      [&](float em) { return hud_main(s, shown, em, compact); });
+  // Where even the smallest full panel is taller than the room above the panels at the bottom
+  // (a plot and a caption), the compact one.
+  if (!compact && rect_of(b).height() > max_h)
+    return main_block(s, shown, true, font, t, vw, vh, bottom_reserve);
+  return b;
 }
 
 // The text box of a label around its anchor, as the renderer draws it (with its shadow).
@@ -246,6 +252,23 @@ FrameData build_view(const DemoState& s, Mode shown, const FontFace& font, const
   return f;
 }
 
+// ---- The plot: a strip across the window above the caption; the views keep the room above ----
+// Returns the room the bottom panels now take.
+float add_plot(FrameData& over, const DemoState& s, const FontFace& font, const TextSizes& t,
+               int width, int height, float bottom_reserve) {
+  if (!plot_shown(s)) return bottom_reserve;
+  const float margin = font.metrics(t.min).margin;
+  // Its text grows with the HUD's only to half again the legible minimum: the stage keeps room.
+  const PlotPanel p = plot_panel(s, font, std::min(t.help, 1.5f * t.min), t.min, width, height,
+                                 margin, static_cast<float>(height) - bottom_reserve);
+  over.panels.push_back({"plot", p.rect});
+  over.fills.insert(over.fills.end(), p.fills.begin(), p.fills.end());
+  over.strokes.insert(over.strokes.end(), p.strokes.begin(), p.strokes.end());
+  over.hud.insert(over.hud.end(), p.text.begin(), p.text.end());
+  return static_cast<float>(height) - p.rect.y + margin;
+}
+// ---- end of the plot ----
+
 }  // namespace
 
 std::vector<FrameData> build_frames(const DemoState& s, const FontFace& font, int width,
@@ -272,6 +295,7 @@ std::vector<FrameData> build_frames(const DemoState& s, const FontFace& font, in
     add_panel(over, c, "caption");
   }
   if (s.help) add_panel(over, help_block(overlay, font, t, width, height), "help");
+  bottom_reserve = add_plot(over, s, font, t, width, height, bottom_reserve);
   std::vector<FrameData> frames;
   if (s.mode != Mode::Split) {
     std::vector<Rect> shared;
@@ -288,6 +312,8 @@ std::vector<FrameData> build_frames(const DemoState& s, const FontFace& font, in
     }
     for (const HudBlock& b : over.hud) f.hud.push_back(b);
     for (const NamedRect& p : over.panels) f.panels.push_back(p);
+    f.fills = std::move(over.fills);  // the plot's (the view draws none of its own)
+    f.strokes = std::move(over.strokes);
     frames.push_back(std::move(f));
     return frames;
   }

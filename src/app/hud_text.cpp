@@ -7,6 +7,7 @@
 #include "app/hud.h"
 #include "app/palette.h"
 #include "core/quaternion_math.h"
+#include "core/rate_map.h"
 
 namespace gd {
 
@@ -68,6 +69,32 @@ void add_angles(HudBlock& b, const DemoState& s, bool compact) {
   }
 }
 
+// ---- The rate gain beside the lock bar, while a plot shows (app/verbs_motion.cpp) ----
+// The most gimbal rate a 1 deg/s turn of the body can need here (core/rate_map.h).
+void add_gain(HudBlock& b, const DemoState& s, bool compact, bool near) {
+  const glm::vec4 colour = near ? palette::kLock : palette::kText;
+  const std::optional<glm::dmat3> map = rate_map(s.order, s.angles);
+  if (!map) {
+    add_wrapped(b, compact ? "gain: none at lock" : "gain: none at lock, no rates reach every turn",
+                colour);
+    return;
+  }
+  const double gain = rate_gain(*map);
+  add(b, "gain x " + fmt(gain < 100.0 ? "%.2f" : "%.0f", gain), colour);
+  if (!compact) add(b, "  gimbal \xc2\xb0/s per 1\xc2\xb0/s turn", palette::kDim);
+}
+// What an interpolation in progress does to the stack or to the quaternion: "angle lerp  t =
+// 0.50", "nlerp long  t = 0.50", "re-solved: slerp  t = 0.50".
+std::string interpolation_line(const Animation& a, bool stack) {
+  const MotionPlan& p = a.plan;
+  std::string what = "angle lerp";
+  if (p.method != InterpMethod::Euler && (!stack || p.resolve_stack))
+    what = std::string(stack ? "re-solved: " : "") + method_name(p.method) +
+           (p.way == Way::Long ? " long" : "");
+  return what + "  t = " + fmt("%.2f", a.fraction());
+}
+// ---- end of the rate gain block ----
+
 // The lock bar; near lock, which axes line up and the direction the gimbals can hardly turn
 // about; at lock, that no gimbal turns about it.
 void add_lock(HudBlock& b, const DemoState& s, bool compact) {
@@ -75,6 +102,7 @@ void add_lock(HudBlock& b, const DemoState& s, bool compact) {
   const LockInfo lock = lock_info(o, s.angles);
   add(b, "lock " + fmt("%.3f", lock.measure) + " " + lock_bar(lock.measure),
       lock.near ? palette::kLock : palette::kText);
+  if (s.plot != PlotKind::Off) add_gain(b, s, compact, lock.near);
   if (!lock.near) return;
   const std::string axes = std::string("outer ") + axis_letter(o.axes[0]) + " and inner " +
                            axis_letter(o.axes[2]);
@@ -111,7 +139,7 @@ void add_euler(HudBlock& b, const DemoState& s, bool compact) {
   if (s.mode == Mode::Split && s.follow)
     add_wrapped(b, "follows the quaternion: the angles it needs", palette::kDim);
   if (s.animation && s.animation->kind == Animation::Kind::Interpolate)
-    add(b, "angle lerp  t = " + fmt("%.2f", s.animation->fraction()), palette::kTrailStack);
+    add(b, interpolation_line(*s.animation, true), palette::kTrailStack);
   if (s.trail) add(b, "trail: path of the nose", palette::kTrailStack);
 }
 
@@ -135,7 +163,7 @@ void add_quaternion(HudBlock& b, const DemoState& s, bool compact) {
              "  count " + std::to_string(s.quat.renormalisations()),
       s.quat.renormalise_enabled() ? palette::kText : palette::kLock);
   if (s.animation && s.animation->kind == Animation::Kind::Interpolate)
-    add(b, "slerp  t = " + fmt("%.2f", s.animation->fraction()), palette::kTrailModel);
+    add(b, interpolation_line(*s.animation, false), palette::kTrailModel);
   if (s.trail) add(b, "trail: path of the nose", palette::kTrailModel);
 }
 

@@ -99,6 +99,7 @@ std::vector<KeyBinding> make_table() {
   t.push_back(bind(Key::U, false, false, "orthonormalise toggle", "the matrix"));
   t.push_back(bind(Key::F, false, false, "follow toggle", "split: stack follows q"));
   t.push_back(bind(Key::T, false, false, "trail toggle", "nose trail"));
+  t.push_back(bind(Key::K, false, false, "plot next", "plot: angles, rates, speed, off"));
   t.push_back(bind(Key::Plus, false, true, "hud bigger", "HUD size"));
   t.push_back(bind(Key::Minus, false, true, "hud smaller", "HUD size"));
   t.push_back(bind(Key::V, false, false, "hud detail", "HUD: compact / full"));

@@ -1,5 +1,8 @@
 #include "app/motion.h"
 
+#include "core/angles.h"
+#include "core/euler_continuity.h"
+
 namespace gd {
 
 void rotate_models(DemoState& s, Axis axis, double degrees, Frame frame, std::uint64_t times) {
@@ -58,7 +61,14 @@ void clear_trails(DemoState& s) {
 }
 
 void follow_quaternion(DemoState& s) {
-  if (s.follow && s.mode == Mode::Split) s.angles = quat_to_euler(s.order, s.quat.q());
+  if (s.follow && s.mode == Mode::Split)
+    s.angles = resolved_angles(s.order, glm::dquat(s.quat.q()), s.angles);
+}
+
+EulerAngles resolved_angles(const EulerOrder& order, const glm::dquat& q,
+                            const EulerAngles& previous) {
+  const EulerAngles a = nearest_euler(euler_solutions(order, q), previous);
+  return {wrap_deg(a[0]), wrap_deg(a[1]), wrap_deg(a[2])};
 }
 
 }  // namespace gd

@@ -31,7 +31,14 @@ std::string no_gimbal_note(const EulerOrder& order, Axis axis);
 // Appends the nose tips of the stack and of the accumulated model to the trails (when on).
 void record_trail(DemoState& s);
 void clear_trails(DemoState& s);
-// Split view with follow on: the stack takes the angles it needs to show the quaternion.
+// Split view with follow on: the stack takes the angles it needs to show the quaternion, of its
+// two solutions the one nearest its angles (so it moves continuously; resolved_angles).
 void follow_quaternion(DemoState& s);
+
+// The angles that give q in `order`, of the solutions (and their +-360 turns) the one nearest
+// `previous`, each wrapped into (-180, 180]: a stack re-solved every tick moves continuously,
+// and at lock splits the locked turn as `previous` did.
+EulerAngles resolved_angles(const EulerOrder& order, const glm::dquat& q,
+                            const EulerAngles& previous);
 
 }  // namespace gd

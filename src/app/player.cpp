@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "app/animation.h"
+#include "app/plot_history.h"
 
 namespace gd {
 
@@ -26,6 +27,7 @@ bool Player::run(DemoState& s, long long ticks, const ScreenshotFn& shot) {
       const long long n = std::min(ticks, wait_left_);
       wait_left_ -= n;
       ticks -= n;
+      pass_time(s, n);
       if (wait_left_ > 0) return changed;
       continue;
     }

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "app/animation.h"
+#include "app/plot_history.h"
 
 namespace gd {
 
@@ -150,13 +151,24 @@ Session::Result Session::handle(const Command& c) {
   return r;
 }
 
+bool Session::needs_time() const {
+  return player_.needs_time(state_) || plot_needs_time(state_);
+}
+
 Session::Result Session::advance(long long ticks, const ScreenshotFn& shot) {
   Result r;
   try {
+    const long long clock = state_.history.now;
     r.changed = player_.run(state_, ticks, shot);
+    const long long idle = ticks - (state_.history.now - clock);  // ticks the script left
     // At a step the picture is the step's own (the same state the lines gave, by construction).
     if (player_.paused_at_step() && r.changed)
       state_ = at_step_[static_cast<size_t>(player_.steps_done() - 1)];
+    // The time the script did not take passes for a plot that still scrolls.
+    if (idle > 0 && idle <= ticks && plot_needs_time(state_)) {
+      pass_time(state_, idle);
+      r.changed = true;
+    }
   } catch (const ScriptError& e) {
     r.message = e.what();
     player_ = Player();

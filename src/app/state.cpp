@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/rate_map.h"
+
 namespace gd {
 
 const char* mode_name(Mode m) {
@@ -59,6 +61,38 @@ std::string num(double v) {
 }
 }  // namespace
 
+// ---- The rate map, its gain and the last interpolation (app/verbs_motion.cpp) ----
+namespace {
+
+// rate_map and rate_gain at the angles shown (null at exact lock, where the map does not
+// exist), and last_interpolation (null before any).
+void motion_fields(std::ostringstream& o, const DemoState& s, const EulerAngles& a) {
+  const std::optional<glm::dmat3> map = rate_map(s.order, a);
+  o << " \"rate_map\": ";
+  if (map) {
+    const glm::dmat3& m = *map;
+    for (int row = 0; row < 3; ++row)
+      o << (row ? ", [" : "[[") << num(m[0][row]) << ", " << num(m[1][row]) << ", "
+        << num(m[2][row]) << "]";
+    o << "], \"rate_gain\": " << num(rate_gain(m));
+  } else {
+    o << "null, \"rate_gain\": null";
+  }
+  o << ",\n \"last_interpolation\": ";
+  if (const auto& l = s.last_interpolation) {
+    o << "{\"method\": \"" << method_name(l->method) << "\", \"way\": ";
+    if (l->way) o << "\"" << way_name(*l->way) << "\"";
+    else o << "null";
+    o << ", \"angle_deg\": " << num(l->angle_deg) << "}";
+  } else {
+    o << "null";
+  }
+  o << ",\n";
+}
+
+}  // namespace
+// ---- end of the rate map block ----
+
 std::string state_json(const DemoState& s) {
   const glm::mat3 r = s.orientation();
   const glm::quat q = s.orientation_quat();
@@ -81,6 +115,7 @@ std::string state_json(const DemoState& s) {
     << ", \"locked\": " << (lock.locked ? "true" : "false")
     << ", \"near\": " << (lock.near ? "true" : "false") << ", \"lost_direction\": ["
     << num(lock.lost.x) << ", " << num(lock.lost.y) << ", " << num(lock.lost.z) << "]},\n";
+  motion_fields(o, s, a);
   o << " \"orthonormality_error\": " << num(orthonormality_error(r))
     << ", \"det\": " << num(glm::determinant(r))
     << ", \"renormalisations\": " << s.quat.renormalisations()

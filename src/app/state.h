@@ -15,6 +15,8 @@
 #include "core/matrix_model.h"
 #include "core/quaternion_model.h"
 
+#include "app/motion_types.h"
+
 namespace gd {
 
 // Split: the Euler stack (left) and the accumulated quaternion (right) side by side, both driven
@@ -33,7 +35,8 @@ struct Animation {
   enum class Kind {
     Sweep,        // the stack turns `gimbal` and/or quaternion and matrix rotate about `axis`
     Count,        // `count` rotations about `axis`, spread evenly over the ticks (matrix drift)
-    Interpolate,  // the stack's angles lerp to angles1; the quaternion slerps to quat1
+    Interpolate,  // the stack's angles lerp to angles1; the quaternion follows plan.method
+    Spin,         // the body turns `degrees` about plan.axis at a steady rate
   };
   Kind kind = Kind::Sweep;
   int ticks = 1;  // in all
@@ -47,6 +50,8 @@ struct Animation {
   QuaternionModel quat0;
   MatrixModel matrix0;
   glm::quat quat1{1.0f, 0.0f, 0.0f, 0.0f};
+  // Spins and interpolation methods (app/motion_types.h).
+  MotionPlan plan;
   double fraction() const { return static_cast<double>(done) / ticks; }
 };
 
@@ -90,6 +95,10 @@ struct DemoState {
   std::vector<glm::vec3> trail_stack, trail_model;
   std::vector<Ghost> ghosts;
   std::optional<Animation> animation;
+  // Motion plots and the last interpolation (app/plot_history.h, app/verbs_motion.cpp).
+  PlotKind plot = PlotKind::Off;
+  PlotHistory history;
+  std::optional<LastInterpolation> last_interpolation;
 
   // The current orientation, whatever the mode (split: the quaternion's).
   glm::mat3 orientation() const { return orientation_in(mode); }

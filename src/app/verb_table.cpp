@@ -4,6 +4,7 @@
 
 #include "app/animation.h"
 #include "app/motion.h"
+#include "app/plot_history.h"
 #include "app/verb_args.h"
 #include "app/verbs.h"
 
@@ -63,7 +64,8 @@ const std::vector<const Verb*>& verb_table() {
   static const std::vector<const Verb*> table = [] {
     std::vector<const Verb*> t;
     for (const auto* group :
-         {&verbs::orientation(), &verbs::camera(), &verbs::display(), &verbs::timeline()})
+         {&verbs::orientation(), &verbs::camera(), &verbs::display(), &verbs::timeline(),
+          &verbs::motion()})
       for (const Verb& v : *group) t.push_back(&v);
     return t;
   }();
@@ -165,6 +167,7 @@ std::string apply(DemoState& s, const Command& c) {
     follow_quaternion(s);
     record_trail(s);
   }
+  note_jump(s);  // the plots break where a command set the state at once
   return {};
 }
 

@@ -12,5 +12,6 @@ const std::vector<Verb>& orientation();  // mode, order, frame, euler, turn, rot
 const std::vector<Verb>& camera();       // view, orbit, zoom
 const std::vector<Verb>& display();      // hud, caption, help, trail, ghost
 const std::vector<Verb>& timeline();     // defaults, animate, interpolate, and the driver verbs
+const std::vector<Verb>& motion();       // spin, negate, plot
 
 }  // namespace gd::verbs

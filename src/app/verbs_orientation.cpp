@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "app/motion.h"
+#include "app/plot_history.h"
 #include "app/verb_args.h"
 #include "app/verbs.h"
 #include "core/angles.h"
@@ -179,6 +180,7 @@ void apply_reset(DemoState& s, const Command&) {
   s.quat.reset();
   s.matrix.reset();
   clear_trails(s);
+  clear_history(s);
 }
 
 // renormalise and orthonormalise: on|off|toggle|now.

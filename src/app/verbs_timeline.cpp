@@ -33,16 +33,50 @@ std::string parse_animate(const Verb::Words& a, std::string_view line, Command& 
 
 void apply_animate(DemoState& s, const Command& c) { start_sweep(s, *c.inner, c.seconds); }
 
+constexpr const char* kInterpolateUsage =
+    "interpolate SECONDS OUTER MIDDLE INNER [slerp|nlerp|euler] [short|long]";
+
+std::optional<InterpMethod> method_named(std::string_view w) {
+  for (InterpMethod m : {InterpMethod::Slerp, InterpMethod::Nlerp, InterpMethod::Euler})
+    if (w == method_name(m)) return m;
+  return std::nullopt;
+}
+
+// The words after the angles: a method and a way, each at most once, in either order. c.text
+// keeps the method's name ("" when none is given), c.step the way (0 short, 1 long).
+std::string parse_method_and_way(const Verb::Words& words, Command& c) {
+  std::optional<Way> way;
+  for (const std::string_view w : words) {
+    if (method_named(w) && c.text.empty()) c.text = std::string(w);
+    else if (parse_way(w) && !way) way = parse_way(w);
+    else
+      return "bad interpolation method " + quoted(w) +
+             ": expected slerp, nlerp or euler, and short or long, each at most once";
+  }
+  if (c.text == "euler" && way)
+    return "'interpolate ... euler' lerps the angles: it has no short or long way (slerp and "
+           "nlerp have)";
+  c.step = way == Way::Long ? 1 : 0;
+  return {};
+}
+
 std::string parse_interpolate(const Verb::Words& a, std::string_view, Command& c) {
-  if (auto e = expect_args("interpolate", 4, a, "interpolate SECONDS OUTER MIDDLE INNER");
-      !e.empty())
-    return e;
+  if (a.size() < 4 || a.size() > 6)
+    return "'interpolate' takes 4 arguments and at most a method and a way (" +
+           std::string(kInterpolateUsage) + "), got " + std::to_string(a.size());
   if (auto e = parse_angles(a, 1, c.vec); !e.empty()) return e;
-  return parse_seconds(a[0], "interpolate", c.seconds);
+  if (auto e = parse_seconds(a[0], "interpolate", c.seconds); !e.empty()) return e;
+  return parse_method_and_way(Verb::Words(a.begin() + 4, a.end()), c);
+}
+
+Way way_of(const Command& c) { return c.step == 1 ? Way::Long : Way::Short; }
+
+std::string check_interpolate(const DemoState& s, const Command& c) {
+  return interpolation_problem(s, c.vec, way_of(c));
 }
 
 void apply_interpolate(DemoState& s, const Command& c) {
-  start_interpolation(s, c.vec, c.seconds);
+  start_interpolation(s, c.vec, c.seconds, method_named(c.text), way_of(c));
 }
 
 std::string parse_wait(const Verb::Words& a, std::string_view, DriverAction& d) {
@@ -78,10 +112,13 @@ const std::vector<Verb>& timeline() {
                  "spread a turn, nudge or [repeat N] rotate over time", parse_animate,
                  apply_animate)
           .moving(),
-      state_verb("interpolate", "SECONDS OUTER MIDDLE INNER",
-                 "to those angles over time: the stack lerps its angles, the quaternion slerps",
+      state_verb("interpolate", "SECONDS OUTER MIDDLE INNER [slerp|nlerp|euler] [short|long]",
+                 "to those angles over time: the stack lerps its angles, the quaternion slerps "
+                 "(or nlerps, or follows the lerp) the short or the long way; in euler mode a "
+                 "slerp or nlerp re-solves the stack",
                  parse_interpolate, apply_interpolate)
-          .moving(),
+          .moving()
+          .checked(check_interpolate),
       driver_verb("wait", "SECONDS", "viewer: pause for a time; headless: no pause", parse_wait),
       driver_verb("step", "", "viewer: wait for Space; headless: no pause", parse_step),
       driver_verb("screenshot", "NAME.png",
