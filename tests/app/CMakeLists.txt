@@ -1,6 +1,7 @@
 # Command layer, scripts, command line and state dump: no GL.
 add_executable(app_tests cli_test.cpp data_paths_test.cpp script_test.cpp
-  keymap_test.cpp layout_test.cpp player_session_test.cpp scenes_frames_test.cpp viewer_commands_test.cpp)
+  keymap_test.cpp layout_test.cpp motion_test.cpp player_session_test.cpp scenes_frames_test.cpp
+  viewer_commands_test.cpp)
 target_link_libraries(app_tests PRIVATE gimbal_app GTest::gtest_main gimbal_warnings)
 target_compile_definitions(app_tests PRIVATE GIMBAL_SCENES_DIR="${CMAKE_SOURCE_DIR}/assets/scenes"
   GIMBAL_GOLDEN_SCENES_DIR="${CMAKE_SOURCE_DIR}/tests/golden/scenes"
@@ -11,6 +12,11 @@ gtest_discover_tests(app_tests TEST_PREFIX "app.")
 add_test(NAME cli.print_state_example_3_1
          COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:gimbal-demo> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/print_state_test.cmake)
+
+# The real binary: the rate map at YXZ (0, 80, 0) and at lock, and the long way of interpolate.
+add_test(NAME cli.print_state_rate_map_and_interpolation
+         COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:gimbal-demo> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/print_state_motion_test.cmake)
 
 # README's command table against the verb table (and the target that rewrites it).
 add_executable(readme_commands readme_commands.cpp)

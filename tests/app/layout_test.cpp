@@ -1,16 +1,19 @@
-// The layout owns the screen: over every bundled lecture scene (at each of its steps and its end)
-// and every golden scene, at projector and desktop sizes from 640x480 to 3840x2160, aspects from
-// 5:4 to 21:9 and HUD scales 0.5 to 2.5, with the help overlay on and off: no item that teaches
-// meets a panel, every item is inside the window, no text line is under 3% of the window's
-// height, and at the default HUD scale the gimbal's outer ring is at least 40% of it.
+// The layout owns the screen: over every bundled lecture scene (at each of its steps and its end),
+// every golden scene and plots in each kind of view, at projector and desktop sizes from 640x480
+// to 3840x2160, aspects from 5:4 to 21:9 and HUD scales 0.5 to 2.5, with the help overlay on and
+// off: no item that teaches meets a panel (a plot is one), every item is inside the window, no
+// text line is under 3% of the window's height, and at the default HUD scale the gimbal's outer
+// ring is at least 40% of it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <limits>
 
 #include "app/frame_builder.h"
 #include "app/layout.h"
 #include "app/lecture_scenes.h"
+#include "app/plot_panel.h"
 #include "app/script.h"
 #include "app/session.h"
 
@@ -49,6 +52,20 @@ std::vector<Case> all_cases(float hud_scale) {
   help.hud_scale = hud_scale;
   help.help = true;
   cases.push_back({"help overlay", help});
+  // Plots in every kind of view, with and without a caption (the scenes add more).
+  const char* plots[] = {
+      "plot rates\nspin axis 1 0 0.08 30 6\ncaption The outer and inner rates blow up near lock\n",
+      "mode split\nfollow on\nplot angles\nspin y 90 8\n",
+      "mode split\nplot speed\ninterpolate 3 160 50 160 nlerp long\ncaption Stack against nlerp\n",
+      "mode quaternion\nplot angles\nspin axis 1 0 0.08 30 6\n",
+      "mode matrix\nplot speed\ninterpolate 2 100 20 0 euler\ncaption The Euler lerp\n",
+  };
+  for (const char* text : plots) {
+    DemoState s;
+    s.hud_scale = hud_scale;
+    run_script(parse_script(text, "plot", Mode::Euler), s, nullptr);
+    cases.push_back({std::string("plot: ") + text, s});
+  }
   return cases;
 }
 
@@ -77,6 +94,12 @@ void check(const Case& c, int w, int h, const Overlay& overlay, int& checked) {
                             " HUD " + std::to_string(c.state.hud_scale);
   if (!c.state.help) {  // the help may leave no room for the stage
     EXPECT_FALSE(l.items.empty()) << where;
+  }
+  if (plot_shown(c.state)) {  // a plot is a panel of the layout, inside the window
+    const auto plot = std::find_if(l.panels.begin(), l.panels.end(),
+                                   [](const NamedRect& p) { return p.name == "plot"; });
+    ASSERT_NE(plot, l.panels.end()) << where;
+    EXPECT_TRUE(Rect::of(plot->rect).inside(window)) << where;
   }
   for (const NamedRect& item : l.items) {
     const Rect r = Rect::of(item.rect);

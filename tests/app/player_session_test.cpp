@@ -164,7 +164,7 @@ class SessionScenes : public ::testing::Test {
     write("02-second.txt", "# Second scene\ncaption second\nstep\ncaption second, later\n");
     write("01-first.txt", "# First scene\nmode matrix\ncaption first\nanimate 1 rotate y 90\n");
     write("notes.md", "not a scene\n");
-    write("03-broken.txt", "# Broken\nspin\n");
+    write("03-broken.txt", "# Broken\ntwirl\n");
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   void write(const std::string& name, const std::string& text) {
@@ -219,7 +219,7 @@ TEST_F(SessionScenes, NumberKeysPlayAScene) {
 TEST_F(SessionScenes, BrokenOrMissingScenesAreMessages) {
   Session session(list_scenes(dir_.string()));
   Session::Result r = session.handle(key(Key::Num3));
-  EXPECT_NE(r.message.find("03-broken.txt:2: unknown command 'spin'"), std::string::npos);
+  EXPECT_NE(r.message.find("03-broken.txt:2: unknown command 'twirl'"), std::string::npos);
   r = session.handle(key(Key::Num7));
   EXPECT_EQ(r.message, "no lecture scene 7 (there are 3)");
   EXPECT_TRUE(Session().handle(key(Key::L)).message.find("no lecture scenes") == 0);

@@ -5,7 +5,12 @@
 #include "app/hud.h"
 #include "app/frame_builder.h"
 #include "app/lecture_scenes.h"
+#include "app/player.h"
+#include "app/plot_history.h"
 #include "app/script.h"
+#include "core/rate_map.h"
+
+#include <limits>
 
 namespace gd {
 namespace {
@@ -26,11 +31,12 @@ const SceneFile* find(const std::vector<SceneFile>& all, const std::string& titl
   return nullptr;
 }
 
-TEST(Scenes, TheFiveLectureScenesRunToTheEnd) {
+TEST(Scenes, TheSevenLectureScenesRunToTheEnd) {
   const auto all = bundled();
-  ASSERT_EQ(all.size(), 5u);
+  ASSERT_EQ(all.size(), 7u);
   for (const char* title : {"Gimbal lock", "Example 3.1: global vs local",
-                            "Three orders, same angles", "Matrix drift", "Slerp vs Euler angles"})
+                            "Three orders, same angles", "Matrix drift", "Slerp vs Euler angles",
+                            "Why Euler rates explode", "q and -q"})
     EXPECT_TRUE(find(all, title)) << title;
   for (const SceneFile& f : all) {
     const Script sc = load_script(f.path, Mode::Euler);
@@ -117,6 +123,89 @@ TEST(Scenes, GimbalLockAndThreeOrders) {
   const glm::mat3 zyx = orders.orientation();
   for (const Ghost& g : orders.ghosts) EXPECT_GT(glm::length(g.r[2] - zyx[2]), 0.1f) << g.label;
   EXPECT_GT(glm::length(orders.ghosts[0].r[2] - orders.ghosts[1].r[2]), 0.1f);
+}
+
+// The state at each `step` of a scene, then at its end.
+std::vector<DemoState> step_states(const std::string& path) {
+  std::vector<DemoState> out;
+  DemoState s;
+  Player p(load_script(path, Mode::Euler));
+  while (!p.finished(s)) {
+    p.run(s, std::numeric_limits<long long>::max(), nullptr);
+    if (p.paused_at_step()) {
+      out.push_back(s);
+      p.skip(s);
+    }
+  }
+  out.push_back(s);
+  return out;
+}
+
+double gain_of(const DemoState& s) { return rate_gain(*rate_map(s.order, s.angles)); }
+
+// The largest |rate| of gimbal k in the history.
+double peak_rate(const DemoState& s, int k) {
+  double most = 0.0;
+  for (const PlotSample& x : s.history.samples)
+    if (std::isfinite(x.rates[k])) most = std::max(most, std::fabs(x.rates[k]));
+  return most;
+}
+
+TEST(Scenes, EulerRatesExplodeAsTheCaptionsSay) {
+  const std::vector<DemoState> at = step_states(find(bundled(), "Why Euler rates explode")->path);
+  ASSERT_EQ(at.size(), 5u);
+  EXPECT_EQ(at[0].plot, PlotKind::Rates);
+  EXPECT_NEAR(gain_of(at[0]), 2.7, 0.05);   // "gain x 2.7"
+  EXPECT_NEAR(at[1].angles[1], 82.5, 0.05);  // "b = 82.5°"
+  EXPECT_NEAR(gain_of(at[1]), 10.8, 0.05);
+  EXPECT_NEAR(at[2].angles[1], 85.4, 0.05);  // "Nearest lock (b = 85.4°, gain x 17.7)"
+  EXPECT_NEAR(gain_of(at[2]), 17.7, 0.05);
+  EXPECT_NEAR(at[2].angles[0] - at[1].angles[0], 53.0, 0.5);  // "outer swung 53° in 0.2 s"
+  // "The body turned at 30°/s all along; outer and inner peaked near 375°/s"
+  for (const PlotSample& x : at[3].history.samples)
+    if (x.joined && x.speed_stack > 1.0) {
+      EXPECT_NEAR(x.speed_stack, 30.0, 1e-3);
+    }
+  EXPECT_NEAR(peak_rate(at[3], 0), 375.0, 3.0);
+  EXPECT_NEAR(peak_rate(at[3], 2), 375.0, 3.0);
+  EXPECT_LT(peak_rate(at[3], 1), 30.5);
+  // "outer Y and inner Z swing by about 160° in 2 s near lock" (from step 1 to two seconds on)
+  const auto angles_at = [&](long long tick) {
+    for (const PlotSample& x : at[3].history.samples)
+      if (x.tick == tick) return x.angles;
+    return EulerAngles(1e9);
+  };
+  const long long t1 = 4 * kTicksPerSecond;  // wait 2, spin 2: step 1
+  for (int k : {0, 2})
+    EXPECT_NEAR(angles_at(t1 + 2 * kTicksPerSecond)[k] - angles_at(t1)[k], 160.0, 5.0) << k;
+  EXPECT_EQ(at[4].plot, PlotKind::Angles);
+}
+
+TEST(Scenes, QAndMinusQAsTheCaptionsSay) {
+  const std::vector<DemoState> at = step_states(find(bundled(), "q and -q")->path);
+  ASSERT_EQ(at.size(), 5u);
+  const glm::quat q = at[0].quat.q();
+  EXPECT_NEAR(q.w, std::cos(glm::radians(20.0f)), 1e-6f);  // "(cos 20°, 0, sin 20°, 0)"
+  EXPECT_NEAR(q.y, std::sin(glm::radians(20.0f)), 1e-6f);
+  EXPECT_EQ(at[1].quat.q(), -q);  // "-q = (-0.940, 0, -0.342, 0)"
+  EXPECT_EQ(glm::mat3_cast(at[1].quat.q()), glm::mat3_cast(q));  // "R is the same"
+  EXPECT_NEAR(at[2].last_interpolation->angle_deg, 127.9, 0.05);  // "127.9° in 4 s, a flat 32°/s"
+  EXPECT_NEAR(at[2].history.samples.back().speed_body, 0.0, 1e-9);  // the wait after it
+  EXPECT_NEAR(at[2].last_interpolation->angle_deg / 4, 32.0, 0.05);
+  EXPECT_EQ(*at[3].last_interpolation->way, Way::Long);  // "360 - 127.9 = 232.1°, a flat 58°/s"
+  EXPECT_NEAR(at[3].last_interpolation->angle_deg, 232.1, 0.05);
+  EXPECT_NEAR(at[3].last_interpolation->angle_deg / 4, 58.0, 0.05);
+  // "Nlerp the long way: not flat, 3.5 times as fast mid-way as at the ends"
+  const DemoState& end = at[4];
+  EXPECT_EQ(end.last_interpolation->method, InterpMethod::Nlerp);
+  double lo = 1e9, hi = 0.0;
+  for (const PlotSample& x : end.history.samples)
+    if (x.tick > end.history.now - 5 * kTicksPerSecond && x.speed_body > 1.0) {
+      lo = std::min(lo, x.speed_body);
+      hi = std::max(hi, x.speed_body);
+    }
+  EXPECT_NEAR(hi / lo, 3.5, 0.06);
+  EXPECT_EQ(end.plot, PlotKind::Speed);
 }
 
 TEST(Frames, SingleViewIsOneFrameAndSplitIsFour) {

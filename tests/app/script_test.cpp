@@ -83,8 +83,8 @@ TEST(Script, ErrorsNameFileLineAndProblem) {
   // The known list is the verb table, in its order.
   std::string known;
   for (const Verb* v : verb_table()) known += std::string(known.empty() ? "" : " ") + v->name;
-  EXPECT_EQ(error_of("mode euler\nspin x 3\n"),
-            "scene.txt:2: unknown command 'spin' (known: " + known + ")");
+  EXPECT_EQ(error_of("mode euler\ntwirl x 3\n"),
+            "scene.txt:2: unknown command 'twirl' (known: " + known + ")");
   EXPECT_NE(known.find("mode order frame euler turn rotate"), std::string::npos);
   EXPECT_NE(known.find("wait step screenshot"), std::string::npos);
   EXPECT_EQ(error_of("euler 1 2 abc\n"),
