@@ -24,10 +24,15 @@ target_link_libraries(bench_spawn PRIVATE gimbal_warnings)
 add_executable(accumulate_bench accumulate_bench.cpp)
 target_link_libraries(accumulate_bench PRIVATE gimbal_core benchmark::benchmark gimbal_warnings)
 
+# Per-tick cost of the plots' history and per-frame cost of the plot panel (Google Benchmark).
+add_executable(motion_bench motion_bench.cpp)
+target_link_libraries(motion_bench PRIVATE gimbal_app benchmark::benchmark gimbal_warnings)
+
 add_test(NAME bench.smoke
          COMMAND ${CMAKE_COMMAND} -DFRAME_BENCH=$<TARGET_FILE:frame_bench>
                  -DFLOOR=$<TARGET_FILE:bench_floor_process> -DSPAWN=$<TARGET_FILE:bench_spawn>
-                 -DACCUMULATE=$<TARGET_FILE:accumulate_bench> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+                 -DACCUMULATE=$<TARGET_FILE:accumulate_bench>
+                 -DMOTION=$<TARGET_FILE:motion_bench> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke.cmake)
 set_tests_properties(bench.smoke PROPERTIES LABELS bench-smoke SKIP_REGULAR_EXPRESSION "SKIPPED:"
                      TIMEOUT 60)

@@ -23,7 +23,7 @@ ONESHOT=${BENCH_SIZE_ONESHOT:-1280x720}
 DEMO=$BUILD/src/gimbal-demo
 BENCH=$BUILD/tests/bench
 for exe in "$DEMO" "$BENCH/frame_bench" "$BENCH/bench_floor_process" "$BENCH/bench_spawn" \
-           "$BENCH/accumulate_bench"; do
+           "$BENCH/accumulate_bench" "$BENCH/motion_bench"; do
   if [[ ! -x $exe ]]; then
     echo "$0: $exe is missing: build first (cmake --build $BUILD)" >&2
     exit 1
@@ -132,6 +132,17 @@ section "accumulation steps (Google Benchmark, median of 5 repetitions)"
 "$BENCH/accumulate_bench" --benchmark_min_time=0.1 --benchmark_repetitions=5 \
   --benchmark_report_aggregates_only=true --benchmark_out="$TMP/acc.csv" \
   --benchmark_out_format=csv 2>&1 | grep -E '_median|^Run on|^CPU|^Load' || true
+
+# ---------------------------------------------------------------------------------------------
+section "plot history per tick and plot panel per frame (Google Benchmark, median of 5)"
+"$BENCH/motion_bench" --benchmark_min_time=0.1 --benchmark_repetitions=5 \
+  --benchmark_report_aggregates_only=true 2>&1 | grep -E '_median' | tee "$TMP/motion.txt" || true
+# The history's share of a spin tick, in the same run.
+awk '/BM_SpinTick\/0_median/ {s0 = $2} /BM_HistoryTick\/0_median/ {h0 = $2}
+     /BM_SpinTick\/1_median/ {s1 = $2} /BM_HistoryTick\/1_median/ {h1 = $2}
+     END { if (s0 > 0 && s1 > 0)
+             printf "history / spin tick: euler %.2f, quaternion %.2f\n", h0 / s0, h1 / s1 }' \
+  "$TMP/motion.txt"
 
 T_END=$(now)
 LOAD_END=$(cut -d' ' -f1-3 /proc/loadavg)

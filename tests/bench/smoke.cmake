@@ -1,6 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 # bench.smoke: every benchmark program runs once, for one iteration, and exits 0. No figures.
-#   cmake -DFRAME_BENCH=... -DFLOOR=... -DSPAWN=... -DACCUMULATE=... -DWORK=dir -P smoke.cmake
+#   cmake -DFRAME_BENCH=... -DFLOOR=... -DSPAWN=... -DACCUMULATE=... -DMOTION=... -DWORK=dir
+#         -P smoke.cmake
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   set(rc ${rc} PARENT_SCOPE)
@@ -13,6 +14,7 @@ function(run)
 endfunction()
 
 run(${ACCUMULATE} --benchmark_min_time=0 --benchmark_filter=Step)
+run(${MOTION} --benchmark_min_time=0)
 run(${FRAME_BENCH} --smoke)
 if(rc EQUAL 0)  # the floor process needs a context too
   run(${SPAWN} --reps 1 --warmup 0

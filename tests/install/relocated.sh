@@ -39,9 +39,11 @@ state=$("$p/bin/gimbal-demo" --scene 2 --print-state)
 grep -qF '"matrix": [[0, -1, 0], [1, 0, 0], [0, 0, 1]]' <<<"$state" || fail "scene 2 state: $state"
 
 # The scenes come from the moved prefix: a scene added there is played by its number.
-printf '# Added after the move\nmode matrix\nrotate x 90\n' >"$p/share/gimbal-demo/scenes/06-added.txt"
-state=$("$p/bin/gimbal-demo" --scene 6 --print-state)
-grep -qF '"matrix": [[1, 0, 0], [0, 0, -1], [0, 1, 0]]' <<<"$state" || fail "scene 6 state: $state"
+# It sorts last, so its number is the count of scenes there.
+printf '# Added after the move\nmode matrix\nrotate x 90\n' >"$p/share/gimbal-demo/scenes/98-added.txt"
+scenes=$(ls "$p/share/gimbal-demo/scenes/"*.txt | wc -l)
+state=$("$p/bin/gimbal-demo" --scene "$scenes" --print-state)
+grep -qF '"matrix": [[1, 0, 0], [0, 0, -1], [0, 1, 0]]' <<<"$state" || fail "scene $scenes state: $state"
 
 # A scene number with no scene: one line naming the scenes folder, exit 1.
 set +e
@@ -49,7 +51,7 @@ err=$("$p/bin/gimbal-demo" --headless --scene 99 --out none.png 2>&1 >/dev/null)
 rc=$?
 set -e
 [ "$rc" = 1 ] || fail "--scene 99: exit $rc ($err)"
-grep -qF -e "--scene 99: $p/share/gimbal-demo/scenes has 6 lecture scenes" <<<"$err" || fail "message: $err"
+grep -qF -e "--scene 99: $p/share/gimbal-demo/scenes has $scenes lecture scenes" <<<"$err" || fail "message: $err"
 [ ! -e none.png ] || fail "none.png was written"
 
 # The program alone, without its data: one line naming the file it looked for, exit 1, no image.
