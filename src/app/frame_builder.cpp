@@ -192,6 +192,13 @@ HudBlock help_block(const Overlay& overlay, const FontFace& font, const TextSize
                       [&](float em) { return hud_help(overlay.scenes, em); });
   b.anchor = Anchor::TopLeft;
   place_block(b, font, w, h);
+  // Taller than the room inside the margins (a small window, text at the legible minimum): it
+  // takes the margins above and below instead of running off the bottom.
+  const float height = b.rect.w - b.rect.y;
+  if (b.rect.w > static_cast<float>(h) - margin) {
+    b.offset.y = std::max(-margin, std::floor(0.5f * (static_cast<float>(h) - height)) - margin);
+    place_block(b, font, w, h);
+  }
   return b;
 }
 

@@ -129,7 +129,8 @@ HudBlock hud_help(const std::vector<std::string>& scenes, float size_px) {
   b.size_px = size_px;
   // Opaque: nothing of the scene or the HUD shows through the key rows.
   b.panel = {0.03f, 0.035f, 0.045f, 1.0f};
-  add(b, "KEYS  (H or F1 closes this)", palette::kLock);
+  // At the legible minimum a window holds about 32 lines, so the overlay spends none on spacing.
+  add(b, "KEYS  (H or F1 closes this; held down, " + repeating_keys() + " repeat)", palette::kLock);
   size_t width = 0;
   const std::vector<KeyHelp> rows = key_help();
   size_t does = 0;
@@ -141,22 +142,19 @@ HudBlock hud_help(const std::vector<std::string>& scenes, float size_px) {
     add(b, line);
     width = std::max(width, std::string(line).size());
   }
-  add(b, "held down, " + repeating_keys() + " repeat", palette::kDim);
-  add(b, "");
   if (scenes.empty()) {
     add(b, "LECTURE SCENES: none found", palette::kLock);
     return b;
   }
-  add(b, "LECTURE SCENES  (key = number)", palette::kLock);
-  // As many "N title" entries to a line as fit the width of the key table.
-  std::string line;
+  // As many "N title" entries to a line as fit the width of the key table, after the heading.
+  std::string line = "SCENES ";
   for (size_t i = 0; i < scenes.size(); ++i) {
     const std::string entry = std::to_string(i + 1) + " " + scenes[i];
     if (!line.empty() && line.size() + 3 + entry.size() > width) {
       add(b, line);
       line.clear();
     }
-    line += (line.empty() ? "" : "   ") + entry;
+    line += (line.empty() ? "" : i == 0 ? " " : "   ") + entry;
   }
   if (!line.empty()) add(b, line);
   return b;

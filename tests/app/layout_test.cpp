@@ -95,11 +95,13 @@ void check(const Case& c, int w, int h, const Overlay& overlay, int& checked) {
   if (!c.state.help) {  // the help may leave no room for the stage
     EXPECT_FALSE(l.items.empty()) << where;
   }
-  if (plot_shown(c.state)) {  // a plot is a panel of the layout, inside the window
+  for (const NamedRect& panel : l.panels)  // nothing cut off at the window's edges
+    EXPECT_TRUE(Rect::of(panel.rect).inside(window)) << where << ": " << panel.name << " "
+                                                     << rect_text(panel.rect);
+  if (plot_shown(c.state)) {  // a plot is a panel of the layout
     const auto plot = std::find_if(l.panels.begin(), l.panels.end(),
                                    [](const NamedRect& p) { return p.name == "plot"; });
     ASSERT_NE(plot, l.panels.end()) << where;
-    EXPECT_TRUE(Rect::of(plot->rect).inside(window)) << where;
   }
   for (const NamedRect& item : l.items) {
     const Rect r = Rect::of(item.rect);

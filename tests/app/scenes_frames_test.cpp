@@ -216,7 +216,7 @@ TEST(Frames, SingleViewIsOneFrameAndSplitIsFour) {
   // The help replaces the main panel while it shows; the status stays right of it.
   const auto with_help = build_frames(s, *hud_font(), 1280, 720, Overlay{{"A", "B"}, {"status"}});
   ASSERT_EQ(with_help[0].hud.size(), 2u);
-  EXPECT_EQ(with_help[0].hud[0].lines.back().text, "1 A   2 B");
+  EXPECT_EQ(with_help[0].hud[0].lines.back().text, "SCENES  1 A   2 B");
   EXPECT_EQ(with_help[0].hud[0].panel.a, 1.0f);  // opaque
   EXPECT_EQ(with_help[0].hud[1].anchor, Anchor::TopRight);
   EXPECT_LE(with_help[0].hud[0].rect.z, with_help[0].hud[1].rect.x);
