@@ -7,6 +7,7 @@
 #include "app/hud.h"
 #include "app/layout.h"
 #include "app/palette.h"
+#include "app/plot_panel.h"
 #include "app/stage.h"
 #include "core/angles.h"
 
@@ -51,8 +52,13 @@ HudBlock main_block(const DemoState& s, Mode shown, bool compact, const FontFace
   const float max_w = share * static_cast<float>(vw);
   const float max_h = static_cast<float>(vh) - bottom_reserve;
   const float size = s.mode == Mode::Split ? std::max(t.min, t.main * kSplitHudScale) : t.main;
-  return fitted(font, size, t.min, max_w, max_h, vw, vh,
-                [&](float em) { return hud_main(s, shown, em, compact); });
+  HudBlock b = fitted(font, size, t.min, max_w, max_h, vw, vh,
+                      [&](float em) { return hud_main(s, shown, em, compact); });
+  // Where even the smallest full panel is taller than the room above the panels at the bottom
+  // (a plot and a caption), the compact one.
+  if (!compact && rect_of(b).height() > max_h)
+    return main_block(s, shown, true, font, t, vw, vh, bottom_reserve);
+  return b;
 }
 
 void add_panel(FrameData& f, const HudBlock& b, const std::string& name) {
@@ -80,11 +86,22 @@ HudBlock caption_block(const DemoState& s, const FontFace& font, const TextSizes
 HudBlock help_block(const Overlay& overlay, const FontFace& font, const TextSizes& t, int w,
                     int h) {
   const float margin = font.metrics(t.min).margin;
-  HudBlock b = fitted(font, t.help, t.min, static_cast<float>(w) - 2 * margin,
-                      static_cast<float>(h) - 2 * margin, w, h,
+  const float max_w = static_cast<float>(w) - 2 * margin, max_h = static_cast<float>(h) - 2 * margin;
+  HudBlock b = fitted(font, t.help, t.min, max_w, max_h, w, h,
                       [&](float em) { return hud_help(overlay.scenes, em); });
+  // Too tall even at the legible minimum: the scenes by number only.
+  if (rect_of(b).height() > max_h)
+    b = fitted(font, t.help, t.min, max_w, max_h, w, h,
+               [&](float em) { return hud_help(overlay.scenes, em, false); });
   b.anchor = Anchor::TopLeft;
   place_block(b, font, w, h);
+  // Taller than the room inside the margins (a small window, text at the legible minimum): it
+  // takes the margins above and below instead of running off the bottom.
+  const float height = b.rect.w - b.rect.y;
+  if (b.rect.w > static_cast<float>(h) - margin) {
+    b.offset.y = std::max(-margin, std::floor(0.5f * (static_cast<float>(h) - height)) - margin);
+    place_block(b, font, w, h);
+  }
   return b;
 }
 
@@ -99,27 +116,53 @@ HudBlock status_block(const Overlay& overlay, const FontFace& font, const TextSi
 }
 
 // The converter and the vector panels, right of `left`: stacked down from `edge` pixels below the
-// top, or (from_bottom) up from `edge` pixels above the bottom.
+// top, or (from_bottom) up from `edge` pixels above the bottom, no further than `end` pixels from
+// that side. One column at the largest common size that fits (down to the legible minimum);
+// where even that is too tall (a large HUD and caption on a short screen), one column each.
 std::vector<HudBlock> side_panels(const DemoState& s, const FontFace& font, const TextSizes& t,
-                                  int w, int h, float left, float edge, bool from_bottom) {
-  std::vector<HudBlock> out;
+                                  int w, int h, float left, float edge, bool from_bottom,
+                                  float end) {
   const float margin = font.metrics(t.min).margin;
-  const float size = std::max(t.min, t.main * 0.8f);
+  // Their text grows with the HUD's only to half again the legible minimum (as the plot's): two
+  // panels of 12 and 14 lines beside a large HUD and caption would leave the stage no room.
+  const float largest = std::max(t.min, std::min(t.main * 0.8f, 1.5f * t.min));
   // At most a share of the width, so that the stage keeps room between them and the HUD.
   const float max_w = std::min(static_cast<float>(w) - left - 3 * margin,
                                kSidePanelShare * static_cast<float>(w));
-  const auto stack = [&](HudBlock (*make)(const DemoState&, float)) {
-    HudBlock b = fitted(font, size, t.min, max_w, 0.6f * static_cast<float>(h), w, h,
-                        [&](float em) { return make(s, em); });
-    if (b.lines.empty()) return;
+  std::vector<HudBlock (*)(const DemoState&, float)> makes;
+  if (s.forms) makes.push_back(hud_forms);
+  if (s.vector) makes.push_back(hud_vector);
+  const auto place = [&](HudBlock b, float column_x, float at) {
     b.anchor = from_bottom ? Anchor::BottomRight : Anchor::TopRight;
-    b.offset.y = from_bottom ? -(edge - margin) : edge;
+    b.offset = {-column_x, from_bottom ? -(at - margin) : at};
     place_block(b, font, w, h);
-    edge += b.rect.w - b.rect.y + margin;
-    out.push_back(b);
+    return b;
   };
-  if (s.forms) stack(hud_forms);
-  if (s.vector) stack(hud_vector);
+  const auto height_of = [](const HudBlock& b) { return b.rect.w - b.rect.y; };
+  for (float size = largest;; size = std::max(t.min, size * 0.92f)) {
+    std::vector<HudBlock> out;
+    float at = edge;
+    bool fits = true;
+    for (auto make : makes) {
+      HudBlock b = place(make(s, size), 0.0f, at);
+      if (b.lines.empty()) continue;
+      fits &= b.rect.z - b.rect.x <= max_w;
+      at += height_of(b) + margin;
+      out.push_back(b);
+    }
+    if (fits && at <= end) return out;
+    if (size <= t.min) break;
+  }
+  std::vector<HudBlock> out;
+  float column_x = 0.0f;
+  for (auto make : makes) {
+    HudBlock b = fitted(font, largest, t.min, max_w, end - edge - margin, w, h,
+                        [&](float em) { return make(s, em); });
+    if (b.lines.empty()) continue;
+    b = place(b, column_x, edge);
+    column_x += b.rect.z - b.rect.x + margin;
+    out.push_back(b);
+  }
   return out;
 }
 
@@ -170,6 +213,22 @@ FrameData build_view(const DemoState& s, Mode shown, const FontFace& font, const
   return f;
 }
 
+// The plot: a strip across the window above the caption; the views keep the room above.
+// Returns the room the bottom panels now take.
+float add_plot(FrameData& over, const DemoState& s, const FontFace& font, const TextSizes& t,
+               int width, int height, float bottom_reserve) {
+  if (!plot_shown(s)) return bottom_reserve;
+  const float margin = font.metrics(t.min).margin;
+  // Its text grows with the HUD's only to half again the legible minimum: the stage keeps room.
+  const PlotPanel p = plot_panel(s, font, std::min(t.help, 1.5f * t.min), t.min, width, height,
+                                 margin, static_cast<float>(height) - bottom_reserve);
+  over.panels.push_back({"plot", p.rect});
+  over.fills.insert(over.fills.end(), p.fills.begin(), p.fills.end());
+  over.strokes.insert(over.strokes.end(), p.strokes.begin(), p.strokes.end());
+  over.hud.insert(over.hud.end(), p.text.begin(), p.text.end());
+  return static_cast<float>(height) - p.rect.y + margin;
+}
+
 // What every frame shares: the text sizes, and the window-wide panels placed first (caption,
 // help), which the views are framed around.
 struct Window {
@@ -187,8 +246,10 @@ struct Window {
     for (const NamedRect& p : over.panels) r.push_back(Rect::of(p.rect).moved(-dx, 0.0f));
     return r;
   }
+  // From the top down to the caption's band, or (split) from above it up to the top.
   void add_side_panels(float left, float edge, bool from_bottom) {
-    for (const HudBlock& b : side_panels(s, font, t, width, height, left, edge, from_bottom))
+    const float end = static_cast<float>(height) - (from_bottom ? 0.0f : bottom_reserve);
+    for (const HudBlock& b : side_panels(s, font, t, width, height, left, edge, from_bottom, end))
       add_panel(over, b, b.lines.front().text.rfind("FOUR", 0) == 0 ? "forms" : "vector");
   }
 };
@@ -208,6 +269,7 @@ Window window_panels(const DemoState& s, const FontFace& font, const Overlay& ov
     add_panel(w.over, c, "caption");
   }
   if (s.help) add_panel(w.over, help_block(overlay, font, w.t, width, height), "help");
+  w.bottom_reserve = add_plot(w.over, s, font, w.t, width, height, w.bottom_reserve);
   return w;
 }
 
@@ -237,6 +299,8 @@ FrameData single_view(Window& w) {
   }
   for (const HudBlock& b : w.over.hud) f.hud.push_back(b);
   for (const NamedRect& p : w.over.panels) f.panels.push_back(p);
+  f.fills = std::move(w.over.fills);  // the plot's (the view draws none of its own)
+  f.strokes = std::move(w.over.strokes);
   return f;
 }
 

@@ -124,13 +124,14 @@ void place_block(HudBlock& b, const FontFace& font, int frame_width, int frame_h
   b.rect = {origin, origin + size};
 }
 
-HudBlock hud_help(const std::vector<std::string>& scenes, float size_px) {
+HudBlock hud_help(const std::vector<std::string>& scenes, float size_px, bool titles) {
   HudBlock b;
   b.anchor = Anchor::Centre;
   b.size_px = size_px;
   // Opaque: nothing of the scene or the HUD shows through the key rows.
   b.panel = {0.03f, 0.035f, 0.045f, 1.0f};
-  add(b, "KEYS  (H or F1 closes this)", palette::kLock);
+  // At the legible minimum a window holds about 32 lines, so the overlay spends none on spacing.
+  add(b, "KEYS  (H or F1 closes this; held down, " + repeating_keys() + " repeat)", palette::kLock);
   size_t width = 0;
   const std::vector<KeyHelp> rows = key_help();
   size_t does = 0;
@@ -142,22 +143,23 @@ HudBlock hud_help(const std::vector<std::string>& scenes, float size_px) {
     add(b, line);
     width = std::max(width, std::string(line).size());
   }
-  add(b, "held down, " + repeating_keys() + " repeat", palette::kDim);
-  add(b, "");
   if (scenes.empty()) {
     add(b, "LECTURE SCENES: none found", palette::kLock);
     return b;
   }
-  add(b, "LECTURE SCENES  (key = number)", palette::kLock);
-  // As many "N title" entries to a line as fit the width of the key table.
-  std::string line;
+  if (!titles) {
+    add(b, "SCENES  1 .. " + std::to_string(scenes.size()) + "  (each shows its title as it starts)");
+    return b;
+  }
+  // As many "N title" entries to a line as fit the width of the key table, after the heading.
+  std::string line = "SCENES ";
   for (size_t i = 0; i < scenes.size(); ++i) {
     const std::string entry = std::to_string(i + 1) + " " + scenes[i];
     if (!line.empty() && line.size() + 3 + entry.size() > width) {
       add(b, line);
       line.clear();
     }
-    line += (line.empty() ? "" : "   ") + entry;
+    line += (line.empty() ? "" : i == 0 ? " " : "   ") + entry;
   }
   if (!line.empty()) add(b, line);
   return b;

@@ -26,7 +26,9 @@ HudBlock hud_caption(const DemoState& s, const TextMetrics& m, float max_width);
 float caption_width(int frame_width, const TextMetrics& m);
 
 // The key overlay: every row of the key table, then the lecture scenes by number. Opaque.
-HudBlock hud_help(const std::vector<std::string>& scenes, float size_px);
+// `titles` false: the scenes as one line of numbers, for a window too small for their titles
+// (each scene shows its title in the status line when it starts).
+HudBlock hud_help(const std::vector<std::string>& scenes, float size_px, bool titles = true);
 // The viewer's own lines (top right, not part of the state): first dim, the rest in yellow, each
 // wrapped to max_width pixels.
 HudBlock hud_status(const std::vector<std::string>& lines, const TextMetrics& m,

@@ -4,6 +4,7 @@
 
 #include "app/animation.h"
 #include "app/motion.h"
+#include "app/plot_history.h"
 #include "app/verb_args.h"
 #include "app/verbs.h"
 
@@ -54,7 +55,7 @@ const std::vector<const Verb*>& verb_table() {
     std::vector<const Verb*> t;
     for (const auto* group :
          {&verbs::orientation(), &verbs::forms(), &verbs::complex_plane(), &verbs::camera(),
-          &verbs::display(), &verbs::timeline()})
+          &verbs::display(), &verbs::timeline(), &verbs::motion()})
       for (const Verb& v : *group) t.push_back(&v);
     return t;
   }();
@@ -156,6 +157,7 @@ std::string apply(DemoState& s, const Command& c) {
     follow_quaternion(s);
     record_trail(s);
   }
+  note_jump(s);  // the plots break where a command set the state at once
   return {};
 }
 

@@ -7,7 +7,12 @@
 #include "app/hud.h"
 #include "app/frame_builder.h"
 #include "app/lecture_scenes.h"
+#include "app/player.h"
+#include "app/plot_history.h"
 #include "app/script.h"
+#include "core/rate_map.h"
+
+#include <limits>
 
 namespace gd {
 namespace {
@@ -30,10 +35,11 @@ const SceneFile* find(const std::vector<SceneFile>& all, const std::string& titl
 
 TEST(Scenes, TheLectureScenesRunToTheEnd) {
   const auto all = bundled();
-  ASSERT_GE(all.size(), 7u);
+  ASSERT_EQ(all.size(), 9u);
   for (const char* title : {"Gimbal lock", "Example 3.1: global vs local",
                             "Three orders, same angles", "Matrix drift", "Slerp vs Euler angles",
-                            "Complex numbers turn the plane", "Rotating a vector: q v q^-1"})
+                            "Why Euler rates explode", "q and -q", "Complex numbers turn the plane",
+                            "Rotating a vector: q v q^-1"})
     EXPECT_TRUE(find(all, title)) << title;
   for (const SceneFile& f : all) {
     const Script sc = load_script(f.path, Mode::Euler);
@@ -122,6 +128,89 @@ TEST(Scenes, GimbalLockAndThreeOrders) {
   EXPECT_GT(glm::length(orders.ghosts[0].r[2] - orders.ghosts[1].r[2]), 0.1f);
 }
 
+// The state at each `step` of a scene, then at its end.
+std::vector<DemoState> step_states(const std::string& path) {
+  std::vector<DemoState> out;
+  DemoState s;
+  Player p(load_script(path, Mode::Euler));
+  while (!p.finished(s)) {
+    p.run(s, std::numeric_limits<long long>::max(), nullptr);
+    if (p.paused_at_step()) {
+      out.push_back(s);
+      p.skip(s);
+    }
+  }
+  out.push_back(s);
+  return out;
+}
+
+double gain_of(const DemoState& s) { return rate_gain(*rate_map(s.order, s.angles)); }
+
+// The largest |rate| of gimbal k in the history.
+double peak_rate(const DemoState& s, int k) {
+  double most = 0.0;
+  for (const PlotSample& x : s.history.samples)
+    if (std::isfinite(x.rates[k])) most = std::max(most, std::fabs(x.rates[k]));
+  return most;
+}
+
+TEST(Scenes, EulerRatesExplodeAsTheCaptionsSay) {
+  const std::vector<DemoState> at = step_states(find(bundled(), "Why Euler rates explode")->path);
+  ASSERT_EQ(at.size(), 5u);
+  EXPECT_EQ(at[0].plot, PlotKind::Rates);
+  EXPECT_NEAR(gain_of(at[0]), 2.7, 0.05);   // "gain x 2.7"
+  EXPECT_NEAR(at[1].angles[1], 82.5, 0.05);  // "b = 82.5°"
+  EXPECT_NEAR(gain_of(at[1]), 10.8, 0.05);
+  EXPECT_NEAR(at[2].angles[1], 85.4, 0.05);  // "Nearest lock (b = 85.4°, gain x 17.7)"
+  EXPECT_NEAR(gain_of(at[2]), 17.7, 0.05);
+  EXPECT_NEAR(at[2].angles[0] - at[1].angles[0], 53.0, 0.5);  // "outer swung 53° in 0.2 s"
+  // "The body turned at 30°/s all along; outer and inner peaked near 375°/s"
+  for (const PlotSample& x : at[3].history.samples)
+    if (x.joined && x.speed_stack > 1.0) {
+      EXPECT_NEAR(x.speed_stack, 30.0, 1e-3);
+    }
+  EXPECT_NEAR(peak_rate(at[3], 0), 375.0, 3.0);
+  EXPECT_NEAR(peak_rate(at[3], 2), 375.0, 3.0);
+  EXPECT_LT(peak_rate(at[3], 1), 30.5);
+  // "outer Y and inner Z swing by about 160° in 2 s near lock" (from step 1 to two seconds on)
+  const auto angles_at = [&](long long tick) {
+    for (const PlotSample& x : at[3].history.samples)
+      if (x.tick == tick) return x.angles;
+    return EulerAngles(1e9);
+  };
+  const long long t1 = 4 * kTicksPerSecond;  // wait 2, spin 2: step 1
+  for (int k : {0, 2})
+    EXPECT_NEAR(angles_at(t1 + 2 * kTicksPerSecond)[k] - angles_at(t1)[k], 160.0, 5.0) << k;
+  EXPECT_EQ(at[4].plot, PlotKind::Angles);
+}
+
+TEST(Scenes, QAndMinusQAsTheCaptionsSay) {
+  const std::vector<DemoState> at = step_states(find(bundled(), "q and -q")->path);
+  ASSERT_EQ(at.size(), 5u);
+  const glm::quat q = at[0].quat.q();
+  EXPECT_NEAR(q.w, std::cos(glm::radians(20.0f)), 1e-6f);  // "(cos 20°, 0, sin 20°, 0)"
+  EXPECT_NEAR(q.y, std::sin(glm::radians(20.0f)), 1e-6f);
+  EXPECT_EQ(at[1].quat.q(), -q);  // "-q = (-0.940, 0, -0.342, 0)"
+  EXPECT_EQ(glm::mat3_cast(at[1].quat.q()), glm::mat3_cast(q));  // "R is the same"
+  EXPECT_NEAR(at[2].last_interpolation->angle_deg, 127.9, 0.05);  // "127.9° in 4 s, a flat 32°/s"
+  EXPECT_NEAR(at[2].history.samples.back().speed_body, 0.0, 1e-9);  // the wait after it
+  EXPECT_NEAR(at[2].last_interpolation->angle_deg / 4, 32.0, 0.05);
+  EXPECT_EQ(*at[3].last_interpolation->way, Way::Long);  // "360 - 127.9 = 232.1°, a flat 58°/s"
+  EXPECT_NEAR(at[3].last_interpolation->angle_deg, 232.1, 0.05);
+  EXPECT_NEAR(at[3].last_interpolation->angle_deg / 4, 58.0, 0.05);
+  // "Nlerp the long way: not flat, 3.5 times as fast mid-way as at the ends"
+  const DemoState& end = at[4];
+  EXPECT_EQ(end.last_interpolation->method, InterpMethod::Nlerp);
+  double lo = 1e9, hi = 0.0;
+  for (const PlotSample& x : end.history.samples)
+    if (x.tick > end.history.now - 5 * kTicksPerSecond && x.speed_body > 1.0) {
+      lo = std::min(lo, x.speed_body);
+      hi = std::max(hi, x.speed_body);
+    }
+  EXPECT_NEAR(hi / lo, 3.5, 0.06);
+  EXPECT_EQ(end.plot, PlotKind::Speed);
+}
+
 TEST(Frames, SingleViewIsOneFrameAndSplitIsFour) {
   DemoState s;
   ASSERT_EQ(build_frames(s, *hud_font(), 1280, 720).size(), 1u);
@@ -130,7 +219,7 @@ TEST(Frames, SingleViewIsOneFrameAndSplitIsFour) {
   // The help replaces the main panel while it shows; the status stays right of it.
   const auto with_help = build_frames(s, *hud_font(), 1280, 720, Overlay{{"A", "B"}, {"status"}});
   ASSERT_EQ(with_help[0].hud.size(), 2u);
-  EXPECT_EQ(with_help[0].hud[0].lines.back().text, "1 A   2 B");
+  EXPECT_EQ(with_help[0].hud[0].lines.back().text, "SCENES  1 A   2 B");
   EXPECT_EQ(with_help[0].hud[0].panel.a, 1.0f);  // opaque
   EXPECT_EQ(with_help[0].hud[1].anchor, Anchor::TopRight);
   EXPECT_LE(with_help[0].hud[0].rect.z, with_help[0].hud[1].rect.x);
@@ -212,13 +301,13 @@ TEST(Scenes, ComplexAndSandwichScenesReachTheLecturesNumbers) {
   run_script(sc, s, nullptr);
   EXPECT_NEAR(std::abs(s.z), 1.5 * std::sqrt(2.0), 1e-6);
   EXPECT_NEAR(complex_angle_deg(s.z), 180.0, 1e-6);
-  // Example 6.1, scene 9: at its end v is still shown and q has turned 90 about x, then 60 about
-  // (1, 1, 0).
+  // Example 6.1, scene 9: at its end v is shown again (the four forms had the side to themselves
+  // for a step) and q has turned 90 about x, then 60 about (1, 1, 0).
   const SceneFile* r = find(all, "Rotating a vector: q v q^-1");
   ASSERT_TRUE(r);
   const DemoState v = run_scene(r->path);
   ASSERT_TRUE(v.vector);
-  EXPECT_TRUE(v.forms);
+  EXPECT_FALSE(v.forms);
   const glm::quat want = glm::angleAxis(glm::radians(60.0f), glm::normalize(glm::vec3(1, 1, 0))) *
                          glm::angleAxis(glm::radians(90.0f), glm::vec3(1, 0, 0));
   EXPECT_NEAR(std::fabs(glm::dot(v.quat.q(), want)), 1.0f, 1e-5f);
