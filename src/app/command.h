@@ -48,9 +48,12 @@ struct Command {
 // What a driver does rather than the state: write a screenshot, let time pass, wait for the step
 // key, start a lecture scene, quit. Scripts give the first three; keys give all of them.
 struct DriverAction {
-  enum class Kind { Screenshot, Wait, Step, Scene, Quit };
+  enum class Kind { Screenshot, Wait, Step, Scene, Quit, Record };
   Kind kind = Kind::Quit;
-  std::string path;     // screenshot; empty: the viewer numbers it
+  // screenshot, record: the file; empty: the viewer numbers it (record: the key, which starts
+  // a recording or stops the one running)
+  std::string path;
+  bool stop = false;    // record stop
   double seconds = 0.0;  // wait
   int scene = 0;        // scene: 1-based number, 0 leaves the scene
   int step = 0;         // scene: +1 / -1 next / previous instead of a number; step: -1 back

@@ -104,6 +104,7 @@ std::vector<KeyBinding> make_table() {
   t.push_back(bind(Key::Minus, false, true, "hud smaller", "HUD size"));
   t.push_back(bind(Key::V, false, false, "hud detail", "HUD: compact / full"));
   t.push_back(act(Key::P, false, action(Kind::Screenshot), "gimbal-demo-NNNN.png here"));
+  t.push_back(act(Key::P, true, action(Kind::Record), "gimbal-demo-NNNN.mp4 here"));
   t.push_back(bind(Key::C, false, false, "view three-quarter", "the default view"));
   t.push_back(bind(Key::Home, false, false, "view three-quarter", "the default view"));
   for (int n = 1; n <= 9; ++n)

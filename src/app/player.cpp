@@ -57,6 +57,11 @@ void Player::act(const DriverAction& a, const DemoState& s, const ScreenshotFn& 
       at_step_ = true;
       ++steps_done_;
       break;
+    case DriverAction::Kind::Record:
+      if (!record_allowed_)
+        throw ScriptError(where + "'record' records the window; headless, use --record FILE");
+      records_.push_back(a);
+      break;
     case DriverAction::Kind::Scene:
     case DriverAction::Kind::Quit: break;  // keys only: a script cannot give them
   }

@@ -36,6 +36,11 @@ class Player {
   int steps_total() const { return steps_total_; }
   const std::string& name() const { return script_.name; }
 
+  // `record` lines: only a driver that records (the viewer) allows them; it takes them after
+  // each run(). Elsewhere a `record` line is a ScriptError.
+  void allow_record() { record_allowed_ = true; }
+  std::vector<DriverAction> take_records() { return std::move(records_); }
+
  private:
   void act(const DriverAction& a, const DemoState& s, const ScreenshotFn& shot,
            const std::string& where);
@@ -46,6 +51,8 @@ class Player {
   long long wait_left_ = 0;
   int steps_done_ = 0;
   int steps_total_ = 0;
+  bool record_allowed_ = false;
+  std::vector<DriverAction> records_;
 };
 
 }  // namespace gd

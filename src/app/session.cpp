@@ -20,6 +20,7 @@ void Session::start(Script script) {
   // Each step's state, as headless gives it: every line before it run, waits and animations done.
   at_step_.clear();
   Player dry(script);
+  dry.allow_record();  // (the dry run's are dropped)
   DemoState s = start_;
   const ScreenshotFn no_screenshot = [](const DemoState&, const std::string&) {};
   while (!dry.finished(s)) {
@@ -31,6 +32,7 @@ void Session::start(Script script) {
   }
   at_step_.push_back(s);
   player_ = Player(std::move(script));
+  player_.allow_record();
 }
 
 void Session::play(Script script) {
@@ -137,6 +139,7 @@ Session::Result Session::act(const DriverAction& a) {
     case DriverAction::Kind::Step: return a.step < 0 ? step_back() : step_forward();
     case DriverAction::Kind::Scene: return choose_scene(a);
     case DriverAction::Kind::Wait: break;  // scripts only: the player waits
+    case DriverAction::Kind::Record: r.records.push_back(a); break;
   }
   return r;
 }
@@ -160,6 +163,7 @@ Session::Result Session::advance(long long ticks, const ScreenshotFn& shot) {
   try {
     const long long clock = state_.history.now;
     r.changed = player_.run(state_, ticks, shot);
+    r.records = player_.take_records();
     const long long idle = ticks - (state_.history.now - clock);  // ticks the script left
     // At a step the picture is the step's own (the same state the lines gave, by construction).
     if (player_.paused_at_step() && r.changed)

@@ -40,6 +40,7 @@ class Session {
     std::string screenshot;  // non-empty: write one; "*" means the next numbered file
     std::string message;     // show briefly: an error, a missing scene
     std::string note;        // show briefly: what a key changed ("frame: local")
+    std::vector<DriverAction> records;  // record start / stop: the key, or script lines
   };
   // One key or mouse input (app/keymap.h): a state command, or an action of the viewer's.
   Result handle(const Input& in);

@@ -87,6 +87,9 @@ std::string describe(const DriverAction& a) {
       if (a.step != 0) return a.step > 0 ? "next scene" : "previous scene";
       return a.scene == 0 ? "leave the scene" : "scene " + std::to_string(a.scene);
     case DriverAction::Kind::Quit: return "quit";
+    case DriverAction::Kind::Record:
+      if (a.stop) return "record stop";
+      return a.path.empty() ? "record / stop" : "record start " + a.path;
   }
   return "";
 }

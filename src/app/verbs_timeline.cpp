@@ -101,6 +101,20 @@ std::string parse_screenshot(const Verb::Words& a, std::string_view, DriverActio
   return {};
 }
 
+// record start FILE | record stop: the file's ending picks the format, as --record's does.
+std::string parse_record(const Verb::Words& a, std::string_view, DriverAction& d) {
+  d.kind = DriverAction::Kind::Record;
+  if (a.size() == 1 && a[0] == "stop") {
+    d.stop = true;
+    return {};
+  }
+  if (a.size() == 2 && a[0] == "start") {
+    d.path = std::string(a[1]);
+    return {};
+  }
+  return "'record' takes start FILE or stop (record start lecture.mp4)";
+}
+
 }  // namespace
 
 const std::vector<Verb>& timeline() {
@@ -124,6 +138,10 @@ const std::vector<Verb>& timeline() {
       driver_verb("step", "", "viewer: wait for Space; headless: no pause", parse_step),
       driver_verb("screenshot", "NAME.png",
                   "write the current frame (relative to the current folder)", parse_screenshot),
+      driver_verb("record", "start FILE|stop",
+                  "viewer: record the window to FILE (.mp4, .webm, .gif or DIR/) until "
+                  "`record stop`; headless: use --record",
+                  parse_record),
   };
   return rows;
 }

@@ -11,10 +11,11 @@ add_library(gimbal_viewer STATIC
   model_watch.cpp
   render_size.cpp
   screenshot.cpp
-  viewer.cpp)
+  viewer.cpp
+  window_recorder.cpp)
 target_include_directories(gimbal_viewer PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(gimbal_viewer
-  PUBLIC gimbal_app gimbal_platform gimbal_render gimbal_asset
+  PUBLIC gimbal_app gimbal_platform gimbal_render gimbal_asset gimbal_record
   PRIVATE PkgConfig::GLFW gimbal_warnings)
 # GLFW must not pull in a GL header: glad provides GL.
 target_compile_definitions(gimbal_viewer PRIVATE GLFW_INCLUDE_NONE PUBLIC GIMBAL_HAVE_GLFW=1)

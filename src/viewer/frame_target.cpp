@@ -99,6 +99,17 @@ void FrameTarget::draw(const DemoState& s, const Overlay& overlay) {
   gl_check("drawing a frame");
 }
 
+std::vector<std::uint8_t> FrameTarget::read_frame() {
+  if (!direct_) return target_.read_rgba();
+  std::vector<std::uint8_t> rgba(static_cast<size_t>(width_) * static_cast<size_t>(height_) * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  gl_check("reading the window's frame back");
+  return rgba;
+}
+
 void FrameTarget::present() {
   if (!direct_) target_.blit_to_window(fb_width_, fb_height_);
   window_.swap_buffers();

@@ -34,6 +34,8 @@ class FrameTarget {
   std::string take_note();
 
   void draw(const DemoState& s, const Overlay& overlay);
+  // The frame just drawn, before present(): bottom-up RGBA, width() x height() (a recording).
+  std::vector<std::uint8_t> read_frame();
   // Copies the frame to the window (scaled to the framebuffer's size at the last fit()), swaps.
   void present();
 

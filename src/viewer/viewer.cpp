@@ -22,6 +22,7 @@
 #include "viewer/file_watch.h"
 #include "viewer/frame_target.h"
 #include "viewer/model_watch.h"
+#include "viewer/window_recorder.h"
 
 namespace gd {
 
@@ -95,17 +96,23 @@ class Viewer {
 
   void run() {
     // The starting script's untimed lines run first, before any key that is already queued.
-    if (const Session::Result r = session_.advance(0, shot()); !r.message.empty())
-      show(r.message, true);
+    const Session::Result first = session_.advance(0, shot());
+    if (!first.message.empty()) show(first.message, true);
+    record(first.records);
     while (!glfwWindowShouldClose(window_.handle())) {
       take_input();
       if (glfwWindowShouldClose(window_.handle())) break;
       const long long ticks = pass_time();
       const bool presented = draw_if_needed(ticks);
       if (!session_.needs_time()) report_.animation_ended();
+      if (!presented) {
+        if (const std::string m = recorder_.idle(glfwGetTime()); !m.empty()) show(m, true);
+      }
       wait_for_events(session_.needs_time(), presented, clock_, wake_by());
     }
     report_.animation_ended();
+    if (const std::string m = recorder_.finish(glfwGetTime()); !m.empty())
+      show(m, m.rfind("wrote ", 0) != 0);
   }
 
  private:
@@ -158,6 +165,7 @@ class Viewer {
       const Session::Result r = session_.handle(in);
       if (r.quit) glfwSetWindowShouldClose(window_.handle(), GLFW_TRUE);
       if (!r.screenshot.empty()) screenshot(session_.state(), r.screenshot);
+      record(r.records);
       if (!r.message.empty()) show(r.message, true);
       if (!r.note.empty() && r.message.empty()) {
         message_ = r.note;
@@ -178,6 +186,7 @@ class Viewer {
       clock_.stop();
     const Session::Result r = session_.advance(ticks, shot());
     if (!r.message.empty()) show(r.message, true);
+    record(r.records);
     dirty_ = dirty_ || r.changed;
     return ticks;
   }
@@ -196,13 +205,37 @@ class Viewer {
     overlay_.status = {status, message_};
     if (status.empty() && message_.empty()) overlay_.status.clear();
     target_.draw(session_.state(), overlay_);
+    if (recorder_.active()) {
+      const std::string m = recorder_.frame(target_.width(), target_.height(),
+                                            target_.read_frame(), glfwGetTime());
+      if (!m.empty()) show(m, true);
+    }
     target_.present();
     dirty_ = false;
     if (ticks > 0) report_.presented(glfwGetTime());
     return true;
   }
 
-  double wake_by() const { return message_.empty() ? 0.0 : message_until_; }
+  // record start / stop; the first frame of a recording is drawn at once.
+  void record(const std::vector<DriverAction>& records) {
+    for (const DriverAction& a : records) {
+      target_.fit();  // the frame's size as it is now: the recording's size
+      const std::string m = recorder_.act(a, target_.width(), target_.height(), glfwGetTime());
+      show(m, !recorder_.active() && m.rfind("wrote ", 0) != 0);
+      dirty_ = true;
+    }
+  }
+
+  // While recording, an idle window wakes twice a second so the video's repeats of the last
+  // frame are written as time passes, not in one burst at the next redraw.
+  double wake_by() const {
+    double t = message_.empty() ? 0.0 : message_until_;
+    if (recorder_.active()) {
+      const double tick = glfwGetTime() + 0.5;
+      t = t > 0.0 ? std::min(t, tick) : tick;
+    }
+    return t;
+  }
 
   Session& session_;
   GlfwWindow& window_;
@@ -218,6 +251,7 @@ class Viewer {
   double message_until_ = 0.0;
   int next_number_ = 1;
   bool dirty_ = true;
+  WindowRecorder recorder_;
 };
 
 }  // namespace

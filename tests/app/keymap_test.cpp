@@ -150,7 +150,7 @@ TEST(Keymap, HelpRowsAreDerivedFromTheBindings) {
   for (const char* must :
        {"W / S", "A / D", "Q / E", "M / Shift+M", "G", "O / Shift+O", "R", "N", "U", "+ / -", "V",
         "P", "drag / wheel", "C / Home", "1 .. 9", "0", "Space / Enter", "PgDn / PgUp", "B / .",
-        "H / F1", "Esc"})
+        "H / F1", "Esc", "Shift+P"})
     EXPECT_TRUE(seen.count(must)) << must;
   // The step sizes shown are the bindings' own: change a step and the help follows.
   const auto row = [](const std::string& keys) {
@@ -165,6 +165,7 @@ TEST(Keymap, HelpRowsAreDerivedFromTheBindings) {
   EXPECT_EQ(row("M / Shift+M"), "mode next / previous");
   EXPECT_EQ(row("1 .. 9"), "scene 1 .. 9");
   EXPECT_EQ(row("P"), "screenshot (numbered)");
+  EXPECT_EQ(row("Shift+P"), "record / stop");
 }
 
 // --key-table: every binding once, in table order, so that tests can press every key.

@@ -74,6 +74,10 @@ if(X11_FOUND)
   set_tests_properties(window.model_replaced PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
                        LABELS window)
 endif()
+add_test(NAME window.record
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_record.sh $<TARGET_FILE:gimbal-demo>
+                 ${CMAKE_CURRENT_BINARY_DIR}/record)
+set_tests_properties(window.record PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS window)
 
 # Three minutes of random keys in the real window (GIMBAL_SOAK_SECONDS=40 for a quick local run).
 # Under the sanitizers it runs one minute, for what ASan and UBSan find; resident memory is not

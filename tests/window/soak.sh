@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Soak: the real window driven for SECONDS with random keys from the whole key table (read from
-# the program, `gimbal-demo --key-table`, so keys added later are pressed too; all but Esc),
-# 20 a second, trails on at the start, lecture scenes started and left, screenshots taken, and
+# the program, `gimbal-demo --key-table`, so keys added later are pressed too; all but Esc and
+# Shift+P, record), 20 a second, trails on at the start, lecture scenes started and left, screenshots taken, and
 # GIMBAL_GL_DEBUG=1, so any GL error stops the viewer inside the failing call. Checks: the
 # viewer runs throughout; its resident memory grows less than 5 MiB from 30 s to the end; no
 # GL error; the last screenshot, taken after keys that set a known state (HUD to its smallest,
@@ -48,6 +48,7 @@ while IFS=$'\t' read -r key shift text; do
   [ "$shift" = shift ] && sym="shift+$sym"
   case "$text" in
     quit) ;;
+    record*) ;;  # an encoder running holds memory on purpose: window.record tests recording
     scene* | "leave the scene" | "next scene" | "previous scene") scenes+=("$sym") ;;
     *) plain+=("$sym") ;;
   esac
