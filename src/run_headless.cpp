@@ -40,8 +40,7 @@ int run_headless(const Options& o) {
 
   const auto draw = [&](const DemoState& s) {
     target.bind();
-    for (const FrameData& f : build_frames(s, *font, o.width, o.height, overlay))
-      renderer.draw(f);
+    for (const FrameData& f : build_frames(s, *font, o.width, o.height, overlay)) renderer.draw(f);
     gl_check("drawing the scene");
     return target.read_rgba();
   };

@@ -10,7 +10,7 @@ namespace gd {
 struct Options {
   bool help = false;
   bool version = false;
-  bool commands = false;  // list the script commands
+  bool commands = false;   // list the script commands
   bool key_table = false;  // list the key bindings (not in --help: for tests)
   bool print_state = false;
   bool print_layout = false;

@@ -33,13 +33,13 @@ struct Command {
   Gimbal gimbal = Gimbal::Outer;
   Axis axis = Axis::X;
   double degrees = 0.0;
-  bool any_axis = false;  // rotate axis X Y Z D: the unit axis is in `vec`
+  bool any_axis = false;       // rotate axis X Y Z D: the unit axis is in `vec`
   std::vector<double> values;  // set quaternion|matrix: the numbers as given
-  glm::dvec3 vec{0.0};  // three angles, a place, or a camera (yaw, pitch, distance)
+  glm::dvec3 vec{0.0};         // three angles, a place, or a camera (yaw, pitch, distance)
   std::uint64_t count = 1;
   double seconds = 0.0;
   double factor = 1.0;
-  std::string text;  // caption or label
+  std::string text;                      // caption or label
   std::shared_ptr<const Command> inner;  // animate: the command spread over time
 
   const char* name() const;  // the verb's name
@@ -53,10 +53,10 @@ struct DriverAction {
   // screenshot, record: the file; empty: the viewer numbers it (record: the key, which starts
   // a recording or stops the one running)
   std::string path;
-  bool stop = false;    // record stop
+  bool stop = false;     // record stop
   double seconds = 0.0;  // wait
-  int scene = 0;        // scene: 1-based number, 0 leaves the scene
-  int step = 0;         // scene: +1 / -1 next / previous instead of a number; step: -1 back
+  int scene = 0;         // scene: 1-based number, 0 leaves the scene
+  int step = 0;          // scene: +1 / -1 next / previous instead of a number; step: -1 back
 };
 std::string describe(const DriverAction& a);  // "quit", "scene 3", ... (help rows)
 
@@ -86,13 +86,13 @@ struct Verb {
   ParseFn parse = nullptr;
   ApplyFn apply = nullptr;
   DriverParseFn driver = nullptr;  // instead of parse and apply: a driver action
-  bool moves = false;  // changes the orientation: a running animation ends first
+  bool moves = false;              // changes the orientation: a running animation ends first
   ModeSet modes = kAllModes;
-  const char* mode_why = "";   // "accumulates in quaternion and matrix modes"
-  const char* mode_hint = "";  // "use 'mode euler' first"
+  const char* mode_why = "";       // "accumulates in quaternion and matrix modes"
+  const char* mode_hint = "";      // "use 'mode euler' first"
   NextModeFn next_mode = nullptr;  // for verbs that change the mode (script checks follow it)
-  CheckFn check = nullptr;  // what else the state must allow (e.g. room for one more ghost)
-  SaysFn says = nullptr;    // the new setting in words, shown briefly when a key changes it
+  CheckFn check = nullptr;         // what else the state must allow (e.g. room for one more ghost)
+  SaysFn says = nullptr;           // the new setting in words, shown briefly when a key changes it
 
   Verb moving() const;
   Verb checked(CheckFn f) const;

@@ -29,9 +29,7 @@ std::string model_path(const Options& o) {
   return asset_dir() + "/aircraft.glb";
 }
 
-std::string scenes_path() {
-  return asset_dir() + "/scenes";
-}
+std::string scenes_path() { return asset_dir() + "/scenes"; }
 
 std::vector<std::string> scene_titles() {
   std::vector<std::string> titles;

@@ -22,7 +22,6 @@ constexpr float kSidePanelShare = 0.3f;  // the converter and vector panels' wid
 // The smallest room, as a share of a view's shorter side, that the stage is drawn in.
 constexpr float kLeastStage = 0.25f;
 
-
 TextSizes text_sizes(const DemoState& s, const FontFace& font, int height) {
   const float em = hud_em_px(height, s.hud_scale), min = min_text_em(font, height);
   const auto at_least = [&](float v) { return std::max(v, min); };
@@ -86,7 +85,8 @@ HudBlock caption_block(const DemoState& s, const FontFace& font, const TextSizes
 HudBlock help_block(const Overlay& overlay, const FontFace& font, const TextSizes& t, int w,
                     int h) {
   const float margin = font.metrics(t.min).margin;
-  const float max_w = static_cast<float>(w) - 2 * margin, max_h = static_cast<float>(h) - 2 * margin;
+  const float max_w = static_cast<float>(w) - 2 * margin,
+              max_h = static_cast<float>(h) - 2 * margin;
   HudBlock b = fitted(font, t.help, t.min, max_w, max_h, w, h,
                       [&](float em) { return hud_help(overlay.scenes, em); });
   // Too tall even at the legible minimum: the scenes by number only.
@@ -127,8 +127,8 @@ std::vector<HudBlock> side_panels(const DemoState& s, const FontFace& font, cons
   // panels of 12 and 14 lines beside a large HUD and caption would leave the stage no room.
   const float largest = std::max(t.min, std::min(t.main * 0.8f, 1.5f * t.min));
   // At most a share of the width, so that the stage keeps room between them and the HUD.
-  const float max_w = std::min(static_cast<float>(w) - left - 3 * margin,
-                               kSidePanelShare * static_cast<float>(w));
+  const float max_w =
+      std::min(static_cast<float>(w) - left - 3 * margin, kSidePanelShare * static_cast<float>(w));
   std::vector<HudBlock (*)(const DemoState&, float)> makes;
   if (s.forms) makes.push_back(hud_forms);
   if (s.vector) makes.push_back(hud_vector);
@@ -283,7 +283,8 @@ FrameData single_view(Window& w) {
   if (!w.overlay.status.empty() || w.s.forms || w.s.vector) {
     float left = 0.0f;
     for (const NamedRect& p : f.panels) left = std::max(left, p.rect.z);
-    for (const NamedRect& p : w.over.panels) if (p.name == "help") left = std::max(left, p.rect.z);
+    for (const NamedRect& p : w.over.panels)
+      if (p.name == "help") left = std::max(left, p.rect.z);
     float top = 0.0f;
     bool reframe = w.s.forms || w.s.vector;
     if (!w.overlay.status.empty()) {
@@ -340,8 +341,8 @@ std::vector<FrameData> split_views(Window& w) {
 
 }  // namespace
 
-std::vector<FrameData> build_frames(const DemoState& s, const FontFace& font, int width,
-                                    int height, const Overlay& overlay) {
+std::vector<FrameData> build_frames(const DemoState& s, const FontFace& font, int width, int height,
+                                    const Overlay& overlay) {
   if (s.blank) {
     FrameData black;
     black.width = width;

@@ -25,7 +25,7 @@ struct Overlay {
 // a single view (the same as build_frame, plus help and status when asked for); for split, a
 // background, the Euler half (left), the quaternion half (right) and an overlay across both
 // (caption, help, status) that does not clear.
-std::vector<FrameData> build_frames(const DemoState& s, const FontFace& font, int width,
-                                    int height, const Overlay& overlay = {});
+std::vector<FrameData> build_frames(const DemoState& s, const FontFace& font, int width, int height,
+                                    const Overlay& overlay = {});
 
 }  // namespace gd

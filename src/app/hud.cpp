@@ -148,7 +148,8 @@ HudBlock hud_help(const std::vector<std::string>& scenes, float size_px, bool ti
     return b;
   }
   if (!titles) {
-    add(b, "SCENES  1 .. " + std::to_string(scenes.size()) + "  (each shows its title as it starts)");
+    add(b,
+        "SCENES  1 .. " + std::to_string(scenes.size()) + "  (each shows its title as it starts)");
     return b;
   }
   // As many "N title" entries to a line as fit the width of the key table, after the heading.
@@ -165,8 +166,7 @@ HudBlock hud_help(const std::vector<std::string>& scenes, float size_px, bool ti
   return b;
 }
 
-HudBlock hud_status(const std::vector<std::string>& lines, const TextMetrics& m,
-                    float max_width) {
+HudBlock hud_status(const std::vector<std::string>& lines, const TextMetrics& m, float max_width) {
   HudBlock b;
   b.anchor = Anchor::TopRight;
   b.size_px = m.em;

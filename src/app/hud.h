@@ -31,8 +31,7 @@ float caption_width(int frame_width, const TextMetrics& m);
 HudBlock hud_help(const std::vector<std::string>& scenes, float size_px, bool titles = true);
 // The viewer's own lines (top right, not part of the state): first dim, the rest in yellow, each
 // wrapped to max_width pixels.
-HudBlock hud_status(const std::vector<std::string>& lines, const TextMetrics& m,
-                    float max_width);
+HudBlock hud_status(const std::vector<std::string>& lines, const TextMetrics& m, float max_width);
 
 // Sets b.rect: the block's panel in a frame of this size, from its anchor, offset and lines.
 void place_block(HudBlock& b, const FontFace& font, int frame_width, int frame_height);

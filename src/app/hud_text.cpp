@@ -65,8 +65,9 @@ void add_angles(HudBlock& b, const DemoState& s, bool compact) {
   const char* names = "abc";
   for (int k = 0; k < 3; ++k) {
     const Axis a = s.order.axes[k];
-    add(b, (compact ? std::string() : std::string(gimbal_word(k)) + " ") + axis_letter(a) + "  " +
-               names[k] + " = " + fmt("%7.1f", s.angles[k]) + "\xc2\xb0",
+    add(b,
+        (compact ? std::string() : std::string(gimbal_word(k)) + " ") + axis_letter(a) + "  " +
+            names[k] + " = " + fmt("%7.1f", s.angles[k]) + "\xc2\xb0",
         palette::axis(a));
   }
 }
@@ -106,15 +107,17 @@ void add_lock(HudBlock& b, const DemoState& s, bool compact) {
       lock.near ? palette::kLock : palette::kText);
   if (s.plot != PlotKind::Off) add_gain(b, s, compact, lock.near);
   if (!lock.near) return;
-  const std::string axes = std::string("outer ") + axis_letter(o.axes[0]) + " and inner " +
-                           axis_letter(o.axes[2]);
+  const std::string axes =
+      std::string("outer ") + axis_letter(o.axes[0]) + " and inner " + axis_letter(o.axes[2]);
   if (lock.locked)
-    add_wrapped(b, "LOCKED: " + axes + " are parallel" +
-                       (compact ? "" : "; no gimbal turns about " + vec(lock.lost)),
+    add_wrapped(b,
+                "LOCKED: " + axes + " are parallel" +
+                    (compact ? "" : "; no gimbal turns about " + vec(lock.lost)),
                 palette::kLock);
   else
-    add_wrapped(b, "near lock: " + axes + " almost parallel" +
-                       (compact ? "" : "; weakest turn about " + vec(lock.lost)),
+    add_wrapped(b,
+                "near lock: " + axes + " almost parallel" +
+                    (compact ? "" : "; weakest turn about " + vec(lock.lost)),
                 palette::kLock);
 }
 
@@ -134,10 +137,11 @@ void add_euler(HudBlock& b, const DemoState& s, bool compact) {
   }
   add(b, "EULER GIMBALS  " + o.name());
   const auto lower = [](Axis a) { return static_cast<char>(axis_letter(a) - 'A' + 'a'); };
-  add(b, std::string(o.is_proper() ? "proper Euler" : "Tait-Bryan") + ", intrinsic:",
-      palette::kDim);
-  add(b, std::string("R = R") + lower(o.axes[0]) + "(a) R" + lower(o.axes[1]) + "(b) R" +
-             lower(o.axes[2]) + "(c)",
+  add(b,
+      std::string(o.is_proper() ? "proper Euler" : "Tait-Bryan") + ", intrinsic:", palette::kDim);
+  add(b,
+      std::string("R = R") + lower(o.axes[0]) + "(a) R" + lower(o.axes[1]) + "(b) R" +
+          lower(o.axes[2]) + "(c)",
       palette::kDim);
   add(b, "outer turns first", palette::kDim);
   add_angles(b, s, false);
@@ -168,8 +172,9 @@ void add_quaternion(HudBlock& b, const DemoState& s, bool compact) {
   add_orientation(b, s, Mode::Quaternion);
   add_axis_angle(b, s, Mode::Quaternion);
   add(b, "|q| = " + fmt("%.7f", s.quat.length()));
-  add(b, std::string("renormalise ") + (s.quat.renormalise_enabled() ? "on" : "off") +
-             "  count " + std::to_string(s.quat.renormalisations()),
+  add(b,
+      std::string("renormalise ") + (s.quat.renormalise_enabled() ? "on" : "off") + "  count " +
+          std::to_string(s.quat.renormalisations()),
       s.quat.renormalise_enabled() ? palette::kText : palette::kLock);
   if (s.animation && s.animation->kind == Animation::Kind::Interpolate)
     add(b, interpolation_line(*s.animation, false), palette::kTrailModel);
@@ -180,8 +185,9 @@ void add_matrix(HudBlock& b, const DemoState& s, bool compact) {
   const glm::mat3 r = s.orientation_in(Mode::Matrix);
   add(b, compact ? std::string("MATRIX  ") + frame_name(s.frame) : "ACCUMULATED MATRIX");
   if (!compact) {
-    add(b, std::string("float 3x3, ") + frame_name(s.frame) + "  " +
-               frame_rule(s, "R <- dR R", "R <- R dR"),
+    add(b,
+        std::string("float 3x3, ") + frame_name(s.frame) + "  " +
+            frame_rule(s, "R <- dR R", "R <- R dR"),
         palette::kDim);
     add_quaternion_lines(b, s.orientation_quat_in(Mode::Matrix), "q  ");
   }
@@ -194,8 +200,9 @@ void add_matrix(HudBlock& b, const DemoState& s, bool compact) {
   add(b, "det R = " + fmt("%.6f", s.matrix.det()));
   // The exaggeration is always labelled, compact or not: the drift shown is not float's own.
   if (s.matrix.exaggerate_bits() > 0)
-    add_wrapped(b, "DRIFT EXAGGERATED: " + std::to_string(s.matrix.exaggerate_bits()) +
-                       " mantissa bits (float: 24)",
+    add_wrapped(b,
+                "DRIFT EXAGGERATED: " + std::to_string(s.matrix.exaggerate_bits()) +
+                    " mantissa bits (float: 24)",
                 palette::kLock);
   if (compact) return;
   add(b, std::string("re-orthonormalise ") + (s.matrix.orthonormalise_enabled() ? "on" : "off"));
@@ -223,14 +230,15 @@ void add_complex(HudBlock& b, const DemoState& s, bool compact) {
   // The last product: magnitudes multiply, angles add.
   const Complex& w = *s.z_factor;
   add(b, "times w = " + complex_text(w), palette::kTrailModel);
-  add(b, "|z| " + fmt("%.3f", complex_length(s.z_before)) + " x " + fmt("%.3f", complex_length(w)) +
-             " = " + fmt("%.3f", complex_length(s.z)),
+  add(b,
+      "|z| " + fmt("%.3f", complex_length(s.z_before)) + " x " + fmt("%.3f", complex_length(w)) +
+          " = " + fmt("%.3f", complex_length(s.z)),
       palette::kTrailModel);
-  add(b, "arg " + fmt("%.1f", complex_angle_deg(s.z_before)) + " + " +
-             fmt("%.1f", complex_angle_deg(w)) + " = " + fmt("%.1f", complex_angle_deg(s.z)),
+  add(b,
+      "arg " + fmt("%.1f", complex_angle_deg(s.z_before)) + " + " +
+          fmt("%.1f", complex_angle_deg(w)) + " = " + fmt("%.1f", complex_angle_deg(s.z)),
       palette::kTrailModel);
 }
-
 
 }  // namespace
 

@@ -10,7 +10,8 @@ namespace gd {
 
 std::string key_name(Key k) {
   if (k >= Key::A && k <= Key::Z)
-    return std::string(1, static_cast<char>('A' + (static_cast<int>(k) - static_cast<int>(Key::A))));
+    return std::string(1,
+                       static_cast<char>('A' + (static_cast<int>(k) - static_cast<int>(Key::A))));
   if (k >= Key::Num0 && k <= Key::Num9)
     return std::to_string(static_cast<int>(k) - static_cast<int>(Key::Num0));
   switch (k) {
@@ -64,20 +65,18 @@ void add_turning_keys(std::vector<KeyBinding>& t) {
     char axis;
     double sign;
     const char* group;
-  } turns[] = {{Key::W, 'x', +1, "pitch: nose down / up"},
-               {Key::S, 'x', -1, "pitch: nose down / up"},
-               {Key::A, 'y', +1, "yaw: nose left / right"},
-               {Key::D, 'y', -1, "yaw: nose left / right"},
-               {Key::Q, 'z', -1, "roll: L / R wing down"},
-               {Key::E, 'z', +1, "roll: L / R wing down"}};
+  } turns[] = {
+      {Key::W, 'x', +1, "pitch: nose down / up"},  {Key::S, 'x', -1, "pitch: nose down / up"},
+      {Key::A, 'y', +1, "yaw: nose left / right"}, {Key::D, 'y', -1, "yaw: nose left / right"},
+      {Key::Q, 'z', -1, "roll: L / R wing down"},  {Key::E, 'z', +1, "roll: L / R wing down"}};
   // Each pair, then its Shift steps: key_help() folds those into the pair's row.
   for (size_t pair = 0; pair < 6; pair += 2) {
     for (double step : {kStepDegrees, kFineStepDegrees}) {
       for (size_t k = pair; k < pair + 2; ++k) {
         const auto& turn = turns[k];
-        KeyBinding b = bind(turn.key, step == kFineStepDegrees, true,
-                            std::string("nudge ") + turn.axis + " " + number(turn.sign * step),
-                            turn.group);
+        KeyBinding b =
+            bind(turn.key, step == kFineStepDegrees, true,
+                 std::string("nudge ") + turn.axis + " " + number(turn.sign * step), turn.group);
         b.fine = b.shift;
         t.push_back(b);
       }
@@ -143,7 +142,8 @@ std::string alternatives(const std::vector<std::string>& texts) {
   std::vector<std::string> tails;
   for (const auto& w : words) {
     std::string tail;
-    for (size_t i = common; i < w.size(); ++i) tail += std::string(tail.empty() ? "" : " ") + std::string(w[i]);
+    for (size_t i = common; i < w.size(); ++i)
+      tail += std::string(tail.empty() ? "" : " ") + std::string(w[i]);
     if (tails.empty() || tails.back() != tail) tails.push_back(tail);
   }
   std::string head;

@@ -13,6 +13,8 @@
 
 namespace gd {
 
+// One row a kind of key:
+// clang-format off
 enum class Key {
   Unknown,
   A, B, C, D, E, F, G, H, I, J, K, L, M, N, O, P, Q, R, S, T, U, V, W, X, Y, Z,
@@ -20,6 +22,7 @@ enum class Key {
   Space, Enter, Escape, Tab, Minus, Plus, F1, Home, PageUp, PageDown, Period,
   Count  // not a key: the number of them
 };
+// clang-format on
 std::string key_name(Key k);  // "W", "Space", "Esc", "+", ...
 
 struct Mods {
@@ -40,11 +43,11 @@ using Input = std::variant<Command, DriverAction>;
 
 struct KeyBinding {
   Key key = Key::Unknown;
-  bool shift = false;    // with Shift held
-  bool repeats = false;  // a key held down repeats it
-  bool fine = false;     // a finer step of the same key without Shift (shown beside it)
+  bool shift = false;       // with Shift held
+  bool repeats = false;     // a key held down repeats it
+  bool fine = false;        // a finer step of the same key without Shift (shown beside it)
   bool on_release = false;  // acts when the key is let go, not when it goes down
-  std::string text;      // the script line, or the driver action described
+  std::string text;         // the script line, or the driver action described
   Input input;
   const char* group = "";  // the help row it is listed in (one row a group)
 };

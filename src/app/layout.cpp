@@ -35,7 +35,8 @@ Rect largest_free(const Rect& area, const std::vector<Rect>& panels) {
         for (size_t n = ys.size(); n-- > k + 1;) {  // tallest first: stop at the first that fits
           const Rect c{xs[i], ys[k], xs[j], ys[n]};
           if (c.empty()) break;
-          if (std::none_of(panels.begin(), panels.end(), [&](const Rect& p) { return c.meets(p); })) {
+          if (std::none_of(panels.begin(), panels.end(),
+                           [&](const Rect& p) { return c.meets(p); })) {
             if (better(c, best)) best = c;
             break;
           }

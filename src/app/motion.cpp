@@ -1,7 +1,7 @@
 #include "app/motion.h"
 
-#include "core/axis_angle.h"
 #include "core/angles.h"
+#include "core/axis_angle.h"
 #include "core/euler_continuity.h"
 
 namespace gd {

@@ -49,7 +49,8 @@ void Player::act(const DriverAction& a, const DemoState& s, const ScreenshotFn& 
   switch (a.kind) {
     case DriverAction::Kind::Screenshot:
       if (!shot)
-        throw ScriptError(where + "'screenshot' needs a renderer (run with --headless or in the window)");
+        throw ScriptError(where +
+                          "'screenshot' needs a renderer (run with --headless or in the window)");
       shot(s, a.path);
       break;
     case DriverAction::Kind::Wait: wait_left_ = ticks_for(a.seconds); break;

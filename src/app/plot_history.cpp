@@ -91,9 +91,7 @@ void note_jump(DemoState& s) {
   push(h, x);
 }
 
-void clear_history(DemoState& s) {
-  s.history = PlotHistory{};
-}
+void clear_history(DemoState& s) { s.history = PlotHistory{}; }
 
 bool plot_needs_time(const DemoState& s) {
   return s.plot != PlotKind::Off && s.history.now - s.history.last_change < kPlotTicks;

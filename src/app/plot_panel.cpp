@@ -11,9 +11,7 @@
 
 namespace gd {
 
-bool plot_shown(const DemoState& s) {
-  return s.plot != PlotKind::Off && s.hud && !s.help;
-}
+bool plot_shown(const DemoState& s) { return s.plot != PlotKind::Off && s.hud && !s.help; }
 
 namespace {
 
@@ -67,20 +65,15 @@ std::string title_of(const DemoState& s) {
     case PlotKind::Angles:
       return s.mode == Mode::Quaternion || s.mode == Mode::Matrix ? "Euler angles read back, " + deg
                                                                   : "Euler angles, " + deg;
-    case PlotKind::Rates:
-      return "Euler angle rates, " + deg + "/s";
-    case PlotKind::Speed:
-      return "angular speed, " + deg + "/s";
-    case PlotKind::Off:
-      break;
+    case PlotKind::Rates: return "Euler angle rates, " + deg + "/s";
+    case PlotKind::Speed: return "angular speed, " + deg + "/s";
+    case PlotKind::Off: break;
   }
   return {};
 }
 
 // The near-lock band belongs to the stack's angles and rates.
-bool has_band(const DemoState& s) {
-  return s.plot != PlotKind::Speed;
-}
+bool has_band(const DemoState& s) { return s.plot != PlotKind::Speed; }
 
 // 1, 2 or 5 times a power of ten, at least v (> 0).
 double nice_ceiling(double v) {
@@ -202,10 +195,8 @@ void add_legend(PlotPanel& p, const Geometry& g, const DemoState& s,
   const std::string title = title_of(s);
   float x = g.panel.l + m.pad, y = g.panel.t + m.pad;
   p.text.push_back(text_at(m, x, y, title, palette::kText));
-  if (g.rows == 1)
-    x += m.measure(title) + 1.5f * m.em;
-  else
-    y += m.line_height;
+  if (g.rows == 1) x += m.measure(title) + 1.5f * m.em;
+  else y += m.line_height;
   const float mid = y + 0.5f * m.line_height;
   for (const Series& l : series) {
     p.strokes.push_back(line({{x, mid}, {x + g.sample, mid}}, l.colour, g.width, l.dash * g.width));

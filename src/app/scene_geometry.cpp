@@ -29,12 +29,11 @@ DrawItem rod(const glm::mat4& frame, const glm::vec3& dir, float from, float to,
 }
 
 DrawItem ball(const glm::mat4& frame, const glm::vec3& at, float radius, const glm::vec4& color) {
-  return {MeshId::Sphere,
-          frame * glm::translate(glm::mat4(1.0f), at) * glm::scale(glm::mat4(1.0f), glm::vec3(radius)),
-          color};
+  return {
+      MeshId::Sphere,
+      frame * glm::translate(glm::mat4(1.0f), at) * glm::scale(glm::mat4(1.0f), glm::vec3(radius)),
+      color};
 }
-
-
 
 // Ring k lies in the plane of its own axis and the axis of the gimbal it carries; its normal in
 // its own frame is: outer a0 x a1, middle a1 x a2, inner a1 (for proper Euler orders a2 = a0,
@@ -77,7 +76,8 @@ void add_rings(FrameData& f, const DemoState& s) {
     const glm::vec4 color = palette::axis(o.axes[k]);
     f.items.push_back({kRing[k], frame * basis, color});
     // The locked pair (outer and inner: their axes line up) gets a yellow halo near lock.
-    if (lock.near && k != 1) f.items.push_back({kHalo[k], frame * basis, glm::vec4(glm::vec3(palette::kLock), 0.45f)});
+    if (lock.near && k != 1)
+      f.items.push_back({kHalo[k], frame * basis, glm::vec4(glm::vec3(palette::kLock), 0.45f)});
     // Axle: from this ring out to the ring (or, for the outer, the stand) that holds it.
     const float inner_r = kRingRadius[k];
     const float outer_r = k == 0 ? kRingRadius[0] + 0.28f : kRingRadius[k - 1];
@@ -133,7 +133,6 @@ void add_world(FrameData& f) {
     f.lines.push_back({{kHalf, kY, t}, c});
   }
 }
-
 
 // A nose trail as one tube through its points (at most kMaxSegments, evenly thinned), with a
 // ball where it starts and a smaller one where it ends.

@@ -25,7 +25,8 @@ Script parse_script(const std::string& text, const std::string& name, Mode start
   while (std::getline(in, line)) {
     ++number;
     const std::string where = name + ":" + std::to_string(number) + ": ";
-    if (line.find('\0') != std::string::npos) throw ScriptError(where + "not a text file (NUL byte)");
+    if (line.find('\0') != std::string::npos)
+      throw ScriptError(where + "not a text file (NUL byte)");
     ParsedLine r = parse_line(line);
     if (!r.error.empty()) throw ScriptError(where + r.error);
     if (const Command* c = r.command()) {

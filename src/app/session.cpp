@@ -154,9 +154,7 @@ Session::Result Session::handle(const Command& c) {
   return r;
 }
 
-bool Session::needs_time() const {
-  return player_.needs_time(state_) || plot_needs_time(state_);
-}
+bool Session::needs_time() const { return player_.needs_time(state_) || plot_needs_time(state_); }
 
 Session::Result Session::advance(long long ticks, const ScreenshotFn& shot) {
   Result r;
@@ -188,8 +186,7 @@ std::string Session::status() const {
   if (scene_ > 0)
     s = "scene " + std::to_string(scene_) + "/" + std::to_string(scenes_.size()) + " " +
         scenes_[static_cast<size_t>(scene_ - 1)].title;
-  else
-    s = "script " + player_.name();
+  else s = "script " + player_.name();
   if (player_.finished(state_)) return s + " | end";
   if (player_.paused_at_step())
     return s + " | step " + std::to_string(player_.steps_done()) + "/" +

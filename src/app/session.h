@@ -35,11 +35,11 @@ class Session {
   bool reload(Script script);
 
   struct Result {
-    bool changed = false;    // redraw
-    bool quit = false;       // close the window
-    std::string screenshot;  // non-empty: write one; "*" means the next numbered file
-    std::string message;     // show briefly: an error, a missing scene
-    std::string note;        // show briefly: what a key changed ("frame: local")
+    bool changed = false;               // redraw
+    bool quit = false;                  // close the window
+    std::string screenshot;             // non-empty: write one; "*" means the next numbered file
+    std::string message;                // show briefly: an error, a missing scene
+    std::string note;                   // show briefly: what a key changed ("frame: local")
     std::vector<DriverAction> records;  // record start / stop: the key, or script lines
   };
   // One key or mouse input (app/keymap.h): a state command, or an action of the viewer's.
@@ -71,9 +71,9 @@ class Session {
   std::vector<SceneFile> scenes_;
   DemoState state_;
   Player player_;
-  int scene_ = 0;  // 1-based; 0 when the player holds the --script file or nothing
-  DemoState start_;                     // where the script starts
-  std::vector<DemoState> at_step_;      // the state at each step, then at the end
+  int scene_ = 0;                   // 1-based; 0 when the player holds the --script file or nothing
+  DemoState start_;                 // where the script starts
+  std::vector<DemoState> at_step_;  // the state at each step, then at the end
 };
 
 }  // namespace gd

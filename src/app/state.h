@@ -89,13 +89,13 @@ struct DemoState {
   Camera camera;
   bool hud = true;
   float hud_scale = 1.0f;  // HUD size relative to the projector default
-  std::string caption;  // one line shown on screen (presets)
+  std::string caption;     // one line shown on screen (presets)
   // Each of these shows on screen only when set.
-  std::string note;  // a warning under the HUD, e.g. a nudge about an axis the order lacks
-  bool help = false;  // the key overlay
+  std::string note;          // a warning under the HUD, e.g. a nudge about an axis the order lacks
+  bool help = false;         // the key overlay
   bool hud_compact = false;  // the main HUD panel shows the essentials only
-  bool blank = false;  // the screen is black (a presenter remote's blank key)
-  bool forms = false;  // the converter panel: one orientation in four forms
+  bool blank = false;        // the screen is black (a presenter remote's blank key)
+  bool forms = false;        // the converter panel: one orientation in four forms
   // A vector under the sandwich product: v and q v q^-1 drawn from the origin.
   std::optional<glm::dvec3> vector;
   // Complex mode: z, and the last factor it was multiplied by (the HUD shows the product).
@@ -103,7 +103,7 @@ struct DemoState {
   std::optional<Complex> z_factor;
   Complex z_before{1.0, 0.0};
   bool follow = false;  // split: the stack follows the quaternion (the angles it would need)
-  bool trail = false;  // record the nose tip of the stack and of the accumulated model
+  bool trail = false;   // record the nose tip of the stack and of the accumulated model
   std::vector<glm::vec3> trail_stack, trail_model;
   std::vector<Ghost> ghosts;
   std::optional<Animation> animation;

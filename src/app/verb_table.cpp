@@ -21,8 +21,7 @@ Verb state_verb(const char* name, const char* usage, const char* help, Verb::Par
   return v;
 }
 
-Verb driver_verb(const char* name, const char* usage, const char* help,
-                 Verb::DriverParseFn parse) {
+Verb driver_verb(const char* name, const char* usage, const char* help, Verb::DriverParseFn parse) {
   Verb v = state_verb(name, usage, help, nullptr, nullptr);
   v.driver = parse;
   return v;
@@ -118,8 +117,8 @@ ParsedLine parse_line(std::string_view line) {
   }
   const Verb::Words args(words.begin() + 1, words.end());
   // Everything after the verb's name, comment included (captions take it verbatim).
-  const std::string_view rest = whole.substr(static_cast<size_t>(
-      words[0].data() + words[0].size() - whole.data()));
+  const std::string_view rest =
+      whole.substr(static_cast<size_t>(words[0].data() + words[0].size() - whole.data()));
   if (verb->driver) {
     DriverAction a;
     r.error = verb->driver(args, rest, a);

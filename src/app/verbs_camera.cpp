@@ -24,7 +24,8 @@ std::string parse_view(const Verb::Words& a, std::string_view, Command& c) {
     c.vec = {v->yaw_deg, v->pitch_deg, v->distance};
     return {};
   }
-  if (a.size() != 3) return "'view' takes a name (front|side|top|three-quarter) or YAW PITCH DISTANCE";
+  if (a.size() != 3)
+    return "'view' takes a name (front|side|top|three-quarter) or YAW PITCH DISTANCE";
   const auto yaw = parse_number(a[0], 360.0);
   const auto pitch = parse_number(a[1], 89.0);
   const auto dist = parse_number(a[2], 100.0);
@@ -55,16 +56,17 @@ void apply_orbit(DemoState& s, const Command& c) {
 std::string parse_zoom(const Verb::Words& a, std::string_view, Command& c) {
   if (auto e = expect_args("zoom", 1, a, "zoom FACTOR"); !e.empty()) return e;
   const auto f = parse_number(a[0], 10.0);
-  if (!f || *f < 0.1) return "bad zoom " + quoted(a[0]) + ": expected a distance factor from 0.1 to 10";
+  if (!f || *f < 0.1)
+    return "bad zoom " + quoted(a[0]) + ": expected a distance factor from 0.1 to 10";
   c.factor = *f;
   return {};
 }
 
 void apply_zoom(DemoState& s, const Command& c) {
   // A distance already outside the wheel's range (a scripted view) is kept, not snapped.
-  s.camera.distance = std::clamp(s.camera.distance * c.factor,
-                                 std::min(kMinViewDistance, s.camera.distance),
-                                 std::max(kMaxViewDistance, s.camera.distance));
+  s.camera.distance =
+      std::clamp(s.camera.distance * c.factor, std::min(kMinViewDistance, s.camera.distance),
+                 std::max(kMaxViewDistance, s.camera.distance));
 }
 
 }  // namespace
@@ -74,8 +76,8 @@ const std::vector<Verb>& camera() {
       state_verb("view", "front|side|top|three-quarter or YAW PITCH DISTANCE",
                  "camera: a named view, or yaw and pitch in degrees and the distance", parse_view,
                  apply_view),
-      state_verb("orbit", "DYAW DPITCH", "turn the camera by degrees (the mouse drag)",
-                 parse_orbit, apply_orbit),
+      state_verb("orbit", "DYAW DPITCH", "turn the camera by degrees (the mouse drag)", parse_orbit,
+                 apply_orbit),
       state_verb("zoom", "FACTOR", "camera distance times FACTOR, 0.1 to 10 (the mouse wheel)",
                  parse_zoom, apply_zoom),
   };

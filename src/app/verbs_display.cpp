@@ -36,8 +36,9 @@ void apply_hud(DemoState& s, const Command& c) {
   switch (c.count) {
     case kShow: s.hud = c.sw == Switch::On; break;
     case kSize:
-      s.hud_scale = std::clamp(c.step > 0 ? s.hud_scale * kHudScaleStep : s.hud_scale / kHudScaleStep,
-                               kMinHudScale, kMaxHudScale);
+      s.hud_scale =
+          std::clamp(c.step > 0 ? s.hud_scale * kHudScaleStep : s.hud_scale / kHudScaleStep,
+                     kMinHudScale, kMaxHudScale);
       break;
     default: s.hud_compact = c.sw == Switch::Toggle ? !s.hud_compact : c.sw == Switch::On; break;
   }

@@ -23,8 +23,9 @@ constexpr double kMaxEntry = 1e6;
 enum Form { kQuaternion, kMatrix, kAxis };
 
 std::string parse_set(const Verb::Words& a, std::string_view, Command& c) {
-  const char* usage = "set quaternion W X Y Z, set matrix R00 R01 R02 R10 R11 R12 R20 R21 R22 "
-                      "(rows) or set axis X Y Z DEGREES";
+  const char* usage =
+      "set quaternion W X Y Z, set matrix R00 R01 R02 R10 R11 R12 R20 R21 R22 "
+      "(rows) or set axis X Y Z DEGREES";
   if (a.empty()) return std::string("'set' needs a form: ") + usage;
   const std::string_view form = a[0];
   const size_t want = form == "quaternion" ? 4 : form == "matrix" ? 9 : form == "axis" ? 4 : 0;
@@ -74,7 +75,8 @@ void apply_set(DemoState& s, const Command& c) {
   std::string note;
   const glm::dquat q = orientation_of(c, note);
   // The stack takes the angles of that orientation in its order (the first solution).
-  if (s.mode == Mode::Euler || s.mode == Mode::Split) s.angles = euler_solutions(s.order, q).angles[0];
+  if (s.mode == Mode::Euler || s.mode == Mode::Split)
+    s.angles = euler_solutions(s.order, q).angles[0];
   if (s.mode != Mode::Euler) {
     const glm::quat f(static_cast<float>(q.w), static_cast<float>(q.x), static_cast<float>(q.y),
                       static_cast<float>(q.z));
@@ -89,7 +91,8 @@ std::string parse_vector(const Verb::Words& a, std::string_view, Command& c) {
     c.sw = Switch::Off;
     return {};
   }
-  if (a.size() != 3) return "'vector' takes X Y Z (or off), got " + std::to_string(a.size()) + " words";
+  if (a.size() != 3)
+    return "'vector' takes X Y Z (or off), got " + std::to_string(a.size()) + " words";
   if (auto e = parse_vec3(a, 0, 100.0, "bad vector component ", "a number from -100 to 100", c.vec);
       !e.empty())
     return e;

@@ -109,9 +109,7 @@ void apply_plot(DemoState& s, const Command& c) {
   s.plot = kPlotCycle[(static_cast<int>(s.plot) + 1) % n];
 }
 
-std::string says_plot(const DemoState& s) {
-  return std::string("plot: ") + plot_name(s.plot);
-}
+std::string says_plot(const DemoState& s) { return std::string("plot: ") + plot_name(s.plot); }
 
 }  // namespace
 

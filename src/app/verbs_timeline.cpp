@@ -119,8 +119,10 @@ std::string parse_record(const Verb::Words& a, std::string_view, DriverAction& d
 
 const std::vector<Verb>& timeline() {
   static const std::vector<Verb> rows = {
-      state_verb("defaults", "", "everything back to the start state except HUD size and "
-                 "visibility", parse_defaults, apply_defaults)
+      state_verb("defaults", "",
+                 "everything back to the start state except HUD size and "
+                 "visibility",
+                 parse_defaults, apply_defaults)
           .moving()
           .changes_mode(euler_mode),
       state_verb("animate", "SECONDS turn|nudge|rotate|repeat|cturn ...",

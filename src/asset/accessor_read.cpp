@@ -1,5 +1,5 @@
-// See accessor_read.h. Data is copied out with memcpy, so misaligned offsets (which the spec forbids
-// but some exporters write) are read correctly instead of being undefined behaviour.
+// See accessor_read.h. Data is copied out with memcpy, so misaligned offsets (which the spec
+// forbids but some exporters write) are read correctly instead of being undefined behaviour.
 #include "asset/accessor_read.h"
 
 #include <algorithm>
@@ -28,8 +28,8 @@ int component_count(int type) {
   }
 }
 
-// Matrix columns start on 4-byte boundaries (spec, "Data Alignment"): a MAT3 of bytes is 3 columns of
-// 3 bytes + 1 padding byte = 12 bytes.
+// Matrix columns start on 4-byte boundaries (spec, "Data Alignment"): a MAT3 of bytes is 3 columns
+// of 3 bytes + 1 padding byte = 12 bytes.
 std::size_t element_bytes(int type, std::size_t comp) {
   std::size_t rows = 0;
   if (type == TINYGLTF_TYPE_MAT2) rows = 2;
@@ -68,7 +68,8 @@ const char* component_name(int ct) {
 // Component c of element i, widened to double (exact for every type).
 double raw_component(const AccessorView& v, std::size_t i, int c) {
   if (v.data == nullptr) return 0.0;
-  const unsigned char* p = v.data + i * v.stride + static_cast<std::size_t>(c) * component_size(v.component_type);
+  const unsigned char* p =
+      v.data + i * v.stride + static_cast<std::size_t>(c) * component_size(v.component_type);
   switch (v.component_type) {
     case TINYGLTF_COMPONENT_TYPE_BYTE: {
       std::int8_t x;
@@ -133,7 +134,8 @@ std::string describe_format(const AccessorView& v) {
 
 AccessorView view_accessor(const tinygltf::Model& model, int index) {
   if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
-    fail(name(index) + " does not exist (" + std::to_string(model.accessors.size()) + " accessors)");
+    fail(name(index) + " does not exist (" + std::to_string(model.accessors.size()) +
+         " accessors)");
   }
   const tinygltf::Accessor& a = model.accessors[static_cast<std::size_t>(index)];
   AccessorView v;
@@ -143,7 +145,8 @@ AccessorView view_accessor(const tinygltf::Model& model, int index) {
   v.normalized = a.normalized;
   v.components = component_count(a.type);
   const std::size_t comp = component_size(a.componentType);
-  if (comp == 0) fail(name(index) + ": componentType " + std::to_string(a.componentType) + " is not valid");
+  if (comp == 0)
+    fail(name(index) + ": componentType " + std::to_string(a.componentType) + " is not valid");
   if (v.components == 0) fail(name(index) + ": unknown type " + std::to_string(a.type));
   if (a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
                        a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
@@ -173,15 +176,16 @@ AccessorView view_accessor(const tinygltf::Model& model, int index) {
   const std::vector<unsigned char>& data = model.buffers[static_cast<std::size_t>(bv.buffer)].data;
   std::size_t view_end = 0;
   if (!checked_add(bv.byteOffset, bv.byteLength, &view_end) || view_end > data.size()) {
-    fail("bufferView " + std::to_string(a.bufferView) + " (byteOffset " + std::to_string(bv.byteOffset) +
-         ", byteLength " + std::to_string(bv.byteLength) + ") runs past the end of buffer " +
-         std::to_string(bv.buffer) + " (" + std::to_string(data.size()) + " bytes)");
+    fail("bufferView " + std::to_string(a.bufferView) + " (byteOffset " +
+         std::to_string(bv.byteOffset) + ", byteLength " + std::to_string(bv.byteLength) +
+         ") runs past the end of buffer " + std::to_string(bv.buffer) + " (" +
+         std::to_string(data.size()) + " bytes)");
   }
   v.stride = bv.byteStride == 0 ? v.element_size : bv.byteStride;
   if (v.stride < v.element_size) {
     fail(name(index) + ": byteStride " + std::to_string(v.stride) + " of bufferView " +
-         std::to_string(a.bufferView) + " is smaller than one " + describe_format(v) + " element (" +
-         std::to_string(v.element_size) + " bytes)");
+         std::to_string(a.bufferView) + " is smaller than one " + describe_format(v) +
+         " element (" + std::to_string(v.element_size) + " bytes)");
   }
   // Last byte used: byteOffset + (count - 1) * stride + element_size, every step checked.
   std::size_t span = 0, end = 0;

@@ -14,7 +14,7 @@
 namespace gd::asset {
 
 struct AccessorView {
-  int index = -1;                      // accessor index, for messages
+  int index = -1;                       // accessor index, for messages
   const unsigned char* data = nullptr;  // first element; nullptr: no bufferView, all elements zero
   std::size_t count = 0;
   std::size_t stride = 0;        // bytes from one element to the next
@@ -35,8 +35,8 @@ AccessorView view_accessor(const tinygltf::Model& model, int index);
 std::string describe_format(const AccessorView& v);
 
 // Reads element i (< v.count) as `n` floats (n <= components). Integer components are converted as
-// glTF says for normalized data (u8 / 255, u16 / 65535, s8 / 127 and s16 / 32767 clamped to -1) when
-// v.normalized, and as plain numbers otherwise.
+// glTF says for normalized data (u8 / 255, u16 / 65535, s8 / 127 and s16 / 32767 clamped to -1)
+// when v.normalized, and as plain numbers otherwise.
 void read_floats(const AccessorView& v, std::size_t i, float* out, int n);
 
 // Reads element i (< v.count) of an unsigned SCALAR accessor (indices).

@@ -1,5 +1,6 @@
 // See confined_fs.h. tinygltf calls these through plain function pointers from inside the shared
-// library, so nothing here may throw: every function catches everything and reports failure instead.
+// library, so nothing here may throw: every function catches everything and reports failure
+// instead.
 #include "asset/confined_fs.h"
 
 #include <sys/stat.h>
@@ -84,13 +85,14 @@ bool write_whole_file(std::string* err, const std::string&, const std::vector<un
 std::string confined_path(const ConfinedFs& fs, const std::string& path, std::string* why) {
   if (fs.base_dir.empty()) {
     // "Not there" rather than a refusal: tinygltf then reports "File not found : NAME".
-    if (why) *why = "external file " + path + " refused: no external files when loading from memory";
+    if (why)
+      *why = "external file " + path + " refused: no external files when loading from memory";
     return std::string();
   }
   const std::string prefix = fs.base_dir.back() == '/' ? fs.base_dir : fs.base_dir + "/";
   if (path.size() <= prefix.size() || path.compare(0, prefix.size(), prefix) != 0) {
-    // tinygltf also tries "./NAME"; that lookup in the working directory is never allowed (unless the
-    // base folder is "." itself, and then it is the same path).
+    // tinygltf also tries "./NAME"; that lookup in the working directory is never allowed (unless
+    // the base folder is "." itself, and then it is the same path).
     if (why) why->clear();
     return std::string();
   }
@@ -106,8 +108,9 @@ std::string confined_path(const ConfinedFs& fs, const std::string& path, std::st
     return std::string();
   }
   if (!is_inside(real_base, real)) {
-    if (why) *why = "external file " + path + " refused: it resolves to " + real +
-                    ", outside the model's folder";
+    if (why)
+      *why = "external file " + path + " refused: it resolves to " + real +
+             ", outside the model's folder";
     return std::string();
   }
   return real;

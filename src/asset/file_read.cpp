@@ -1,6 +1,6 @@
-// A careful whole-file reader. std::ifstream would happily "open" a directory and report zero bytes, or
-// block forever on a FIFO, so we use open(2) with O_NONBLOCK (never blocks on a FIFO or device) and then
-// fstat the descriptor we actually got (no race between checking and opening).
+// A careful whole-file reader. std::ifstream would happily "open" a directory and report zero
+// bytes, or block forever on a FIFO, so we use open(2) with O_NONBLOCK (never blocks on a FIFO or
+// device) and then fstat the descriptor we actually got (no race between checking and opening).
 #include "asset/file_read.h"
 
 #include <fcntl.h>

@@ -7,9 +7,9 @@
 
 namespace gd::asset {
 
-// Reads the regular file at `path` (at most max_bytes). Returns false and a short reason ("No such file
-// or directory", "is a directory, not a file", "is larger than ...") instead of throwing, because it is
-// also called from inside tinygltf through a C-style callback.
+// Reads the regular file at `path` (at most max_bytes). Returns false and a short reason ("No such
+// file or directory", "is a directory, not a file", "is larger than ...") instead of throwing,
+// because it is also called from inside tinygltf through a C-style callback.
 bool read_regular_file(const std::string& path, std::size_t max_bytes,
                        std::vector<unsigned char>& out, std::string& why);
 

@@ -1,5 +1,5 @@
-// See fit.h. Done in double: (p - centre) / extent is at most 0.5 in size for every vertex, so even a
-// model a few float ulps wide, or one spanning 1e38, maps to finite floats.
+// See fit.h. Done in double: (p - centre) / extent is at most 0.5 in size for every vertex, so even
+// a model a few float ulps wide, or one spanning 1e38, maps to finite floats.
 #include "asset/fit.h"
 
 #include <algorithm>
@@ -28,10 +28,12 @@ void fit_unit_box(gd::Model& model) {
   if (count == 0) fail("the model has no vertices");
   const glm::dvec3 size = hi - lo;
   const double extent = std::max(size.x, std::max(size.y, size.z));
-  if (!(extent > 0.0)) fail("all positions are the same point (zero extent), so the model has no size");
+  if (!(extent > 0.0))
+    fail("all positions are the same point (zero extent), so the model has no size");
   const glm::dvec3 centre = (lo + hi) * 0.5;
   for (gd::Primitive& p : model.primitives) {
-    for (gd::Vertex& v : p.vertices) v.position = glm::vec3((glm::dvec3(v.position) - centre) / extent);
+    for (gd::Vertex& v : p.vertices)
+      v.position = glm::vec3((glm::dvec3(v.position) - centre) / extent);
   }
 }
 

@@ -1,7 +1,8 @@
-// GLB layout (glTF 2.0 spec, "Binary glTF Layout"): little-endian uint32 magic, version, length; then
-// chunks of uint32 chunkLength, uint32 chunkType, chunkLength bytes of data, each 4-byte aligned. The
-// first chunk must be JSON; a BIN chunk, if any, must be the second. All arithmetic is done in 64 bits
-// on values read from the file, and every offset is compared with the real data size before use.
+// GLB layout (glTF 2.0 spec, "Binary glTF Layout"): little-endian uint32 magic, version, length;
+// then chunks of uint32 chunkLength, uint32 chunkType, chunkLength bytes of data, each 4-byte
+// aligned. The first chunk must be JSON; a BIN chunk, if any, must be the second. All arithmetic is
+// done in 64 bits on values read from the file, and every offset is compared with the real data
+// size before use.
 #include "asset/glb_container.h"
 
 #include <cstdint>

@@ -22,8 +22,8 @@
 #include "asset/image_decode.h"
 #include "asset/json_prescan.h"
 #include "asset/limits.h"
-#include "asset/problem.h"
 #include "asset/node_walk.h"
+#include "asset/problem.h"
 
 namespace gd {
 
@@ -33,7 +33,8 @@ using asset::fail;
 
 bool is_json_space(unsigned char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
-// True when the first byte after an optional UTF-8 byte order mark and whitespace opens a JSON object.
+// True when the first byte after an optional UTF-8 byte order mark and whitespace opens a JSON
+// object.
 bool looks_like_json_object(const unsigned char* data, std::size_t size) {
   std::size_t i = 0;
   if (size >= 3 && data[0] == 0xEF && data[1] == 0xBB && data[2] == 0xBF) i = 3;

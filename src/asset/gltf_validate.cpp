@@ -43,7 +43,8 @@ bool is_unsigned_normalized(const AccessorView& v) {
                           v.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
 }
 
-void check_attribute_format(const std::string& what, const std::string& semantic, const AccessorView& v) {
+void check_attribute_format(const std::string& what, const std::string& semantic,
+                            const AccessorView& v) {
   const bool is_float = v.component_type == TINYGLTF_COMPONENT_TYPE_FLOAT;
   bool ok = true;
   std::string want;
@@ -89,8 +90,8 @@ void check_primitive(const tinygltf::Model& model, std::size_t mesh, std::size_t
     // Indices, or else vertices, come in threes.
     const std::size_t n = prim.indices >= 0 ? view_accessor(model, prim.indices).count : count;
     if (n % 3 != 0) {
-      fail(what + ": TRIANGLES primitive has " + str(n) + (prim.indices >= 0 ? " indices" : " vertices") +
-           ", not a multiple of 3");
+      fail(what + ": TRIANGLES primitive has " + str(n) +
+           (prim.indices >= 0 ? " indices" : " vertices") + ", not a multiple of 3");
     }
   }
   if (prim.indices >= 0) {
@@ -107,9 +108,10 @@ void check_primitive(const tinygltf::Model& model, std::size_t mesh, std::size_t
   }
   if (draws_triangles && prim.material >= 0) {
     // A texture needs the texture coordinates it names.
-    const tinygltf::TextureInfo& tex =
-        model.materials[static_cast<std::size_t>(prim.material)].pbrMetallicRoughness.baseColorTexture;
-    if (tex.index >= 0 && prim.attributes.find(texcoord_name(tex.texCoord)) == prim.attributes.end()) {
+    const tinygltf::TextureInfo& tex = model.materials[static_cast<std::size_t>(prim.material)]
+                                           .pbrMetallicRoughness.baseColorTexture;
+    if (tex.index >= 0 &&
+        prim.attributes.find(texcoord_name(tex.texCoord)) == prim.attributes.end()) {
       fail(what + ": its material's baseColorTexture uses " + texcoord_name(tex.texCoord) +
            ", which the primitive does not have");
     }
@@ -151,7 +153,8 @@ void check_node(const tinygltf::Model& model, std::size_t i) {
   if (n.rotation.size() == 4) {
     const double len2 = n.rotation[0] * n.rotation[0] + n.rotation[1] * n.rotation[1] +
                         n.rotation[2] * n.rotation[2] + n.rotation[3] * n.rotation[3];
-    if (!(len2 > 1e-12) || !std::isfinite(len2)) fail(what + ": rotation quaternion has zero (or not finite) length");
+    if (!(len2 > 1e-12) || !std::isfinite(len2))
+      fail(what + ": rotation quaternion has zero (or not finite) length");
   }
 }
 
@@ -162,7 +165,8 @@ void check_node_graph(const tinygltf::Model& model, std::vector<int>& parent) {
   for (std::size_t p = 0; p < n; ++p) {
     for (int c : model.nodes[p].children) {
       if (c < 0 || static_cast<std::size_t>(c) >= n) {
-        fail("node " + str(p) + " has child " + str(c) + ", which does not exist (" + str(n) + " nodes)");
+        fail("node " + str(p) + " has child " + str(c) + ", which does not exist (" + str(n) +
+             " nodes)");
       }
       const auto child = static_cast<std::size_t>(c);
       if (child == p) fail("node " + str(p) + " is its own child (a node cycle)");
@@ -170,13 +174,14 @@ void check_node_graph(const tinygltf::Model& model, std::vector<int>& parent) {
         fail("node " + str(c) + " is listed twice as a child of node " + str(p));
       }
       if (parent[child] != -1) {
-        fail("node " + str(c) + " has two parents (nodes " + str(parent[child]) + " and " + str(p) + ")");
+        fail("node " + str(c) + " has two parents (nodes " + str(parent[child]) + " and " + str(p) +
+             ")");
       }
       parent[child] = static_cast<int>(p);
     }
   }
-  // With one parent each, the graph is a forest unless following parents from some node comes back to
-  // a node on the same path. state: 0 unseen, 1 on the current path, 2 known to reach a root.
+  // With one parent each, the graph is a forest unless following parents from some node comes back
+  // to a node on the same path. state: 0 unseen, 1 on the current path, 2 known to reach a root.
   std::vector<unsigned char> state(n, 0);
   std::vector<std::size_t> depth(n, 0);
   std::vector<std::size_t> path;
@@ -236,9 +241,11 @@ void validate_model(const tinygltf::Model& model) {
     }
   }
   // Every accessor, used or not, lies inside its bufferView and buffer.
-  for (std::size_t i = 0; i < model.accessors.size(); ++i) view_accessor(model, static_cast<int>(i));
+  for (std::size_t i = 0; i < model.accessors.size(); ++i)
+    view_accessor(model, static_cast<int>(i));
   for (std::size_t m = 0; m < model.meshes.size(); ++m) {
-    for (std::size_t p = 0; p < model.meshes[m].primitives.size(); ++p) check_primitive(model, m, p);
+    for (std::size_t p = 0; p < model.meshes[m].primitives.size(); ++p)
+      check_primitive(model, m, p);
   }
   check_materials(model);
   for (std::size_t i = 0; i < model.nodes.size(); ++i) check_node(model, i);
@@ -271,14 +278,16 @@ glm::dmat4 local_transform(const tinygltf::Node& node) {
   if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());  // column-major, as glTF
   glm::dmat4 m(1.0);
   if (node.translation.size() == 3) {
-    m = glm::translate(m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+    m = glm::translate(m,
+                       glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
   }
   if (node.rotation.size() == 4) {
     // glTF stores [x, y, z, w]; glm::dquat's constructor takes (w, x, y, z).
     const glm::dquat q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
     m = m * glm::mat4_cast(glm::normalize(q));
   }
-  if (node.scale.size() == 3) m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
+  if (node.scale.size() == 3)
+    m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
   return m;
 }
 

@@ -61,7 +61,8 @@ bool decode_image_rgba8(tinygltf::Image* image, int image_index, std::string* er
     return false;
   };
   try {
-    if (image == nullptr || bytes == nullptr || size <= 0) return report(label(image_index) + " has no data");
+    if (image == nullptr || bytes == nullptr || size <= 0)
+      return report(label(image_index) + " has no data");
     if (!is_png(bytes, size) && !is_jpeg(bytes, size)) {
       return report(label(image_index) + " is not a PNG or JPEG file (glTF allows only these)");
     }
@@ -77,7 +78,8 @@ bool decode_image_rgba8(tinygltf::Image* image, int image_index, std::string* er
                     ", outside 1x1 .. " + std::to_string(kMaxImageDim) + "x" +
                     std::to_string(kMaxImageDim));
     }
-    if ((required_width > 0 && required_width != w) || (required_height > 0 && required_height != h)) {
+    if ((required_width > 0 && required_width != w) ||
+        (required_height > 0 && required_height != h)) {
       return report(label(image_index) + " is " + std::to_string(w) + "x" + std::to_string(h) +
                     ", not the declared " + std::to_string(required_width) + "x" +
                     std::to_string(required_height));
@@ -124,8 +126,8 @@ bool to_rgba8(int width, int height, int channels, int bits, const std::vector<u
   for (std::size_t p = 0; p < pixels; ++p) {
     std::uint8_t s[4] = {0, 0, 0, 255};
     for (int c = 0; c < channels; ++c) {
-      const std::size_t at = (p * static_cast<std::size_t>(channels) + static_cast<std::size_t>(c)) *
-                             bytes_per_sample;
+      const std::size_t at =
+          (p * static_cast<std::size_t>(channels) + static_cast<std::size_t>(c)) * bytes_per_sample;
       // 16-bit samples are stored in machine order by stb_image; keep the high byte.
       if (bits == 8) {
         s[c] = in[at];

@@ -60,7 +60,8 @@ std::int64_t integer_in(const json& v, const std::string& where, std::int64_t lo
   }
   if (value < lo) fail(where + " = " + std::to_string(value) + " must be >= " + std::to_string(lo));
   if (value > hi) {
-    fail(where + " = " + std::to_string(value) + " is too large (limit " + std::to_string(hi) + ")");
+    fail(where + " = " + std::to_string(value) + " is too large (limit " + std::to_string(hi) +
+         ")");
   }
   return value;
 }
@@ -82,7 +83,8 @@ std::uint64_t optional_size(const json& obj, const char* key, const std::string&
                             std::uint64_t limit, std::uint64_t fallback) {
   const json* v = member(obj, key);
   if (!v) return fallback;
-  return static_cast<std::uint64_t>(integer_in(*v, at(where, key), 0, static_cast<std::int64_t>(limit)));
+  return static_cast<std::uint64_t>(
+      integer_in(*v, at(where, key), 0, static_cast<std::int64_t>(limit)));
 }
 
 std::uint64_t required_size(const json& obj, const char* key, const std::string& where,
@@ -109,7 +111,8 @@ void index_array(const json& obj, const char* key, const std::string& where) {
   const json* v = member(obj, key);
   if (!v) return;
   if (!v->is_array()) fail(at(where, key) + " must be an array, not " + describe(*v));
-  for (std::size_t i = 0; i < v->size(); ++i) integer_in((*v)[i], at(at(where, key), i), 0, kMaxIndex);
+  for (std::size_t i = 0; i < v->size(); ++i)
+    integer_in((*v)[i], at(at(where, key), i), 0, kMaxIndex);
 }
 
 void number_array(const json& obj, const char* key, const std::string& where, std::size_t length) {
@@ -121,7 +124,8 @@ void number_array(const json& obj, const char* key, const std::string& where, st
          std::to_string(length));
   }
   for (std::size_t i = 0; i < v->size(); ++i) {
-    if (!(*v)[i].is_number()) fail(at(at(where, key), i) + " must be a number, not " + describe((*v)[i]));
+    if (!(*v)[i].is_number())
+      fail(at(at(where, key), i) + " must be a number, not " + describe((*v)[i]));
   }
 }
 
@@ -192,11 +196,12 @@ std::vector<std::uint64_t> check_buffers(const json& root, const PrescanInput& i
     const json* uri = optional_string(b, "uri", where);
     if (!uri) {
       // Only a GLB's first buffer may omit the uri: it is the BIN chunk.
-      if (!in.is_glb || i != 0) fail(where + " has no 'uri' (only a .glb's first buffer may omit it)");
+      if (!in.is_glb || i != 0)
+        fail(where + " has no 'uri' (only a .glb's first buffer may omit it)");
       if (in.glb_bin_size == 0) fail(where + " refers to the GLB BIN chunk, but the file has none");
       if (length > in.glb_bin_size) {
-        fail(where + ".byteLength " + std::to_string(length) + " is larger than the GLB BIN chunk (" +
-             std::to_string(in.glb_bin_size) + " bytes)");
+        fail(where + ".byteLength " + std::to_string(length) +
+             " is larger than the GLB BIN chunk (" + std::to_string(in.glb_bin_size) + " bytes)");
       }
       continue;
     }
@@ -230,12 +235,13 @@ void check_buffer_views(const json& root, const std::vector<std::uint64_t>& buff
     // Both values are <= kMaxBufferBytes (2^29), so the sum cannot overflow 64 bits.
     if (offset > have || length > have - offset) {
       fail(where + " (byteOffset " + std::to_string(offset) + ", byteLength " +
-           std::to_string(length) + ") runs past the end of buffer " + std::to_string(buffer) + " (" +
-           std::to_string(have) + " bytes)");
+           std::to_string(length) + ") runs past the end of buffer " + std::to_string(buffer) +
+           " (" + std::to_string(have) + " bytes)");
     }
     if (const json* stride = member(v, "byteStride")) {
       const std::int64_t s = integer_in(*stride, at(where, "byteStride"), 4, 252);
-      if (s % 4 != 0) fail(at(where, "byteStride") + " " + std::to_string(s) + " is not a multiple of 4");
+      if (s % 4 != 0)
+        fail(at(where, "byteStride") + " " + std::to_string(s) + " is not a multiple of 4");
     }
     optional_index(v, "target", where);
   }
@@ -283,10 +289,11 @@ void check_meshes(const json& root) {
       optional_index(prim, "indices", pw);
       optional_index(prim, "material", pw);
       if (const json* mode = member(prim, "mode")) {
-        const std::int64_t value = integer_in(*mode, at(pw, "mode"), std::numeric_limits<std::int32_t>::min(),
-                                              kMaxIndex);
+        const std::int64_t value =
+            integer_in(*mode, at(pw, "mode"), std::numeric_limits<std::int32_t>::min(), kMaxIndex);
         if (value < 0 || value > 6) {
-          fail(at(pw, "mode") + " " + std::to_string(value) + " is not a glTF primitive mode (0..6)");
+          fail(at(pw, "mode") + " " + std::to_string(value) +
+               " is not a glTF primitive mode (0..6)");
         }
       }
     }

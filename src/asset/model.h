@@ -13,8 +13,8 @@ namespace gd {
 struct Vertex {
   glm::vec3 position{0.0f};
   glm::vec3 normal{0.0f, 1.0f, 0.0f};  // unit length; unused (left at +Y) in a flat primitive
-  glm::vec4 color{1.0f};  // COLOR_0, white when absent; multiplies base_color
-  glm::vec2 uv{0.0f};     // TEXCOORD_0
+  glm::vec4 color{1.0f};               // COLOR_0, white when absent; multiplies base_color
+  glm::vec2 uv{0.0f};                  // TEXCOORD_0
 };
 
 // RGBA8, rows top to bottom (as stored in the image file).

@@ -42,7 +42,9 @@ void read_vertices(const AccessorView& a, const std::vector<std::uint32_t>& used
 
 std::string str(std::size_t i) { return std::to_string(i); }
 
-bool finite3(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite3(const glm::vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 struct Builder {
   tinygltf::Model& model;
@@ -69,7 +71,8 @@ struct Builder {
 
   int image_for(int texture, int material) {
     const tinygltf::Texture& tex = model.textures[static_cast<std::size_t>(texture)];
-    if (tex.source < 0) return -1;  // e.g. only an extension source (KHR_texture_basisu): untextured
+    if (tex.source < 0)
+      return -1;  // e.g. only an extension source (KHR_texture_basisu): untextured
     auto found = image_slot.find(tex.source);
     if (found != image_slot.end()) return found->second;
     tinygltf::Image& img = model.images[static_cast<std::size_t>(tex.source)];
@@ -113,8 +116,8 @@ struct Builder {
       for (std::size_t i = 0; i < iv.count; ++i) {
         const std::uint32_t k = read_index(iv, i);
         if (k >= n) {
-          fail(what + ": index " + std::to_string(k) + " (at position " + str(i) + ") is >= the vertex count " +
-               str(n));
+          fail(what + ": index " + std::to_string(k) + " (at position " + str(i) +
+               ") is >= the vertex count " + str(n));
         }
         source[i] = k;
       }
@@ -197,14 +200,16 @@ struct Builder {
     }
     if (auto it = prim.attributes.find(texcoord_name(texcoord_set)); it != prim.attributes.end()) {
       const AccessorView tv = view_accessor(model, it->second);
-      read_vertices(tv, used, 2, what, texcoord_name(texcoord_set),
-                    [&](std::size_t j, const float* t) { outp.vertices[j].uv = glm::vec2(t[0], t[1]); });
+      read_vertices(
+          tv, used, 2, what, texcoord_name(texcoord_set),
+          [&](std::size_t j, const float* t) { outp.vertices[j].uv = glm::vec2(t[0], t[1]); });
     }
 
     outp.indices = std::move(tris);
     outp.flat_normals = !has_normals;
     if (bad_normals) {
-      // Some NORMAL values were zero (or collapsed by a zero scale): use the surface's own normals there.
+      // Some NORMAL values were zero (or collapsed by a zero scale): use the surface's own normals
+      // there.
       const std::vector<glm::vec3> smooth = smooth_normals(outp.vertices, outp.indices);
       for (std::size_t j = 0; j < outp.vertices.size(); ++j) {
         if (outp.vertices[j].normal == glm::vec3(0.0f)) outp.vertices[j].normal = smooth[j];
@@ -226,21 +231,24 @@ void build_scene(tinygltf::Model& model, const std::string& warnings, gd::Model&
   std::vector<bool> visited(model.nodes.size(), false);
   const std::vector<int> roots = scene_roots(model);
   std::vector<Visit> stack;
-  for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, glm::dmat4(1.0), 0});
+  for (auto it = roots.rbegin(); it != roots.rend(); ++it)
+    stack.push_back({*it, glm::dmat4(1.0), 0});
   while (!stack.empty()) {
     const Visit v = stack.back();
     stack.pop_back();
     const auto index = static_cast<std::size_t>(v.node);
-    // validate_model() already rejected cycles and shared children; the visited set and the depth cap
-    // make this walk terminate even if it had not.
-    if (visited[index]) fail("node " + str(index) + " is reached twice (a cycle or a shared child)");
+    // validate_model() already rejected cycles and shared children; the visited set and the depth
+    // cap make this walk terminate even if it had not.
+    if (visited[index])
+      fail("node " + str(index) + " is reached twice (a cycle or a shared child)");
     if (v.depth >= kMaxNodeDepth) fail("nodes nest deeper than " + str(kMaxNodeDepth) + " levels");
     visited[index] = true;
     const tinygltf::Node& node = model.nodes[index];
     const glm::dmat4 world = v.parent_world * local_transform(node);
     if (node.mesh >= 0) {
       const auto mesh = static_cast<std::size_t>(node.mesh);
-      for (std::size_t p = 0; p < model.meshes[mesh].primitives.size(); ++p) b.add_primitive(mesh, p, world);
+      for (std::size_t p = 0; p < model.meshes[mesh].primitives.size(); ++p)
+        b.add_primitive(mesh, p, world);
     }
     for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) {
       stack.push_back({*it, world, v.depth + 1});

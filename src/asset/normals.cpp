@@ -38,7 +38,8 @@ std::vector<glm::vec3> smooth_normals(const std::vector<Vertex>& vertices,
   std::vector<glm::dvec3> sum(vertices.size(), glm::dvec3(0.0));
   for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
     const std::uint32_t i0 = indices[t], i1 = indices[t + 1], i2 = indices[t + 2];
-    const glm::dvec3 n = cross_of(vertices[i0].position, vertices[i1].position, vertices[i2].position);
+    const glm::dvec3 n =
+        cross_of(vertices[i0].position, vertices[i1].position, vertices[i2].position);
     if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z)) continue;
     sum[i0] += n;
     sum[i1] += n;

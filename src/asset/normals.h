@@ -13,9 +13,10 @@
 
 namespace gd::asset {
 
-// The matrix for normals under the linear part of `m`: the inverse transpose, computed as the cofactor
-// matrix times sign(det). That is the same direction as inverse(M)^T wherever it exists, and stays
-// finite for a singular M (a scale of 0), where the inverse does not exist. Normalise after use.
+// The matrix for normals under the linear part of `m`: the inverse transpose, computed as the
+// cofactor matrix times sign(det). That is the same direction as inverse(M)^T wherever it exists,
+// and stays finite for a singular M (a scale of 0), where the inverse does not exist. Normalise
+// after use.
 glm::dmat3 normal_matrix(const glm::dmat3& m);
 
 // Unit normal of triangle (a, b, c) with counter-clockwise front faces; (0, 1, 0) for a degenerate

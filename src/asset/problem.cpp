@@ -7,8 +7,8 @@
 namespace gd::asset {
 
 namespace {
-// Long enough for any of our messages with a path in it; short enough that a hostile 100 MB string in a
-// file cannot flood a terminal.
+// Long enough for any of our messages with a path in it; short enough that a hostile 100 MB string
+// in a file cannot flood a terminal.
 constexpr std::size_t kMaxMessageBytes = 600;
 
 bool is_control(unsigned char c) { return c < 0x20 || c == 0x7f; }

@@ -1,5 +1,6 @@
-// Strip: triangle i = (v[i], v[i + 1 + i%2], v[i + 2 - i%2]), so every other triangle is flipped back to
-// the strip's winding. Fan: triangle i = (v[i + 1], v[i + 2], v[0]). Both from the glTF 2.0 spec.
+// Strip: triangle i = (v[i], v[i + 1 + i%2], v[i + 2 - i%2]), so every other triangle is flipped
+// back to the strip's winding. Fan: triangle i = (v[i + 1], v[i + 2], v[0]). Both from the glTF 2.0
+// spec.
 #include "asset/triangulate.h"
 
 #include <string>

@@ -17,8 +17,8 @@ constexpr int kModeTriangles = 4;
 constexpr int kModeTriangleStrip = 5;
 constexpr int kModeTriangleFan = 6;
 
-// Triangles that `vertex_count` indices in `mode` make (0 for the point and line modes). Lets the caller
-// check output caps before anything is allocated.
+// Triangles that `vertex_count` indices in `mode` make (0 for the point and line modes). Lets the
+// caller check output caps before anything is allocated.
 std::size_t triangle_count(int mode, std::size_t vertex_count);
 
 // Indices of the triangles, 3 per triangle. TRIANGLES input must be a multiple of 3 long (Problem

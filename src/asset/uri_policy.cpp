@@ -13,9 +13,12 @@ namespace {
 
 // The exact prefixes tinygltf 2.7's IsDataURI()/DecodeDataURI() understand (case-sensitive).
 constexpr const char* kDataPrefixes[] = {
-    "data:application/octet-stream;base64,", "data:application/gltf-buffer;base64,",
-    "data:image/jpeg;base64,",               "data:image/png;base64,",
-    "data:image/bmp;base64,",                "data:image/gif;base64,",
+    "data:application/octet-stream;base64,",
+    "data:application/gltf-buffer;base64,",
+    "data:image/jpeg;base64,",
+    "data:image/png;base64,",
+    "data:image/bmp;base64,",
+    "data:image/gif;base64,",
     "data:text/plain;base64,",
 };
 
@@ -33,7 +36,8 @@ bool starts_with_nocase(const std::string& s, const std::string& prefix) {
   return true;
 }
 
-// RFC 3986: scheme = ALPHA *( ALPHA / DIGIT / "+" / "-" / "." ) ":". Returns the scheme with its colon
+// RFC 3986: scheme = ALPHA *( ALPHA / DIGIT / "+" / "-" / "." ) ":". Returns the scheme with its
+// colon
 // ("http:"), or "" when the URI has none.
 std::string uri_scheme(const std::string& uri) {
   if (uri.empty() || !std::isalpha(static_cast<unsigned char>(uri[0]))) return std::string();
@@ -120,7 +124,7 @@ UriDecision check_uri(const std::string& uri) {
   }
   if (starts_with_nocase(uri, "data:")) {
     if (!is_supported_data_uri(uri)) {
-      d.why = "unsupported data: URI " + quoted(uri.substr(0, uri.find(',') )) +
+      d.why = "unsupported data: URI " + quoted(uri.substr(0, uri.find(','))) +
               " (only base64 with application/octet-stream, application/gltf-buffer, image/png or "
               "image/jpeg)";
       return d;

@@ -10,14 +10,10 @@ SinCos sincos_deg(double degrees) {
     // Exact quarter turns: 0, 90, 180, 270 (mod 360).
     const long long k = static_cast<long long>(quarter);
     switch (((k % 4) + 4) % 4) {
-      case 0:
-        return {0.0, 1.0};
-      case 1:
-        return {1.0, 0.0};
-      case 2:
-        return {0.0, -1.0};
-      default:
-        return {-1.0, 0.0};
+      case 0: return {0.0, 1.0};
+      case 1: return {1.0, 0.0};
+      case 2: return {0.0, -1.0};
+      default: return {-1.0, 0.0};
     }
   }
   const double r = deg_to_rad(degrees);

@@ -36,9 +36,7 @@ AxisAngle axis_angle(const glm::dquat& q_in) {
   return out;
 }
 
-AxisAngle axis_angle(const glm::dmat3& r) {
-  return axis_angle(glm::quat_cast(r));
-}
+AxisAngle axis_angle(const glm::dmat3& r) { return axis_angle(glm::quat_cast(r)); }
 
 Checked<glm::dquat> axis_angle_quat(const glm::dvec3& axis, double degrees) {
   if (!finite(axis))

@@ -11,9 +11,7 @@ Complex complex_multiply(const Complex& z, const Complex& w) {
   return {a * c - b * d, a * d + b * c};
 }
 
-double complex_length(const Complex& z) {
-  return std::hypot(z.real(), z.imag());
-}
+double complex_length(const Complex& z) { return std::hypot(z.real(), z.imag()); }
 
 double complex_angle_deg(const Complex& z) {
   if (z.real() == 0.0 && z.imag() == 0.0) return 0.0;

@@ -9,12 +9,8 @@ glm::qua<T> nearer(const glm::qua<T>& q, const glm::qua<T>& previous) {
 }
 }  // namespace
 
-glm::quat negated(const glm::quat& q) {
-  return -q;
-}
-glm::dquat negated(const glm::dquat& q) {
-  return -q;
-}
+glm::quat negated(const glm::quat& q) { return -q; }
+glm::dquat negated(const glm::dquat& q) { return -q; }
 
 glm::quat nearest_sign(const glm::quat& q, const glm::quat& previous) {
   return nearer(q, previous);

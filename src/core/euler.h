@@ -27,7 +27,7 @@ struct EulerOrder {
   // +1 when outer and middle are XY, YZ or ZX (XYZ YZX ZXY XYX YZY ZXZ): the outer, middle and
   // remaining axes are a cyclic permutation of X, Y, Z. -1 otherwise.
   int parity() const;
-  std::string name() const;                              // "YXZ"
+  std::string name() const;  // "YXZ"
   Axis axis(Gimbal g) const { return axes[static_cast<int>(g)]; }
   bool operator==(const EulerOrder& o) const { return axes == o.axes; }
   bool operator!=(const EulerOrder& o) const { return !(*this == o); }
@@ -35,7 +35,7 @@ struct EulerOrder {
 
 // All 12 orders: the six Tait-Bryan orders, then the six proper Euler orders.
 const std::array<EulerOrder, 12>& all_orders();
-EulerOrder default_order();                          // YXZ: heading, pitch, bank
+EulerOrder default_order();                                    // YXZ: heading, pitch, bank
 std::optional<EulerOrder> parse_order(std::string_view name);  // exactly "XYZ" ... "ZYZ"
 
 // Angles in degrees: outer, middle, inner.
@@ -66,9 +66,9 @@ double lock_reach(const EulerOrder& order, const EulerAngles& deg);
 // Closeness to gimbal lock in [0, 1], 1 = locked: measure = 1 - lock_reach.
 struct LockInfo {
   double measure = 0.0;
-  bool locked = false;      // within kLockedDegrees of the lock angle
-  bool near = false;        // within kNearLockDegrees: rings are highlighted
-  glm::vec3 lost{0.0f};     // unit direction no gimbal rate reaches at lock: u_outer x u_middle
+  bool locked = false;   // within kLockedDegrees of the lock angle
+  bool near = false;     // within kNearLockDegrees: rings are highlighted
+  glm::vec3 lost{0.0f};  // unit direction no gimbal rate reaches at lock: u_outer x u_middle
 };
 constexpr double kLockedDegrees = 0.5;
 constexpr double kNearLockDegrees = 15.0;

@@ -6,9 +6,7 @@
 
 namespace gd {
 
-const char* way_name(Way w) {
-  return w == Way::Short ? "short" : "long";
-}
+const char* way_name(Way w) { return w == Way::Short ? "short" : "long"; }
 
 std::optional<Way> parse_way(std::string_view name) {
   if (name == "short") return Way::Short;
@@ -18,9 +16,7 @@ std::optional<Way> parse_way(std::string_view name) {
 
 namespace {
 
-glm::dvec3 vector_part(const glm::dquat& q) {
-  return {q.x, q.y, q.z};
-}
+glm::dvec3 vector_part(const glm::dquat& q) { return {q.x, q.y, q.z}; }
 
 }  // namespace
 
@@ -52,9 +48,7 @@ std::optional<QuatPath> quat_path(const glm::dquat& a, const glm::dquat& b, Way 
   return p;
 }
 
-double path_angle_deg(const QuatPath& p) {
-  return rad_to_deg(2.0 * p.half_angle);
-}
+double path_angle_deg(const QuatPath& p) { return rad_to_deg(2.0 * p.half_angle); }
 
 glm::dquat slerp(const QuatPath& p, double t) {
   const double h = t * p.half_angle;
@@ -66,9 +60,7 @@ glm::dquat nlerp(const QuatPath& p, double t) {
   return glm::normalize((1.0 - t) * p.from + t * p.to);
 }
 
-double slerp_speed_deg(const QuatPath& p) {
-  return path_angle_deg(p);
-}
+double slerp_speed_deg(const QuatPath& p) { return path_angle_deg(p); }
 
 double nlerp_speed_deg(const QuatPath& p, double t) {
   // q = c / |c| with c = (1 - t) from + t to: dq/dt is the part of c' = to - from perpendicular to

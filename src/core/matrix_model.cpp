@@ -34,12 +34,8 @@ T frobenius_error(const glm::mat<3, 3, T>& r) {
 }
 }  // namespace
 
-float orthonormality_error(const glm::mat3& r) {
-  return frobenius_error(r);
-}
-double orthonormality_error(const glm::dmat3& r) {
-  return frobenius_error(r);
-}
+float orthonormality_error(const glm::mat3& r) { return frobenius_error(r); }
+double orthonormality_error(const glm::dmat3& r) { return frobenius_error(r); }
 
 glm::mat3 orthonormalise(const glm::mat3& r) {
   const glm::vec3 z = glm::normalize(r[2]);

@@ -16,7 +16,10 @@ class MatrixModel {
  public:
   const glm::mat3& r() const { return r_; }
   void set(const glm::mat3& r) { r_ = r; }
-  void reset() { r_ = glm::mat3(1.0f); orthonormalisations_ = 0; }
+  void reset() {
+    r_ = glm::mat3(1.0f);
+    orthonormalisations_ = 0;
+  }
 
   // Global: R <- dR R.  Local: R <- R dR.
   void rotate(Axis axis, double degrees, Frame frame);

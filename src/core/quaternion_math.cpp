@@ -30,25 +30,13 @@ glm::vec<3, T> sandwich(const glm::qua<T>& q, const glm::vec<3, T>& v) {
 
 }  // namespace
 
-glm::quat hamilton_product(const glm::quat& a, const glm::quat& b) {
-  return product(a, b);
-}
-glm::dquat hamilton_product(const glm::dquat& a, const glm::dquat& b) {
-  return product(a, b);
-}
-glm::quat lecture_inverse(const glm::quat& q) {
-  return inverse(q);
-}
-glm::dquat lecture_inverse(const glm::dquat& q) {
-  return inverse(q);
-}
+glm::quat hamilton_product(const glm::quat& a, const glm::quat& b) { return product(a, b); }
+glm::dquat hamilton_product(const glm::dquat& a, const glm::dquat& b) { return product(a, b); }
+glm::quat lecture_inverse(const glm::quat& q) { return inverse(q); }
+glm::dquat lecture_inverse(const glm::dquat& q) { return inverse(q); }
 
-glm::vec3 rotate_by_sandwich(const glm::quat& q, const glm::vec3& v) {
-  return sandwich(q, v);
-}
-glm::dvec3 rotate_by_sandwich(const glm::dquat& q, const glm::dvec3& v) {
-  return sandwich(q, v);
-}
+glm::vec3 rotate_by_sandwich(const glm::quat& q, const glm::vec3& v) { return sandwich(q, v); }
+glm::dvec3 rotate_by_sandwich(const glm::dquat& q, const glm::dvec3& v) { return sandwich(q, v); }
 
 SandwichSteps sandwich_steps(const glm::dquat& q, const glm::dvec3& v) {
   SandwichSteps s;

@@ -19,7 +19,10 @@ class QuaternionModel {
 
   const glm::quat& q() const { return q_; }
   void set(const glm::quat& q) { q_ = q; }
-  void reset() { q_ = glm::quat(1.0f, 0.0f, 0.0f, 0.0f); renormalisations_ = 0; }
+  void reset() {
+    q_ = glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+    renormalisations_ = 0;
+  }
 
   // Global: q <- dq q.  Local: q <- q dq.
   void rotate(Axis axis, double degrees, Frame frame);

@@ -10,8 +10,6 @@ std::optional<glm::dmat3> rate_map(const EulerOrder& order, const EulerAngles& d
   return glm::inverse(glm::dmat3(u[0], u[1], u[2]));
 }
 
-double rate_gain(const glm::dmat3& map) {
-  return singular_values(map)[0];
-}
+double rate_gain(const glm::dmat3& map) { return singular_values(map)[0]; }
 
 }  // namespace gd

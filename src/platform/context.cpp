@@ -10,12 +10,9 @@ namespace gd {
 
 const char* backend_name(Backend backend) {
   switch (backend) {
-    case Backend::Auto:
-      return "auto";
-    case Backend::Egl:
-      return "egl";
-    case Backend::Osmesa:
-      return "osmesa";
+    case Backend::Auto: return "auto";
+    case Backend::Egl: return "egl";
+    case Backend::Osmesa: return "osmesa";
   }
   return "?";
 }

@@ -15,7 +15,7 @@ using GetProcAddress = GlProc (*)(const char* name);
 
 enum class Backend { Auto, Egl, Osmesa };
 
-const char* backend_name(Backend backend);                   // "auto", "egl", "osmesa"
+const char* backend_name(Backend backend);                    // "auto", "egl", "osmesa"
 std::optional<Backend> parse_backend(std::string_view name);  // inverse of backend_name
 
 // Thrown when no context can be made; what() is one line with the backend and the reason.

@@ -20,13 +20,13 @@ namespace {
 
 std::string egl_error_name(EGLint code) {
   static const EnumName names[] = {
-      GD_ENUM_NAME(EGL_SUCCESS),       GD_ENUM_NAME(EGL_NOT_INITIALIZED),
-      GD_ENUM_NAME(EGL_BAD_ACCESS),    GD_ENUM_NAME(EGL_BAD_ALLOC),
-      GD_ENUM_NAME(EGL_BAD_ATTRIBUTE), GD_ENUM_NAME(EGL_BAD_CONFIG),
-      GD_ENUM_NAME(EGL_BAD_CONTEXT),   GD_ENUM_NAME(EGL_BAD_CURRENT_SURFACE),
-      GD_ENUM_NAME(EGL_BAD_DISPLAY),   GD_ENUM_NAME(EGL_BAD_MATCH),
+      GD_ENUM_NAME(EGL_SUCCESS),           GD_ENUM_NAME(EGL_NOT_INITIALIZED),
+      GD_ENUM_NAME(EGL_BAD_ACCESS),        GD_ENUM_NAME(EGL_BAD_ALLOC),
+      GD_ENUM_NAME(EGL_BAD_ATTRIBUTE),     GD_ENUM_NAME(EGL_BAD_CONFIG),
+      GD_ENUM_NAME(EGL_BAD_CONTEXT),       GD_ENUM_NAME(EGL_BAD_CURRENT_SURFACE),
+      GD_ENUM_NAME(EGL_BAD_DISPLAY),       GD_ENUM_NAME(EGL_BAD_MATCH),
       GD_ENUM_NAME(EGL_BAD_NATIVE_PIXMAP), GD_ENUM_NAME(EGL_BAD_NATIVE_WINDOW),
-      GD_ENUM_NAME(EGL_BAD_PARAMETER), GD_ENUM_NAME(EGL_BAD_SURFACE),
+      GD_ENUM_NAME(EGL_BAD_PARAMETER),     GD_ENUM_NAME(EGL_BAD_SURFACE),
       GD_ENUM_NAME(EGL_CONTEXT_LOST),
   };
   return enum_name(names, static_cast<unsigned>(code), "EGL error");
@@ -72,9 +72,7 @@ void release_display(EGLDisplay dpy) {
   eglTerminate(dpy);
 }
 
-GlProc egl_get_proc(const char* name) {
-  return eglGetProcAddress(name);
-}
+GlProc egl_get_proc(const char* name) { return eglGetProcAddress(name); }
 
 // Owns the context and one reference to its display.
 class EglContext final : public BackendContext {

@@ -11,7 +11,8 @@ struct EnumName {
   unsigned code;
   const char* name;
 };
-#define GD_ENUM_NAME(e) ::gd::EnumName{static_cast<unsigned>(e), #e}
+#define GD_ENUM_NAME(e) \
+  ::gd::EnumName { static_cast<unsigned>(e), #e }
 
 // The name of `code` in `table`, else "KIND 0xNNNN".
 template <size_t N>

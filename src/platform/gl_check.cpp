@@ -87,9 +87,7 @@ void enable_gl_debug_from_environment() {
     throw std::runtime_error("GIMBAL_GL_DEBUG=1, but this GL context has no KHR_debug");
 }
 
-int gl_debug_error_count() {
-  return debug_errors;
-}
+int gl_debug_error_count() { return debug_errors; }
 
 std::string gl_debug_last_message() {
   std::lock_guard<std::mutex> lock(debug_mutex);

@@ -58,7 +58,7 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title)
     if (const std::string why = try_bind_current(); !why.empty())
       throw ContextError("glfw: " + why);
     load_gl(*this, "glfw");  // through glfwGetProcAddress, as the headless contexts do theirs
-    glfwSwapInterval(1);  // vsync (no effect under Xvfb: the viewer only draws on change)
+    glfwSwapInterval(1);     // vsync (no effect under Xvfb: the viewer only draws on change)
   } catch (...) {
     release_if_current();
     glfwDestroyWindow(window_);

@@ -52,9 +52,7 @@ Offscreen::Offscreen(int width, int height) {
   }
 }
 
-Offscreen::~Offscreen() {
-  release();
-}
+Offscreen::~Offscreen() { release(); }
 
 void Offscreen::release() {
   // Deleting a bound framebuffer rebinds the default one, as the spec says.
@@ -152,10 +150,9 @@ void Offscreen::blit_to_window(int window_width, int window_height) const {
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
   // Same size: an exact copy, so the window shows the pixels a screenshot writes. Otherwise the
   // image is scaled to fill the window.
-  const GLenum filter =
-      window_width == width_ && window_height == height_ ? GL_NEAREST : GL_LINEAR;
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, window_width, window_height,
-                    GL_COLOR_BUFFER_BIT, filter);
+  const GLenum filter = window_width == width_ && window_height == height_ ? GL_NEAREST : GL_LINEAR;
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, window_width, window_height, GL_COLOR_BUFFER_BIT,
+                    filter);
   gl_check("copying the frame to the window");
 }
 

@@ -30,9 +30,7 @@ int on_io_error(Display* display) {
 
 }  // namespace
 
-void exit_when_display_is_lost() {
-  XSetIOErrorHandler(on_io_error);
-}
+void exit_when_display_is_lost() { XSetIOErrorHandler(on_io_error); }
 #else
 void exit_when_display_is_lost() {}
 #endif

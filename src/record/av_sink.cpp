@@ -61,12 +61,9 @@ struct Choice {
 
 Choice choice_for(SinkKind kind) {
   switch (kind) {
-    case SinkKind::Mp4:
-      return {"mp4", "libx264", AV_PIX_FMT_YUV420P};
-    case SinkKind::Webm:
-      return {"webm", "libvpx-vp9", AV_PIX_FMT_YUV420P};
-    default:
-      return {"gif", "gif", AV_PIX_FMT_PAL8};
+    case SinkKind::Mp4: return {"mp4", "libx264", AV_PIX_FMT_YUV420P};
+    case SinkKind::Webm: return {"webm", "libvpx-vp9", AV_PIX_FMT_YUV420P};
+    default: return {"gif", "gif", AV_PIX_FMT_PAL8};
   }
 }
 

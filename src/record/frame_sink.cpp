@@ -19,9 +19,7 @@ bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() > tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-bool needs_even_sides(SinkKind k) {
-  return k == SinkKind::Mp4;
-}
+bool needs_even_sides(SinkKind k) { return k == SinkKind::Mp4; }
 
 }  // namespace
 
@@ -35,9 +33,7 @@ SinkKind sink_kind(const std::string& path) {
                     "in / for a folder of numbered PNGs");
 }
 
-bool have_video_encoders() {
-  return GIMBAL_HAVE_FFMPEG != 0;
-}
+bool have_video_encoders() { return GIMBAL_HAVE_FFMPEG != 0; }
 
 SinkKind check_sink(const SinkSpec& spec) {
   const SinkKind kind = sink_kind(spec.path);

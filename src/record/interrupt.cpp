@@ -9,9 +9,7 @@ namespace {
 volatile sig_atomic_t g_caught = 0;
 struct sigaction g_old_int, g_old_term;
 
-void on_signal(int sig) {
-  g_caught = sig;
-}
+void on_signal(int sig) { g_caught = sig; }
 
 }  // namespace
 
@@ -29,8 +27,6 @@ StopSignals::~StopSignals() {
   sigaction(SIGTERM, &g_old_term, nullptr);
 }
 
-int StopSignals::caught() const {
-  return g_caught;
-}
+int StopSignals::caught() const { return g_caught; }
 
 }  // namespace gd

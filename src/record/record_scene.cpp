@@ -34,9 +34,7 @@ RecordRequest record_request(const Options& o) {
   return r;
 }
 
-void check_recording(const RecordRequest& request) {
-  check_sink(request.sink);
-}
+void check_recording(const RecordRequest& request) { check_sink(request.sink); }
 
 long long record_scene(const RecordRequest& request, const Script& script, DemoState& state,
                        const DrawFn& draw, const ScreenshotFn& shot) {

@@ -7,9 +7,7 @@ namespace gd {
 
 namespace {
 
-long long ticks_of(double seconds) {
-  return std::llround(seconds * kTicksPerSecond);
-}
+long long ticks_of(double seconds) { return std::llround(seconds * kTicksPerSecond); }
 
 }  // namespace
 

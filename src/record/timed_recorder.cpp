@@ -7,9 +7,7 @@ namespace gd {
 TimedRecorder::TimedRecorder(std::unique_ptr<FrameSink> sink)
     : sink_(std::move(sink)), fps_(sink_->spec().fps) {}
 
-TimedRecorder::~TimedRecorder() {
-  cancel();
-}
+TimedRecorder::~TimedRecorder() { cancel(); }
 
 void TimedRecorder::add(int width, int height, std::vector<std::uint8_t> rgba, double t) {
   const SinkSpec& spec = sink_->spec();
@@ -57,8 +55,6 @@ void TimedRecorder::cancel() noexcept {
   if (sink_) sink_->abort();
 }
 
-double TimedRecorder::seconds() const {
-  return static_cast<double>(written_) / fps_;
-}
+double TimedRecorder::seconds() const { return static_cast<double>(written_) / fps_; }
 
 }  // namespace gd

@@ -42,7 +42,8 @@ FontAtlas::FontAtlas(const FontFace& face, float em_px)
   stbtt_PackEnd(&pc);
   if (!ok) throw std::runtime_error(name + ": font atlas too small for size " + std::to_string(em));
   // Rows below the packed area are solid: panels sample them.
-  for (size_t i = static_cast<size_t>(width_) * static_cast<size_t>(packed_height_); i < pixels_.size(); ++i)
+  for (size_t i = static_cast<size_t>(width_) * static_cast<size_t>(packed_height_);
+       i < pixels_.size(); ++i)
     pixels_[i] = 255;
   glyphs_.reserve(chars.size());
   for (const stbtt_packedchar& c : chars)
@@ -61,7 +62,8 @@ glm::vec2 FontAtlas::solid_uv() const {
           (static_cast<float>(packed_height_) + kSolidRows * 0.5f) / static_cast<float>(height_)};
 }
 
-float FontAtlas::layout(const std::string& utf8, float x, float y, std::vector<GlyphQuad>& out) const {
+float FontAtlas::layout(const std::string& utf8, float x, float y,
+                        std::vector<GlyphQuad>& out) const {
   const float x_start = x;
   const float iw = 1.0f / static_cast<float>(width_), ih = 1.0f / static_cast<float>(height_);
   for (std::uint32_t cp : decode_utf8(utf8)) {
@@ -69,8 +71,10 @@ float FontAtlas::layout(const std::string& utf8, float x, float y, std::vector<G
     // Snap the pen to whole pixels so glyphs are sampled texel for texel.
     const float px = std::round(x), py = std::round(y);
     if (g.x1 > g.x0) {
-      out.push_back({{px + g.xoff, py + g.yoff}, {px + g.xoff2, py + g.yoff2},
-                     {g.x0 * iw, g.y0 * ih}, {g.x1 * iw, g.y1 * ih}});
+      out.push_back({{px + g.xoff, py + g.yoff},
+                     {px + g.xoff2, py + g.yoff2},
+                     {g.x0 * iw, g.y0 * ih},
+                     {g.x1 * iw, g.y1 * ih}});
     }
     x += g.xadvance;
   }

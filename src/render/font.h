@@ -14,7 +14,7 @@
 namespace gd {
 
 struct GlyphQuad {
-  glm::vec2 p0, p1;    // pixels, y down
+  glm::vec2 p0, p1;  // pixels, y down
   glm::vec2 uv0, uv1;
 };
 

@@ -18,11 +18,15 @@ constexpr float kHaloTube = 0.055f;  // the lock highlight around a ring
 // Meshes the renderer owns. The model is the loaded glTF; the rest are generated shapes.
 enum class MeshId {
   Model,
-  RingOuter, RingMiddle, RingInner,  // tori of the three gimbal radii
-  HaloOuter, HaloMiddle, HaloInner,  // fatter tori drawn behind a ring to highlight it
-  Cylinder,                          // radius 1, along +Y from 0 to 1
-  Cone,                              // base radius 1 at y=0, tip at y=1
-  Sphere,                            // radius 1
+  RingOuter,
+  RingMiddle,
+  RingInner,  // tori of the three gimbal radii
+  HaloOuter,
+  HaloMiddle,
+  HaloInner,  // fatter tori drawn behind a ring to highlight it
+  Cylinder,   // radius 1, along +Y from 0 to 1
+  Cone,       // base radius 1 at y=0, tip at y=1
+  Sphere,     // radius 1
   Count
 };
 

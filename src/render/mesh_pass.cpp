@@ -107,10 +107,8 @@ MeshProgram& MeshPass::use(MeshLayout layout) {
 
 void MeshPass::set_culling(bool on, GLenum front) {
   if (on != cull_) {
-    if (on)
-      glEnable(GL_CULL_FACE);
-    else
-      glDisable(GL_CULL_FACE);
+    if (on) glEnable(GL_CULL_FACE);
+    else glDisable(GL_CULL_FACE);
     cull_ = on;
   }
   if (on && front != front_) {

@@ -127,8 +127,8 @@ struct Renderer::Impl {
     return *fonts.emplace(key, std::move(f)).first->second;
   }
 
-  void add_text(std::vector<HudVertex>& v, const FontAtlas& atlas, const std::string& text,
-                float x, float baseline, const glm::vec4& color) {
+  void add_text(std::vector<HudVertex>& v, const FontAtlas& atlas, const std::string& text, float x,
+                float baseline, const glm::vec4& color) {
     std::vector<GlyphQuad> glyphs;
     atlas.layout(text, x, baseline, glyphs);
     for (const GlyphQuad& g : glyphs) {
@@ -192,8 +192,10 @@ struct Renderer::Impl {
         const float len = glm::length(b - a);
         for (float t = 0.0f; t < len;) {
           const float in_period = std::fmod(phase, 2.0f * s.dash);
-          const float step = std::min(len - t, (in_period < s.dash ? s.dash : 2.0f * s.dash) - in_period);
-          if (in_period < s.dash) segment(a + (b - a) * (t / len), a + (b - a) * ((t + step) / len), s.width, s.color);
+          const float step =
+              std::min(len - t, (in_period < s.dash ? s.dash : 2.0f * s.dash) - in_period);
+          if (in_period < s.dash)
+            segment(a + (b - a) * (t / len), a + (b - a) * ((t + step) / len), s.width, s.color);
           t += step;
           phase += step;
         }

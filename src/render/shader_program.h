@@ -14,7 +14,12 @@ class RenderError : public std::runtime_error {
 };
 
 // Attribute locations shared by every shader (layout(location = N) in the GLSL).
-enum AttribLocation : GLuint { kAttribPosition = 0, kAttribNormal = 1, kAttribColor = 2, kAttribUv = 3 };
+enum AttribLocation : GLuint {
+  kAttribPosition = 0,
+  kAttribNormal = 1,
+  kAttribColor = 2,
+  kAttribUv = 3
+};
 
 class ShaderProgram {
  public:

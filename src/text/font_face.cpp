@@ -70,13 +70,13 @@ const std::vector<std::uint32_t>& hud_code_points() {
     range(0xA0, 0xFF);    // Latin-1: degree, middle dot, superscripts one to three, times
     range(0x391, 0x3A1);  // Greek capitals (no U+03A2)
     range(0x3A3, 0x3A9);
-    range(0x3B1, 0x3C9);  // Greek small letters: alpha ... omega, theta, phi, psi
+    range(0x3B1, 0x3C9);    // Greek small letters: alpha ... omega, theta, phi, psi
     range(0x2010, 0x2015);  // hyphens and dashes
     range(0x2018, 0x201D);  // quotes
     p.insert(p.end(), {0x2022, 0x2026, 0x2032, 0x2033});  // bullet, ellipsis, primes
-    range(0x2070, 0x207F);  // superscripts (minus, plus, digits)
-    range(0x2080, 0x208E);  // subscripts
-    range(0x2190, 0x2195);  // arrows
+    range(0x2070, 0x207F);                                // superscripts (minus, plus, digits)
+    range(0x2080, 0x208E);                                // subscripts
+    range(0x2190, 0x2195);                                // arrows
     p.insert(p.end(), {0x2212, 0x221A, 0x221E, 0x2248, 0x2260, 0x2264, 0x2265});
     return p;
   }();

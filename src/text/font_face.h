@@ -27,7 +27,9 @@ struct TextMetrics {
   // Width of a UTF-8 string: the sum of the advances, in order (as the atlas lays it out).
   float measure(const std::string& utf8) const;
   // Height of a panel of `lines` lines with its padding (not its margin).
-  float panel_height(size_t lines) const { return static_cast<float>(lines) * line_height + 2 * pad; }
+  float panel_height(size_t lines) const {
+    return static_cast<float>(lines) * line_height + 2 * pad;
+  }
 };
 
 // The whole-pixel em size a request is baked at (at least 6 px).

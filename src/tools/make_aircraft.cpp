@@ -45,7 +45,14 @@ constexpr double kPi = 3.14159265358979323846;
 // Materials: one primitive per material, in this order.
 
 enum Material : int {
-  kUpper, kLower, kCanopy, kPropeller, kNavRed, kNavGreen, kStripe, kMaterialCount
+  kUpper,
+  kLower,
+  kCanopy,
+  kPropeller,
+  kNavRed,
+  kNavGreen,
+  kStripe,
+  kMaterialCount
 };
 
 struct MaterialDef {
@@ -73,9 +80,7 @@ constexpr double kRoughness = 0.6;
 // Positions are stored as multiples of 1/kGrid (see the header comment).
 constexpr double kGrid = 8192.0;
 
-dvec3 snap_to_grid(const dvec3& p) {
-  return glm::round(p * kGrid) / kGrid;
-}
+dvec3 snap_to_grid(const dvec3& p) { return glm::round(p * kGrid) / kGrid; }
 
 struct Vertex {
   glm::vec3 position;
@@ -127,7 +132,7 @@ using Model = std::array<Primitive, kMaterialCount>;
 
 // Quad a-b-c-d (in order around its edge) as two triangles facing `outward`.
 void add_quad(Primitive& prim, const dvec3& a, const dvec3& b, const dvec3& c, const dvec3& d,
-             const dvec3& outward) {
+              const dvec3& outward) {
   prim.add_triangle(a, b, c, outward);
   prim.add_triangle(a, c, d, outward);
 }
@@ -165,15 +170,15 @@ void cap(Model& model, const Section& section, const dvec3& outward,
   const size_t n = section.points.size();
   for (size_t e = 0; e < n; ++e) {
     model[material(e)].add_triangle(section.centre, section.points[e], section.points[(e + 1) % n],
-                                   outward);
+                                    outward);
   }
 }
 
 // Ellipse in the plane z = const. Closed: `segments` points all round, starting at +X and going
 // towards +Y, so points 0..segments/2 are the upper half. Open (canopy): segments+1 points over the
 // upper half.
-Section ellipse_section(double z, double half_width, double half_height, double centre_y, int segments,
-                       bool upper_half_only) {
+Section ellipse_section(double z, double half_width, double half_height, double centre_y,
+                        int segments, bool upper_half_only) {
   Section section;
   section.centre = {0.0, centre_y, z};
   const int count = upper_half_only ? segments + 1 : segments;
@@ -217,11 +222,12 @@ const Aerofoil& tail_aerofoil() {
 // Places an aerofoil with its leading edge at `leading_edge`, the chord running to -Z (backwards)
 // and the thickness along `thickness_axis` (+Y for wings, +X for the fin).
 Section aerofoil_section(const Aerofoil& aerofoil, const dvec3& leading_edge, double chord,
-                        double thickness, const dvec3& thickness_axis) {
+                         double thickness, const dvec3& thickness_axis) {
   Section section;
   section.centre = dvec3(0.0);
   for (const dvec2& p : aerofoil.points) {
-    const dvec3 q = leading_edge + dvec3(0.0, 0.0, -p.x * chord) + thickness_axis * (p.y * thickness);
+    const dvec3 q =
+        leading_edge + dvec3(0.0, 0.0, -p.x * chord) + thickness_axis * (p.y * thickness);
     section.points.push_back(q);
     section.centre += q;
   }
@@ -233,9 +239,7 @@ const dvec3 kUnitX(1.0, 0.0, 0.0);
 const dvec3 kUnitY(0.0, 1.0, 0.0);
 const dvec3 kUnitZ(0.0, 0.0, 1.0);
 
-Material upper_or_lower(bool upper) {
-  return upper ? kUpper : kLower;
-}
+Material upper_or_lower(bool upper) { return upper ? kUpper : kLower; }
 
 // -------------------------------------------------------------------------------------------------
 // The parts.
@@ -299,9 +303,10 @@ void add_wings(Model& model) {
   constexpr double kBandFrom = 0.29, kBandTo = 0.37;
   // The wing is ruled between its tip and root sections, so the extra sections of the band lie on
   // the same surface.
-  const std::vector<Section> sections = {
-      section_at(kHalfSpan), section_at(kLightStart), section_at(0.0),    section_at(-kBandFrom),
-      section_at(-kBandTo),  section_at(-kLightStart), section_at(-kHalfSpan)};
+  const std::vector<Section> sections = {section_at(kHalfSpan), section_at(kLightStart),
+                                         section_at(0.0),       section_at(-kBandFrom),
+                                         section_at(-kBandTo),  section_at(-kLightStart),
+                                         section_at(-kHalfSpan)};
   const size_t last_span = sections.size() - 2, band_span = 3;
   loft(model, sections, true, [&](size_t span, size_t edge) {
     if (span == 0) return kNavRed;
@@ -440,7 +445,7 @@ using Json = nlohmann::ordered_json;
 
 // Appends one bufferView (4-byte aligned) holding what `write` puts into `bin`; returns its index.
 size_t add_buffer_view(Json& gltf, ByteWriter& bin, uint32_t target,
-                     const std::function<void(ByteWriter&)>& write) {
+                       const std::function<void(ByteWriter&)>& write) {
   bin.pad_to4(0);
   const size_t offset = bin.bytes.size();
   write(bin);
@@ -452,7 +457,7 @@ size_t add_buffer_view(Json& gltf, ByteWriter& bin, uint32_t target,
 }
 
 size_t add_vec3_accessor(Json& gltf, ByteWriter& bin, const std::vector<Vertex>& vertices,
-                       bool normals) {
+                         bool normals) {
   const size_t view = add_buffer_view(gltf, bin, kArrayBuffer, [&](ByteWriter& w) {
     for (const Vertex& v : vertices) {
       const glm::vec3& p = normals ? v.normal : v.position;

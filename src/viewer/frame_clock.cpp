@@ -34,10 +34,8 @@ double FrameClock::until_next(double now) const {
 }
 
 void FrameStats::presented(double now) {
-  if (frames_ == 0)
-    first_ = now;
-  else
-    gaps_.push_back(now - last_);
+  if (frames_ == 0) first_ = now;
+  else gaps_.push_back(now - last_);
   last_ = now;
   ++frames_;
 }

@@ -61,8 +61,8 @@ class FrameTarget {
   int max_side_ = 1;  // limits_.max_side(), lowered after an allocation failed
   int fb_width_ = 1, fb_height_ = 1;
   int width_ = 1, height_ = 1;  // the frame: the window's size, or smaller and scaled up
-  bool direct_ = true;           // drawn straight into the window
-  int noted_side_ = 0;  // the scaled frame's longer side last noted (0: not scaled)
+  bool direct_ = true;          // drawn straight into the window
+  int noted_side_ = 0;          // the scaled frame's longer side last noted (0: not scaled)
   std::string note_;
 };
 

@@ -1,4 +1,5 @@
-// GLFW events -> inputs (commands and driver actions), through app/keymap.h. The only file that knows GLFW key codes.
+// GLFW events -> inputs (commands and driver actions), through app/keymap.h. The only file that
+// knows GLFW key codes.
 #pragma once
 
 #include <bitset>

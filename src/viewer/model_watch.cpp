@@ -16,14 +16,12 @@ ModelWatch::ModelWatch(std::string path, FrameTarget& target, std::function<void
 ModelWatch::Result ModelWatch::poll() {
   Result r;
   switch (watch_.take()) {
-    case FileWatch::Change::None:
-      return r;
+    case FileWatch::Change::None: return r;
     case FileWatch::Change::Gone:
       r.message = path_ + ": the model file was removed or renamed" + kKept;
       r.error = true;
       return r;
-    case FileWatch::Change::Changed:
-      break;
+    case FileWatch::Change::Changed: break;
   }
   try {
     target_.replace_model(load_model(path_));

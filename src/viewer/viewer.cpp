@@ -12,15 +12,15 @@
 #include "app/session.h"
 #include "asset/gltf_loader.h"
 #include "platform/gl_check.h"
-#include "platform/heap.h"
 #include "platform/glfw_window.h"
+#include "platform/heap.h"
 #include "platform/offscreen.h"
 #include "platform/png_writer.h"
 #include "render/renderer.h"
-#include "viewer/frame_clock.h"
-#include "viewer/glfw_input.h"
 #include "viewer/file_watch.h"
+#include "viewer/frame_clock.h"
 #include "viewer/frame_target.h"
+#include "viewer/glfw_input.h"
 #include "viewer/model_watch.h"
 #include "viewer/window_recorder.h"
 
@@ -64,17 +64,14 @@ void wait_for_events(bool needs_time, bool presented, const FrameClock& clock, d
   const double now = glfwGetTime();
   if (needs_time) {
     const double wait = presented ? 0.0 : clock.until_next(now);
-    if (wait > 0.0)
-      glfwWaitEventsTimeout(wait);
-    else
-      glfwPollEvents();
+    if (wait > 0.0) glfwWaitEventsTimeout(wait);
+    else glfwPollEvents();
   } else if (wake_by > 0.0) {
     glfwWaitEventsTimeout(std::max(0.01, wake_by - now));
   } else {
     glfwWaitEvents();
   }
 }
-
 
 // The window loop's state: what the lecturer sees besides the demo state (passing messages and
 // notes), the script file watched for edits, and the clock that hands out script time.
@@ -180,10 +177,8 @@ class Viewer {
   // Script time passes while a scene needs it; returns the ticks handed out.
   long long pass_time() {
     long long ticks = 0;
-    if (session_.needs_time())
-      ticks = clock_.take(glfwGetTime());
-    else
-      clock_.stop();
+    if (session_.needs_time()) ticks = clock_.take(glfwGetTime());
+    else clock_.stop();
     const Session::Result r = session_.advance(ticks, shot());
     if (!r.message.empty()) show(r.message, true);
     record(r.records);
@@ -206,8 +201,8 @@ class Viewer {
     if (status.empty() && message_.empty()) overlay_.status.clear();
     target_.draw(session_.state(), overlay_);
     if (recorder_.active()) {
-      const std::string m = recorder_.frame(target_.width(), target_.height(),
-                                            target_.read_frame(), glfwGetTime());
+      const std::string m =
+          recorder_.frame(target_.width(), target_.height(), target_.read_frame(), glfwGetTime());
       if (!m.empty()) show(m, true);
     }
     target_.present();

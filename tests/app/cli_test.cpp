@@ -33,14 +33,17 @@ TEST(Cli, Errors) {
   EXPECT_EQ(error_of({"--frobnicate"}), "unknown option '--frobnicate' (see --help)");
   EXPECT_EQ(error_of({"--size", "0x0", "--headless", "--out", "a.png"}),
             "--size '0x0': each side must be from 1 to 8192 pixels");
-  EXPECT_EQ(error_of({"--size", "8193x10"}), "--size '8193x10': each side must be from 1 to 8192 pixels");
-  EXPECT_EQ(error_of({"--size", "100000000x1"}), "--size '100000000x1': expected WIDTHxHEIGHT, e.g. 1280x720");
+  EXPECT_EQ(error_of({"--size", "8193x10"}),
+            "--size '8193x10': each side must be from 1 to 8192 pixels");
+  EXPECT_EQ(error_of({"--size", "100000000x1"}),
+            "--size '100000000x1': expected WIDTHxHEIGHT, e.g. 1280x720");
   EXPECT_EQ(error_of({"--size", "-5x3"}), "--size '-5x3': expected WIDTHxHEIGHT, e.g. 1280x720");
   EXPECT_EQ(error_of({"--size"}), "--size needs a value like 1280x720");
   EXPECT_EQ(error_of({"--backend", "vulkan"}), "--backend 'vulkan': expected auto, egl or osmesa");
   EXPECT_EQ(error_of({"--print-state"}), "--print-state needs --script FILE (or --scene N)");
   EXPECT_EQ(error_of({"--headless"}), "--headless needs --out FILE.png or --record FILE");
-  EXPECT_EQ(error_of({"--headless", "--out", "a.jpg"}), "--out 'a.jpg': the file name must end in .png");
+  EXPECT_EQ(error_of({"--headless", "--out", "a.jpg"}),
+            "--out 'a.jpg': the file name must end in .png");
   EXPECT_EQ(error_of({"--out", "a.png"}), "--out is for --headless");
   EXPECT_EQ(error_of({"--model"}), "--model needs a file name");
 }
@@ -73,11 +76,12 @@ TEST(Cli, HelpListsEveryOption) {
 TEST(StateJson, HasTheDocumentedFields) {
   DemoState s;
   const std::string j = state_json(s);
-  for (const char* field : {"\"mode\": \"euler\"", "\"frame\": \"global\"", "\"order\": \"YXZ\"",
-                            "\"angles_deg\": [0, 0, 0]", "\"matrix\": [[1, 0, 0], [0, 1, 0], [0, 0, 1]]",
-                            "\"quaternion\": {\"w\": 1, \"x\": 0, \"y\": 0, \"z\": 0}",
-                            "\"lock\": {\"measure\": 0, \"locked\": false",
-                            "\"orthonormality_error\": 0", "\"det\": 1", "\"renormalisations\": 0"})
+  for (const char* field :
+       {"\"mode\": \"euler\"", "\"frame\": \"global\"", "\"order\": \"YXZ\"",
+        "\"angles_deg\": [0, 0, 0]", "\"matrix\": [[1, 0, 0], [0, 1, 0], [0, 0, 1]]",
+        "\"quaternion\": {\"w\": 1, \"x\": 0, \"y\": 0, \"z\": 0}",
+        "\"lock\": {\"measure\": 0, \"locked\": false", "\"orthonormality_error\": 0", "\"det\": 1",
+        "\"renormalisations\": 0"})
     EXPECT_NE(j.find(field), std::string::npos) << field << "\n" << j;
 }
 

@@ -19,16 +19,12 @@ class AssetDirEnv {
  public:
   explicit AssetDirEnv(const char* value) {
     if (const char* old = getenv("GIMBAL_ASSET_DIR")) old_ = old, had_ = true;
-    if (value)
-      setenv("GIMBAL_ASSET_DIR", value, 1);
-    else
-      unsetenv("GIMBAL_ASSET_DIR");
+    if (value) setenv("GIMBAL_ASSET_DIR", value, 1);
+    else unsetenv("GIMBAL_ASSET_DIR");
   }
   ~AssetDirEnv() {
-    if (had_)
-      setenv("GIMBAL_ASSET_DIR", old_.c_str(), 1);
-    else
-      unsetenv("GIMBAL_ASSET_DIR");
+    if (had_) setenv("GIMBAL_ASSET_DIR", old_.c_str(), 1);
+    else unsetenv("GIMBAL_ASSET_DIR");
   }
 
  private:

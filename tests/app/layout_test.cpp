@@ -75,9 +75,9 @@ const struct {
               {1366, 768}, {1920, 1080}, {2560, 1080}, {3840, 2160}};
 
 std::string rect_text(const glm::vec4& r) {
-  return "[" + std::to_string(static_cast<int>(r.x)) + ", " + std::to_string(static_cast<int>(r.y)) +
-         ", " + std::to_string(static_cast<int>(r.z)) + ", " + std::to_string(static_cast<int>(r.w)) +
-         "]";
+  return "[" + std::to_string(static_cast<int>(r.x)) + ", " +
+         std::to_string(static_cast<int>(r.y)) + ", " + std::to_string(static_cast<int>(r.z)) +
+         ", " + std::to_string(static_cast<int>(r.w)) + "]";
 }
 
 // The half of a split view an item is in ("euler: gimbal" is in "view euler").
@@ -96,8 +96,8 @@ void check(const Case& c, int w, int h, const Overlay& overlay, int& checked) {
     EXPECT_FALSE(l.items.empty()) << where;
   }
   for (const NamedRect& panel : l.panels)  // nothing cut off at the window's edges
-    EXPECT_TRUE(Rect::of(panel.rect).inside(window)) << where << ": " << panel.name << " "
-                                                     << rect_text(panel.rect);
+    EXPECT_TRUE(Rect::of(panel.rect).inside(window))
+        << where << ": " << panel.name << " " << rect_text(panel.rect);
   if (plot_shown(c.state)) {  // a plot is a panel of the layout
     const auto plot = std::find_if(l.panels.begin(), l.panels.end(),
                                    [](const NamedRect& p) { return p.name == "plot"; });
@@ -120,7 +120,8 @@ void check(const Case& c, int w, int h, const Overlay& overlay, int& checked) {
     for (const HudBlock& b : f.hud)
       EXPECT_GE(hud_font()->metrics(b.size_px).line_height, min_line) << where << ": a panel";
     for (const Label& lab : f.labels)
-      EXPECT_GE(hud_font()->metrics(lab.size_px).line_height, min_line) << where << ": " << lab.text;
+      EXPECT_GE(hud_font()->metrics(lab.size_px).line_height, min_line)
+          << where << ": " << lab.text;
   }
 }
 

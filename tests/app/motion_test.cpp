@@ -40,9 +40,7 @@ std::string g17(double v) {
   return buf;
 }
 
-std::string vec_words(const glm::dvec3& v) {
-  return g17(v.x) + " " + g17(v.y) + " " + g17(v.z);
-}
+std::string vec_words(const glm::dvec3& v) { return g17(v.x) + " " + g17(v.y) + " " + g17(v.z); }
 
 // The stack after one tick of `spin axis W RATE 1/60 s` from `a` in order `o` (euler mode).
 EulerAngles after_one_tick(const EulerOrder& o, const EulerAngles& a, const glm::dvec3& w,

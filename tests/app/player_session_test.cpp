@@ -12,9 +12,7 @@
 namespace gd {
 namespace {
 
-Script script(const std::string& text) {
-  return parse_script(text, "s.txt", Mode::Euler);
-}
+Script script(const std::string& text) { return parse_script(text, "s.txt", Mode::Euler); }
 
 Input key(Key k, bool shift = false) {
   Mods m;
@@ -142,8 +140,7 @@ TEST(Session, AnEditedScriptReloadsAtItsStep) {
 
 TEST(Session, TogglesSayWhatChangedAndWhereItApplies) {
   Session session;
-  EXPECT_EQ(session.handle(key(Key::G)).note,
-            "frame: local - used by quaternion and matrix modes");
+  EXPECT_EQ(session.handle(key(Key::G)).note, "frame: local - used by quaternion and matrix modes");
   EXPECT_EQ(session.handle(key(Key::N)).note, "renormalise: off - used by quaternion mode");
   EXPECT_EQ(session.handle(key(Key::U)).note, "re-orthonormalise: on - used by matrix mode");
   EXPECT_EQ(session.handle(key(Key::F)).note, "follow: on - used by split view");
@@ -244,8 +241,9 @@ TEST_F(SessionScenes, ASceneFileDeletedWhileItPlaysPlaysOn) {
 // step exactly as written (steps are absolute), so the scene's lines never run on a state they
 // were not written for and never fail; a key while it plays takes it to its next step first.
 TEST_F(SessionScenes, KeysDuringASceneNeverMakeItFail) {
-  write("04-modes.txt", "# Modes\nmode euler\nstep\nturn outer 30\nstep\nmode quaternion\n"
-                        "animate 1 nudge x 5\n");
+  write("04-modes.txt",
+        "# Modes\nmode euler\nstep\nturn outer 30\nstep\nmode quaternion\n"
+        "animate 1 nudge x 5\n");
   Session session(list_scenes(dir_.string()));
   const Session::Result started = session.handle(key(Key::Num4));
   ASSERT_TRUE(started.message.empty()) << started.message;

@@ -79,7 +79,9 @@ int main(int argc, char** argv) {
     std::printf("%s: the command and key tables match the verb and key tables\n", path.c_str());
     return 0;
   }
-  std::printf("%s: a table differs from the verb or key table; rewrite it with\n"
-              "  cmake --build build --target update-readme-commands\n", path.c_str());
+  std::printf(
+      "%s: a table differs from the verb or key table; rewrite it with\n"
+      "  cmake --build build --target update-readme-commands\n",
+      path.c_str());
   return 1;
 }

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "app/hud.h"
 #include "app/frame_builder.h"
+#include "app/hud.h"
 #include "app/lecture_scenes.h"
 #include "app/player.h"
 #include "app/plot_history.h"
@@ -17,9 +17,7 @@
 namespace gd {
 namespace {
 
-std::vector<SceneFile> bundled() {
-  return list_scenes(GIMBAL_SCENES_DIR);
-}
+std::vector<SceneFile> bundled() { return list_scenes(GIMBAL_SCENES_DIR); }
 
 DemoState run_scene(const std::string& path) {
   DemoState s;
@@ -36,15 +34,16 @@ const SceneFile* find(const std::vector<SceneFile>& all, const std::string& titl
 TEST(Scenes, TheLectureScenesRunToTheEnd) {
   const auto all = bundled();
   ASSERT_EQ(all.size(), 9u);
-  for (const char* title : {"Gimbal lock", "Example 3.1: global vs local",
-                            "Three orders, same angles", "Matrix drift", "Slerp vs Euler angles",
-                            "Why Euler rates explode", "q and -q", "Complex numbers turn the plane",
-                            "Rotating a vector: q v q^-1"})
+  for (const char* title :
+       {"Gimbal lock", "Example 3.1: global vs local", "Three orders, same angles", "Matrix drift",
+        "Slerp vs Euler angles", "Why Euler rates explode", "q and -q",
+        "Complex numbers turn the plane", "Rotating a vector: q v q^-1"})
     EXPECT_TRUE(find(all, title)) << title;
   for (const SceneFile& f : all) {
     const Script sc = load_script(f.path, Mode::Euler);
     int steps = 0;
-    for (const ScriptLine& l : sc.lines) steps += (l.action() && l.action()->kind == DriverAction::Kind::Step);
+    for (const ScriptLine& l : sc.lines)
+      steps += (l.action() && l.action()->kind == DriverAction::Kind::Step);
     EXPECT_GE(steps, 1) << f.path;  // each has a step for the Space key
     const DemoState s = run_scene(f.path);
     EXPECT_FALSE(s.animation) << f.path;
@@ -59,8 +58,8 @@ TEST(Scenes, CaptionsFitOneLineAt1280x720) {
   for (const SceneFile& f : bundled())
     for (const ScriptLine& l : load_script(f.path, Mode::Euler).lines)
       if (l.command() && std::string_view(l.command()->name()) == "caption") {
-        EXPECT_LE(m.measure(l.command()->text), fit) << f.path << ":" << l.line << ": "
-                                                      << l.command()->text;
+        EXPECT_LE(m.measure(l.command()->text), fit)
+            << f.path << ":" << l.line << ": " << l.command()->text;
       }
 }
 
@@ -101,7 +100,8 @@ TEST(Scenes, DriftSkewsThenSnapsBack) {
   Script skew = sc;
   int steps = 0;
   for (size_t i = 0; i < sc.lines.size(); ++i)
-    if ((sc.lines[i].action() && sc.lines[i].action()->kind == DriverAction::Kind::Step) && ++steps == 3) {
+    if ((sc.lines[i].action() && sc.lines[i].action()->kind == DriverAction::Kind::Step) &&
+        ++steps == 3) {
       skew.lines.resize(i);
       break;
     }
@@ -158,7 +158,7 @@ TEST(Scenes, EulerRatesExplodeAsTheCaptionsSay) {
   const std::vector<DemoState> at = step_states(find(bundled(), "Why Euler rates explode")->path);
   ASSERT_EQ(at.size(), 5u);
   EXPECT_EQ(at[0].plot, PlotKind::Rates);
-  EXPECT_NEAR(gain_of(at[0]), 2.7, 0.05);   // "gain x 2.7"
+  EXPECT_NEAR(gain_of(at[0]), 2.7, 0.05);    // "gain x 2.7"
   EXPECT_NEAR(at[1].angles[1], 82.5, 0.05);  // "b = 82.5°"
   EXPECT_NEAR(gain_of(at[1]), 10.8, 0.05);
   EXPECT_NEAR(at[2].angles[1], 85.4, 0.05);  // "Nearest lock (b = 85.4°, gain x 17.7)"
@@ -190,8 +190,8 @@ TEST(Scenes, QAndMinusQAsTheCaptionsSay) {
   const glm::quat q = at[0].quat.q();
   EXPECT_NEAR(q.w, std::cos(glm::radians(20.0f)), 1e-6f);  // "(cos 20°, 0, sin 20°, 0)"
   EXPECT_NEAR(q.y, std::sin(glm::radians(20.0f)), 1e-6f);
-  EXPECT_EQ(at[1].quat.q(), -q);  // "-q = (-0.940, 0, -0.342, 0)"
-  EXPECT_EQ(glm::mat3_cast(at[1].quat.q()), glm::mat3_cast(q));  // "R is the same"
+  EXPECT_EQ(at[1].quat.q(), -q);                                  // "-q = (-0.940, 0, -0.342, 0)"
+  EXPECT_EQ(glm::mat3_cast(at[1].quat.q()), glm::mat3_cast(q));   // "R is the same"
   EXPECT_NEAR(at[2].last_interpolation->angle_deg, 127.9, 0.05);  // "127.9° in 4 s, a flat 32°/s"
   EXPECT_NEAR(at[2].history.samples.back().speed_body, 0.0, 1e-9);  // the wait after it
   EXPECT_NEAR(at[2].last_interpolation->angle_deg / 4, 32.0, 0.05);

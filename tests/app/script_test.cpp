@@ -37,11 +37,11 @@ TEST(Script, Example31ThroughTheCommandLayer) {
 }
 
 TEST(Script, CommentsBlankLinesAndEveryCommand) {
-  const DemoState s = run(
-      "# a comment\n\n  order ZYX   # trailing comment\n euler 10 20 30\nturn middle 5\n"
-      "turn outer -400\nframe local\nmode quaternion\nrotate x 1\nrepeat 10 rotate z 0.5\n"
-      "renormalise off\northonormalise on\nexaggerate 12\nview side\nview 10 20 4\nhud off\n"
-      "caption Hello   world  \nmode matrix\n");
+  const DemoState s =
+      run("# a comment\n\n  order ZYX   # trailing comment\n euler 10 20 30\nturn middle 5\n"
+          "turn outer -400\nframe local\nmode quaternion\nrotate x 1\nrepeat 10 rotate z 0.5\n"
+          "renormalise off\northonormalise on\nexaggerate 12\nview side\nview 10 20 4\nhud off\n"
+          "caption Hello   world  \nmode matrix\n");
   EXPECT_EQ(s.order.name(), "ZYX");
   EXPECT_EQ(s.frame, Frame::Local);
   EXPECT_EQ(s.mode, Mode::Matrix);

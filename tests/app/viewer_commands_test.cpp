@@ -277,13 +277,15 @@ TEST(Parse, NewCommandsAndTheirErrors) {
   EXPECT_NE(error_of("mode sideways").find("or split, complex, next, previous"), std::string::npos);
   EXPECT_NE(error_of("order next2").find("(or next, previous)"), std::string::npos);
   EXPECT_NE(error_of("frame upside").find("(or toggle)"), std::string::npos);
-  EXPECT_NE(error_of("hud huge").find("(or bigger, smaller, compact, full, detail)"), std::string::npos);
+  EXPECT_NE(error_of("hud huge").find("(or bigger, smaller, compact, full, detail)"),
+            std::string::npos);
   EXPECT_NE(error_of("renormalise later").find("(or toggle, now)"), std::string::npos);
   EXPECT_NE(error_of("trail maybe").find("expected on|off|toggle|clear"), std::string::npos);
   EXPECT_NE(error_of("wait 0").find("bad duration '0' for 'wait'"), std::string::npos);
   EXPECT_NE(error_of("wait 601").find("bad duration"), std::string::npos);
-  EXPECT_NE(error_of("animate 2 euler 1 2 3").find("spreads only turn, nudge, rotate, repeat and cturn"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("animate 2 euler 1 2 3").find("spreads only turn, nudge, rotate, repeat and cturn"),
+      std::string::npos);
   EXPECT_NE(error_of("animate 2 turn sideways 3").find("bad gimbal 'sideways'"), std::string::npos);
   EXPECT_NE(error_of("animate x turn outer 3").find("bad duration 'x' for 'animate'"),
             std::string::npos);
@@ -296,7 +298,9 @@ TEST(Parse, NewCommandsAndTheirErrors) {
   EXPECT_NE(error_of("ghost at 3 0 0").find("outside the view"), std::string::npos);
   // Captions: verbatim to the end of the line, '#' included; every character drawable.
   EXPECT_EQ(parse("caption Step #1 of 3").text, "Step #1 of 3");
-  EXPECT_EQ(parse("caption \xce\xb8 = 90\xc2\xb0 \xe2\x80\x94 q\xe2\x81\xbb\xc2\xb9 v\xe2\x80\xb2 \xc2\xb7 a").text,
+  EXPECT_EQ(parse("caption \xce\xb8 = 90\xc2\xb0 \xe2\x80\x94 q\xe2\x81\xbb\xc2\xb9 v\xe2\x80\xb2 "
+                  "\xc2\xb7 a")
+                .text,
             "\xce\xb8 = 90\xc2\xb0 \xe2\x80\x94 q\xe2\x81\xbb\xc2\xb9 v\xe2\x80\xb2 \xc2\xb7 a");
   EXPECT_EQ(error_of("caption smile \xe2\x98\xba"),
             "caption: U+263A '\xe2\x98\xba' is not in the HUD font");

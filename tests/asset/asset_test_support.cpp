@@ -82,7 +82,9 @@ Bytes tetra_bin_with_indices(const std::vector<std::uint16_t>& idx) {
   return out;
 }
 
-std::string data_uri(const Bytes& bin) { return "data:application/octet-stream;base64," + base64(bin); }
+std::string data_uri(const Bytes& bin) {
+  return "data:application/octet-stream;base64," + base64(bin);
+}
 
 Json tetra_json(const std::string& uri) {
   Json j = {
@@ -122,11 +124,13 @@ Json tetra_textured_json(const std::string& buffer_uri, const std::string& image
   Json j = tetra_json(buffer_uri);
   j["buffers"][0]["byteLength"] = 104;
   j["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 72}, {"byteLength", 32}});
-  j["accessors"].push_back({{"bufferView", 2}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}});
+  j["accessors"].push_back(
+      {{"bufferView", 2}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}});
   j["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = 2;
   j["meshes"][0]["primitives"][0]["material"] = 0;
-  j["materials"] = {{{"pbrMetallicRoughness",
-                      {{"baseColorFactor", {0.5, 1.0, 1.0, 1.0}}, {"baseColorTexture", {{"index", 0}}}}}}};
+  j["materials"] = {
+      {{"pbrMetallicRoughness",
+        {{"baseColorFactor", {0.5, 1.0, 1.0, 1.0}}, {"baseColorTexture", {{"index", 0}}}}}}};
   j["textures"] = {{{"source", 0}}};
   j["images"] = {{{"uri", image_uri}}};
   return j;
@@ -146,7 +150,8 @@ Bytes make_png(int w, int h, int channels) {
   stbi_write_png_to_func(
       [](void* ctx, void* data, int size) {
         auto* o = static_cast<Bytes*>(ctx);
-        o->insert(o->end(), static_cast<unsigned char*>(data), static_cast<unsigned char*>(data) + size);
+        o->insert(o->end(), static_cast<unsigned char*>(data),
+                  static_cast<unsigned char*>(data) + size);
       },
       &out, w, h, channels, pixels.data(), w * channels);
   return out;
@@ -254,13 +259,16 @@ std::string check_model_invariants(const gd::Model& m) {
     for (std::uint32_t i : prim.indices) {
       if (i >= prim.vertices.size()) return where + "index out of range";
     }
-    if (prim.image < -1 || prim.image >= static_cast<int>(m.images.size())) return where + "image index";
+    if (prim.image < -1 || prim.image >= static_cast<int>(m.images.size()))
+      return where + "image index";
     for (int c = 0; c < 4; ++c) {
-      if (!(prim.base_color[c] >= 0.0f && prim.base_color[c] <= 1.0f)) return where + "base colour outside [0, 1]";
+      if (!(prim.base_color[c] >= 0.0f && prim.base_color[c] <= 1.0f))
+        return where + "base colour outside [0, 1]";
     }
     for (const gd::Vertex& v : prim.vertices) {
       for (int c = 0; c < 3; ++c) {
-        if (!std::isfinite(v.position[c]) || !std::isfinite(v.normal[c])) return where + "not finite";
+        if (!std::isfinite(v.position[c]) || !std::isfinite(v.normal[c]))
+          return where + "not finite";
       }
       if (std::fabs(glm::length(v.normal) - 1.0f) > 1e-4f) return where + "normal not unit length";
       for (int c = 0; c < 4; ++c) {
@@ -277,7 +285,8 @@ std::string check_model_invariants(const gd::Model& m) {
   if (glm::length(centre) > 1e-5f) return "not centred";
   for (const gd::Image& img : m.images) {
     if (img.width < 1 || img.height < 1 ||
-        img.rgba.size() != static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 4) {
+        img.rgba.size() !=
+            static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 4) {
       return "image size";
     }
   }

@@ -23,12 +23,12 @@ Bytes base64_decode(const std::string& text);
 // (48 bytes of float VEC3 at offset 0) and 12 UNSIGNED_SHORT indices, outward counter-clockwise
 // (24 bytes at offset 48). 72 bytes.
 Bytes tetra_bin();
-Bytes tetra_bin_with_positions(const std::vector<float>& xyz);  // 12 floats
+Bytes tetra_bin_with_positions(const std::vector<float>& xyz);        // 12 floats
 Bytes tetra_bin_with_indices(const std::vector<std::uint16_t>& idx);  // 12 indices
 
 // A valid glTF JSON for the tetrahedron: buffers[0] is `uri` (default: the bin as a data URI), one
-// bufferView each for positions (0) and indices (1), accessors 0 (POSITION) and 1 (indices), one mesh,
-// one node, one scene.
+// bufferView each for positions (0) and indices (1), accessors 0 (POSITION) and 1 (indices), one
+// mesh, one node, one scene.
 Json tetra_json(const std::string& uri);
 Json tetra_json();  // with the data URI of tetra_bin()
 std::string data_uri(const Bytes& bin);
@@ -38,7 +38,8 @@ std::string data_uri(const Bytes& bin);
 Bytes tetra_uv_bin();
 Json tetra_textured_json(const std::string& buffer_uri, const std::string& image_uri);
 
-// A PNG of w x h pixels with `channels` (1..4) 8-bit channels, pixel value (x * 16 + y * 64 + c * 8).
+// A PNG of w x h pixels with `channels` (1..4) 8-bit channels, pixel value (x * 16 + y * 64 + c *
+// 8).
 Bytes make_png(int w, int h, int channels);
 
 // A GLB: header, JSON chunk (space padded), BIN chunk (zero padded) when `bin` is not empty.
@@ -63,8 +64,9 @@ class TempDir {
 // tests/data/gltf-samples, the Khronos sample models (GIMBAL_GLTF_SAMPLES_DIR).
 std::filesystem::path samples_dir();
 
-// Loads `path`, expecting a LoadError. Returns "" when the error is as it must be: what() is one line,
-// starts with "<path>: " and contains `expected`. Otherwise returns a description of what went wrong.
+// Loads `path`, expecting a LoadError. Returns "" when the error is as it must be: what() is one
+// line, starts with "<path>: " and contains `expected`. Otherwise returns a description of what
+// went wrong.
 std::string check_load_error(const std::string& path, const std::string& expected);
 std::string check_memory_load_error(const Bytes& data, const std::string& name,
                                     const std::string& base_dir, const std::string& expected);

@@ -1,11 +1,11 @@
-// What the loader does with valid files: transforms and their order, quaternion components, mirrored
-// winding, strips and fans, skipped points, index and attribute formats, given and computed normals,
-// scene choice, GLB.
+// What the loader does with valid files: transforms and their order, quaternion components,
+// mirrored winding, strips and fans, skipped points, index and attribute formats, given and
+// computed normals, scene choice, GLB.
 #include <cmath>
 #include <cstring>
 
-#include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/quaternion.hpp>
 
 #include "asset/gltf_loader.h"
 #include "asset_test_support.h"
@@ -41,8 +41,10 @@ Bytes raw(const std::vector<T>& v) {
   return b;
 }
 
-int add_accessor(Json& j, int view, int component_type, int count, const char* type, bool normalized = false) {
-  Json a = {{"bufferView", view}, {"componentType", component_type}, {"count", count}, {"type", type}};
+int add_accessor(Json& j, int view, int component_type, int count, const char* type,
+                 bool normalized = false) {
+  Json a = {
+      {"bufferView", view}, {"componentType", component_type}, {"count", count}, {"type", type}};
   if (normalized) a["normalized"] = true;
   j["accessors"].push_back(a);
   return static_cast<int>(j["accessors"].size() - 1);
@@ -58,10 +60,13 @@ glm::vec3 face_normal(const gd::Primitive& p, std::size_t t) {
 // primitive is shaded with, and what back-face culling keeps) points away from the centroid.
 void expect_outward(const gd::Primitive& p) {
   glm::vec3 centroid(0.0f);
-  for (const gd::Vertex& v : p.vertices) centroid += v.position / static_cast<float>(p.vertices.size());
+  for (const gd::Vertex& v : p.vertices)
+    centroid += v.position / static_cast<float>(p.vertices.size());
   for (std::size_t t = 0; t < p.indices.size(); t += 3) {
     const gd::Vertex& a = p.vertices[p.indices[t]];
-    const glm::vec3 mid = (a.position + p.vertices[p.indices[t + 1]].position + p.vertices[p.indices[t + 2]].position) / 3.0f;
+    const glm::vec3 mid = (a.position + p.vertices[p.indices[t + 1]].position +
+                           p.vertices[p.indices[t + 2]].position) /
+                          3.0f;
     EXPECT_GT(glm::dot(face_normal(p, t), mid - centroid), 0.0f) << "triangle " << t / 3;
   }
 }
@@ -145,7 +150,8 @@ TEST(Behaviour, MirrorKeepsFrontFacesOutward) {
   const gd::Model g = load_json(k);
   const gd::Primitive& p = g.primitives[0];
   ASSERT_EQ(p.vertices.size(), 4u);  // given normals: vertices stay shared
-  EXPECT_LT(p.vertices[1].normal.x, 0.0f);  // corner (2,0,0) is now on the -x side, normal points -x
+  EXPECT_LT(p.vertices[1].normal.x,
+            0.0f);  // corner (2,0,0) is now on the -x side, normal points -x
 }
 
 TEST(Behaviour, NormalsUseTheInverseTranspose) {
@@ -174,7 +180,8 @@ TEST(Behaviour, ZeroNormalsAreReplaced) {
 }
 
 TEST(Behaviour, StripFanAndSkippedPoints) {
-  // A unit square as a 4-vertex strip and as a 4-vertex fan, plus a POINTS primitive that is skipped.
+  // A unit square as a 4-vertex strip and as a 4-vertex fan, plus a POINTS primitive that is
+  // skipped.
   Json j = tetra_json();
   Bytes bin = tetra_bin();
   const std::vector<float> strip = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};
@@ -211,7 +218,8 @@ TEST(Behaviour, IndexFormats) {
         idx.insert(idx.end(), b.begin(), b.end());
       }
     }
-    j["meshes"][0]["primitives"][0]["indices"] = add_accessor(j, add_view(j, bin, idx), type, 12, "SCALAR");
+    j["meshes"][0]["primitives"][0]["indices"] =
+        add_accessor(j, add_view(j, bin, idx), type, 12, "SCALAR");
     const gd::Model m = load_json(j);
     EXPECT_EQ(triangle_total(m), 4u) << type;
     expect_outward(m.primitives[0]);
@@ -219,17 +227,21 @@ TEST(Behaviour, IndexFormats) {
 }
 
 TEST(Behaviour, ColourAndTexcoordFormats) {
-  Json j = tetra_textured_json(data_uri(tetra_uv_bin()), "data:image/png;base64," + base64(make_png(2, 2, 4)));
+  Json j = tetra_textured_json(data_uri(tetra_uv_bin()),
+                               "data:image/png;base64," + base64(make_png(2, 2, 4)));
   Bytes bin = tetra_uv_bin();
-  // COLOR_0 as normalized UNSIGNED_SHORT VEC4, TEXCOORD_0 as normalized UNSIGNED_BYTE VEC2 (padded to 4).
-  const std::vector<std::uint16_t> colour = {65535, 0, 0, 65535, 0, 65535, 0, 32768,
-                                             0, 0, 65535, 0, 65535, 65535, 65535, 65535};
+  // COLOR_0 as normalized UNSIGNED_SHORT VEC4, TEXCOORD_0 as normalized UNSIGNED_BYTE VEC2 (padded
+  // to 4).
+  const std::vector<std::uint16_t> colour = {65535, 0, 0,     65535, 0,     65535, 0,     32768,
+                                             0,     0, 65535, 0,     65535, 65535, 65535, 65535};
   const Bytes uv = {0, 0, 0, 0, 255, 0, 0, 0, 0, 255, 0, 0, 255, 255, 0, 0};
   const int cv = add_view(j, bin, raw(colour));
   const int tv = add_view(j, bin, uv);
   j["bufferViews"][tv]["byteStride"] = 4;
-  j["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = add_accessor(j, cv, 5123, 4, "VEC4", true);
-  j["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = add_accessor(j, tv, 5121, 4, "VEC2", true);
+  j["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] =
+      add_accessor(j, cv, 5123, 4, "VEC4", true);
+  j["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] =
+      add_accessor(j, tv, 5121, 4, "VEC2", true);
   const gd::Model m = load_json(j);
   ASSERT_EQ(m.primitives.size(), 1u);
   ASSERT_EQ(m.images.size(), 1u);
@@ -275,14 +287,16 @@ TEST(Behaviour, UnusedVerticesDoNotCountInTheBox) {
   Json j = tetra_json();
   Bytes bin = tetra_bin();
   std::vector<float> pos = {0, 0, 0, 2, 0, 0, 0, 1, 0, 0, 0, 1, 1000, 1000, 1000};
-  j["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = add_accessor(j, add_view(j, bin, raw(pos)), 5126, 5, "VEC3");
+  j["meshes"][0]["primitives"][0]["attributes"]["POSITION"] =
+      add_accessor(j, add_view(j, bin, raw(pos)), 5126, 5, "VEC3");
   const gd::Model m = load_json(j);
   EXPECT_EQ(check_model_invariants(m), "");
   EXPECT_EQ(m.primitives[0].vertices.size(), 4u);  // the fifth position is not used
 }
 
 TEST(Behaviour, AccessorWithoutBufferViewReadsZeros) {
-  Json j = tetra_textured_json(data_uri(tetra_uv_bin()), "data:image/png;base64," + base64(make_png(2, 2, 3)));
+  Json j = tetra_textured_json(data_uri(tetra_uv_bin()),
+                               "data:image/png;base64," + base64(make_png(2, 2, 3)));
   j["accessors"][2].erase("bufferView");
   const gd::Model m = load_json(j);
   for (const gd::Vertex& v : m.primitives[0].vertices) EXPECT_EQ(v.uv, glm::vec2(0.0f));
@@ -297,7 +311,8 @@ TEST(Behaviour, GlbLoads) {
 
 TEST(Behaviour, FileNameExtensionDoesNotMatter) {
   TempDir dir;
-  EXPECT_NO_THROW(gd::load_model(dir.write("really_a_glb.gltf", make_glb(tetra_json(""), tetra_bin()))));
+  EXPECT_NO_THROW(
+      gd::load_model(dir.write("really_a_glb.gltf", make_glb(tetra_json(""), tetra_bin()))));
   EXPECT_NO_THROW(gd::load_model(dir.write("really_json.glb", tetra_json().dump())));
 }
 

@@ -1,5 +1,6 @@
-// External files: .bin and images next to a .gltf load; nothing outside the model's folder is opened,
-// whether named by '..', an absolute path, a file: URI or a symlink; a missing file is a clean error.
+// External files: .bin and images next to a .gltf load; nothing outside the model's folder is
+// opened, whether named by '..', an absolute path, a file: URI or a symlink; a missing file is a
+// clean error.
 #include <sys/stat.h>
 
 #include <gtest/gtest.h>
@@ -13,7 +14,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string model_with_bin_uri(const TempDir& dir, const std::string& model_name, const std::string& uri) {
+std::string model_with_bin_uri(const TempDir& dir, const std::string& model_name,
+                               const std::string& uri) {
   return dir.write(model_name, tetra_json(uri).dump());
 }
 
@@ -54,14 +56,16 @@ TEST(ExternalFiles, MissingBinIsTinygltfsFileNotFound) {
 TEST(ExternalFiles, DirectoryAsBinIsRefused) {
   TempDir dir;
   fs::create_directory(dir.path() / "folder.bin");
-  EXPECT_EQ(check_load_error(model_with_bin_uri(dir, "model.gltf", "folder.bin"), "File not found"), "");
+  EXPECT_EQ(check_load_error(model_with_bin_uri(dir, "model.gltf", "folder.bin"), "File not found"),
+            "");
 }
 
 TEST(ExternalFiles, FifoAsBinDoesNotHang) {
   TempDir dir;
   const fs::path fifo = dir.path() / "pipe.bin";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  EXPECT_EQ(check_load_error(model_with_bin_uri(dir, "model.gltf", "pipe.bin"), "File not found"), "");
+  EXPECT_EQ(check_load_error(model_with_bin_uri(dir, "model.gltf", "pipe.bin"), "File not found"),
+            "");
 }
 
 // For each escape, the target really exists and holds a valid buffer, so a loader that followed it
@@ -72,7 +76,9 @@ class Escape : public ::testing::Test {
     outside_ = dir_.write("outside.bin", tetra_bin());
     fs::create_directory(dir_.path() / "sub");
   }
-  std::string model(const std::string& uri) { return model_with_bin_uri(dir_, "sub/model.gltf", uri); }
+  std::string model(const std::string& uri) {
+    return model_with_bin_uri(dir_, "sub/model.gltf", uri);
+  }
   TempDir dir_;
   std::string outside_;
 };
@@ -115,13 +121,15 @@ TEST(ExternalFiles, MemoryLoadAllowsNoFiles) {
   const Bytes text = to_bytes(tetra_json("tetra.bin").dump());
   EXPECT_EQ(check_memory_load_error(text, "mem.gltf", "", "not allowed (loading from memory"), "");
   // With a base folder the same bytes load.
-  EXPECT_NO_THROW(gd::load_model_from_memory(text.data(), text.size(), "mem.gltf", dir.path().string()));
+  EXPECT_NO_THROW(
+      gd::load_model_from_memory(text.data(), text.size(), "mem.gltf", dir.path().string()));
 }
 
 TEST(ExternalFiles, ImageNextToTheModel) {
   TempDir dir;
   dir.write("tex.png", make_png(3, 2, 3));
-  const std::string path = dir.write("model.gltf", tetra_textured_json(data_uri(tetra_uv_bin()), "tex.png").dump());
+  const std::string path =
+      dir.write("model.gltf", tetra_textured_json(data_uri(tetra_uv_bin()), "tex.png").dump());
   const gd::Model m = gd::load_model(path);
   ASSERT_EQ(m.images.size(), 1u);
   EXPECT_EQ(m.images[0].width, 3);
@@ -132,8 +140,13 @@ TEST(ExternalFiles, ImageNextToTheModel) {
 
 TEST(ExternalFiles, MissingImageThatIsUsed) {
   TempDir dir;
-  const std::string path = dir.write("model.gltf", tetra_textured_json(data_uri(tetra_uv_bin()), "tex.png").dump());
-  EXPECT_EQ(check_load_error(path, "image 0 'tex.png' used by material 0 could not be loaded (File not found : tex.png)"), "");
+  const std::string path =
+      dir.write("model.gltf", tetra_textured_json(data_uri(tetra_uv_bin()), "tex.png").dump());
+  EXPECT_EQ(
+      check_load_error(
+          path,
+          "image 0 'tex.png' used by material 0 could not be loaded (File not found : tex.png)"),
+      "");
 }
 
 TEST(ConfinedFs, RefusesEverythingOutsideTheBase) {
@@ -144,7 +157,8 @@ TEST(ConfinedFs, RefusesEverythingOutsideTheBase) {
   cfs.base_dir = dir.path().string();
   std::string why;
   EXPECT_NE(asset::confined_path(cfs, cfs.base_dir + "/in.bin", &why), "");
-  EXPECT_EQ(asset::confined_path(cfs, cfs.base_dir + "/../gimbal_confined_outside_probe.bin", &why), "");
+  EXPECT_EQ(asset::confined_path(cfs, cfs.base_dir + "/../gimbal_confined_outside_probe.bin", &why),
+            "");
   EXPECT_NE(why.find("'..' segment"), std::string::npos) << why;
   EXPECT_EQ(asset::confined_path(cfs, "./in.bin", &why), "");
   EXPECT_EQ(asset::confined_path(cfs, "/etc/passwd", &why), "");
@@ -153,7 +167,8 @@ TEST(ConfinedFs, RefusesEverythingOutsideTheBase) {
   tinygltf::FsCallbacks cb = asset::confined_fs_callbacks(&cfs);
   std::vector<unsigned char> out;
   std::string err;
-  EXPECT_FALSE(cb.ReadWholeFile(&out, &err, cfs.base_dir + "/../gimbal_confined_outside_probe.bin", cb.user_data));
+  EXPECT_FALSE(cb.ReadWholeFile(&out, &err, cfs.base_dir + "/../gimbal_confined_outside_probe.bin",
+                                cb.user_data));
   EXPECT_TRUE(cb.ReadWholeFile(&out, &err, cfs.base_dir + "/in.bin", cb.user_data));
   EXPECT_EQ(out.size(), 72u);
   EXPECT_FALSE(cb.WriteWholeFile(&err, cfs.base_dir + "/new.bin", out, cb.user_data));

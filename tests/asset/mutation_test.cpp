@@ -1,7 +1,7 @@
-// A small deterministic fuzz run inside the unit tests: thousands of mutated valid files (random bytes
-// changed, inserted, deleted, truncated; JSON values replaced by hostile ones). Each load must either
-// succeed with a model that keeps every invariant or throw one one-line LoadError: never crash, hang,
-// or (under -fsanitize=address,undefined) touch memory it should not.
+// A small deterministic fuzz run inside the unit tests: thousands of mutated valid files (random
+// bytes changed, inserted, deleted, truncated; JSON values replaced by hostile ones). Each load
+// must either succeed with a model that keeps every invariant or throw one one-line LoadError:
+// never crash, hang, or (under -fsanitize=address,undefined) touch memory it should not.
 #include <random>
 
 #include <gtest/gtest.h>
@@ -22,7 +22,8 @@ std::string try_load(const Bytes& data) {
     return check_model_invariants(m);
   } catch (const gd::LoadError& e) {
     const std::string what = e.what();
-    if (what.rfind("fuzz: ", 0) != 0 || what.find('\n') != std::string::npos) return "bad message: " + what;
+    if (what.rfind("fuzz: ", 0) != 0 || what.find('\n') != std::string::npos)
+      return "bad message: " + what;
     if (what.rfind("fuzz: internal error", 0) == 0) return "internal error: " + what;
     return std::string();
   } catch (...) {
@@ -37,7 +38,9 @@ Bytes mutate_bytes(Bytes b, std::mt19937& rng) {
     switch (rng() % 5) {
       case 0: b[at] = static_cast<unsigned char>(rng()); break;
       case 1: b[at] ^= static_cast<unsigned char>(1u << (rng() % 8)); break;
-      case 2: b.insert(b.begin() + static_cast<std::ptrdiff_t>(at), static_cast<unsigned char>(rng())); break;
+      case 2:
+        b.insert(b.begin() + static_cast<std::ptrdiff_t>(at), static_cast<unsigned char>(rng()));
+        break;
       case 3: b.erase(b.begin() + static_cast<std::ptrdiff_t>(at)); break;
       case 4: b.resize(at); break;
     }
@@ -95,10 +98,14 @@ Json mutate_json(Json j, std::mt19937& rng) {
 std::vector<std::pair<Json, Bytes>> seeds() {
   return {{tetra_json(), Bytes()},
           {tetra_json(""), tetra_bin()},
-          {tetra_textured_json(data_uri(tetra_uv_bin()), "data:image/png;base64," + base64(make_png(3, 3, 3))), Bytes()}};
+          {tetra_textured_json(data_uri(tetra_uv_bin()),
+                               "data:image/png;base64," + base64(make_png(3, 3, 3))),
+           Bytes()}};
 }
 
-Bytes encode(const Json& j, const Bytes& bin) { return bin.empty() ? to_bytes(j.dump()) : make_glb(j, bin); }
+Bytes encode(const Json& j, const Bytes& bin) {
+  return bin.empty() ? to_bytes(j.dump()) : make_glb(j, bin);
+}
 
 TEST(Mutation, RandomBytes) {
   std::mt19937 rng(12345);
@@ -123,7 +130,8 @@ TEST(Mutation, HostileJsonValues) {
     const Bytes data = encode(mutate_json(j, rng), bin);
     const std::string r = try_load(data);
     if (!r.empty()) {
-      ADD_FAILURE() << "mutation " << i << ": " << r << "\n" << std::string(data.begin(), data.end()).substr(0, 2000);
+      ADD_FAILURE() << "mutation " << i << ": " << r << "\n"
+                    << std::string(data.begin(), data.end()).substr(0, 2000);
       ++failures;
     }
     try {

@@ -24,7 +24,8 @@ using asset::Problem;
 TEST(UriPolicy, AllowsDataAndConfinedRelativePaths) {
   EXPECT_TRUE(asset::check_uri("data:application/octet-stream;base64,AAAA").allowed);
   EXPECT_TRUE(asset::check_uri("data:image/png;base64,AAAA").allowed);
-  for (const char* ok : {"a.bin", "sub/a.bin", "./a.bin", "a..b.bin", "..a/b", "my%20file.bin", "x/./y"}) {
+  for (const char* ok :
+       {"a.bin", "sub/a.bin", "./a.bin", "a..b.bin", "..a/b", "my%20file.bin", "x/./y"}) {
     const asset::UriDecision d = asset::check_uri(ok);
     EXPECT_TRUE(d.allowed) << ok << ": " << d.why;
     EXPECT_EQ(d.kind, asset::UriKind::kRelativeFile);
@@ -34,16 +35,26 @@ TEST(UriPolicy, AllowsDataAndConfinedRelativePaths) {
 
 TEST(UriPolicy, RefusesEscapesAndSchemes) {
   const std::pair<const char*, const char*> refused[] = {
-      {"../a.bin", "'..' segment"},        {"a/../../b", "'..' segment"},
-      {"..", "'..' segment"},              {"a/..", "'..' segment"},
-      {"%2e%2e/a", "'..' segment"},        {"%2E%2E%2Fa", "'..' segment"},
-      {"/etc/passwd", "absolute path"},    {"%2fetc/passwd", "absolute path"},
-      {"a\\b", "backslash"},               {"a%5cb", "backslash"},
-      {"http://x/a.bin", "'http:'"},       {"https://x/a.bin", "'https:'"},
-      {"file:///etc/passwd", "'file:'"},   {"ftp://x", "'ftp:'"},
-      {"C:/x.bin", "'C:'"},                {"a%3a/b", "':' in path"},
-      {"a%00b", "NUL byte"},               {"", "empty URI"},
-      {"data:text/html,hi", "unsupported data: URI"}, {"DATA:image/png;base64,AA", "unsupported data: URI"},
+      {"../a.bin", "'..' segment"},
+      {"a/../../b", "'..' segment"},
+      {"..", "'..' segment"},
+      {"a/..", "'..' segment"},
+      {"%2e%2e/a", "'..' segment"},
+      {"%2E%2E%2Fa", "'..' segment"},
+      {"/etc/passwd", "absolute path"},
+      {"%2fetc/passwd", "absolute path"},
+      {"a\\b", "backslash"},
+      {"a%5cb", "backslash"},
+      {"http://x/a.bin", "'http:'"},
+      {"https://x/a.bin", "'https:'"},
+      {"file:///etc/passwd", "'file:'"},
+      {"ftp://x", "'ftp:'"},
+      {"C:/x.bin", "'C:'"},
+      {"a%3a/b", "':' in path"},
+      {"a%00b", "NUL byte"},
+      {"", "empty URI"},
+      {"data:text/html,hi", "unsupported data: URI"},
+      {"DATA:image/png;base64,AA", "unsupported data: URI"},
   };
   for (const auto& [uri, why] : refused) {
     const asset::UriDecision d = asset::check_uri(uri);
@@ -114,7 +125,8 @@ TEST(Normals, NormalMatrixIsInverseTranspose) {
   // Non-uniform scale: a 45-degree normal in xy tilts towards the squashed axis.
   const glm::dmat3 s(glm::dvec3(2, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1));
   const glm::vec3 n = asset::unit_or(asset::normal_matrix(s) * glm::dvec3(1, 1, 0), glm::vec3(0));
-  const glm::vec3 expected = glm::normalize(glm::vec3(glm::transpose(glm::inverse(glm::mat3(s))) * glm::vec3(1, 1, 0)));
+  const glm::vec3 expected =
+      glm::normalize(glm::vec3(glm::transpose(glm::inverse(glm::mat3(s))) * glm::vec3(1, 1, 0)));
   EXPECT_NEAR(glm::length(n - expected), 0.0f, 1e-6f);
   EXPECT_LT(n.x, n.y);
   // A mirror keeps the normal of the mirrored surface pointing out of it.
@@ -122,7 +134,8 @@ TEST(Normals, NormalMatrixIsInverseTranspose) {
   EXPECT_EQ(glm::vec3(asset::normal_matrix(m) * glm::dvec3(1, 0, 0)), glm::vec3(-1, 0, 0));
   // Singular (scale 0 in z): still finite, the flattened surface faces z.
   const glm::dmat3 flat(glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 0));
-  EXPECT_EQ(asset::unit_or(asset::normal_matrix(flat) * glm::dvec3(0, 0, 1), glm::vec3(0)), glm::vec3(0, 0, 1));
+  EXPECT_EQ(asset::unit_or(asset::normal_matrix(flat) * glm::dvec3(0, 0, 1), glm::vec3(0)),
+            glm::vec3(0, 0, 1));
 }
 
 TEST(Normals, FlatAndSmooth) {
@@ -203,7 +216,8 @@ TEST(Images, DecodeGivesRgba8ForEveryChannelCount) {
     std::string err, warn;
     asset::ImageBudget budget;
     ASSERT_TRUE(asset::decode_image_rgba8(&img, 0, &err, &warn, 0, 0, png.data(),
-                                          static_cast<int>(png.size()), &budget)) << err;
+                                          static_cast<int>(png.size()), &budget))
+        << err;
     EXPECT_EQ(img.component, 4);
     EXPECT_EQ(img.bits, 8);
     ASSERT_EQ(img.image.size(), 5u * 3u * 4u);

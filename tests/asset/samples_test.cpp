@@ -6,9 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <gtest/gtest.h>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
-#include <gtest/gtest.h>
 
 #include "asset/gltf_loader.h"
 #include "asset_test_support.h"
@@ -18,7 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-gd::Model load_sample(const std::string& file) { return gd::load_model((samples_dir() / file).string()); }
+gd::Model load_sample(const std::string& file) {
+  return gd::load_model((samples_dir() / file).string());
+}
 
 Json read_json(const fs::path& p) {
   std::ifstream f(p);
@@ -27,8 +29,8 @@ Json read_json(const fs::path& p) {
   return Json::parse(ss.str());
 }
 
-// Raw float VEC3 data of an accessor, read independently of the loader (from the JSON and the base64
-// buffer), to compare the loader's transforms with.
+// Raw float VEC3 data of an accessor, read independently of the loader (from the JSON and the
+// base64 buffer), to compare the loader's transforms with.
 std::vector<glm::vec3> raw_vec3(const Json& j, int accessor) {
   const Json& a = j["accessors"][accessor];
   const Json& bv = j["bufferViews"][a["bufferView"].get<int>()];
@@ -38,15 +40,16 @@ std::vector<glm::vec3> raw_vec3(const Json& j, int accessor) {
   const std::size_t base = bv.value("byteOffset", 0) + a.value("byteOffset", 0);
   std::vector<glm::vec3> out(a["count"].get<std::size_t>());
   for (std::size_t i = 0; i < out.size(); ++i) {
-    if (base + i * stride + 12 > buf.size()) throw std::runtime_error("sample accessor out of range");
+    if (base + i * stride + 12 > buf.size())
+      throw std::runtime_error("sample accessor out of range");
     std::memcpy(&out[i], buf.data() + base + i * stride, 12);
   }
   return out;
 }
 
-// Checks that the loader's vertices are `linear` applied to the raw positions, up to the uniform scale
-// and translation of the unit-box fit: (v_i - v_0) = k * linear * (r_i - r_0) for one k > 0. Returns
-// the largest deviation relative to the primitive's size.
+// Checks that the loader's vertices are `linear` applied to the raw positions, up to the uniform
+// scale and translation of the unit-box fit: (v_i - v_0) = k * linear * (r_i - r_0) for one k > 0.
+// Returns the largest deviation relative to the primitive's size.
 double similarity_error(const std::vector<gd::Vertex>& v, const std::vector<glm::vec3>& raw,
                         const glm::dmat3& linear) {
   double num = 0, den = 0;
@@ -117,7 +120,8 @@ TEST(Samples, BoxTexturedHasA256x256Rgba8Image) {
   }
   EXPECT_TRUE(varied);
   bool uv_varied = false;
-  for (const gd::Vertex& v : m.primitives[0].vertices) uv_varied = uv_varied || v.uv != m.primitives[0].vertices[0].uv;
+  for (const gd::Vertex& v : m.primitives[0].vertices)
+    uv_varied = uv_varied || v.uv != m.primitives[0].vertices[0].uv;
   EXPECT_TRUE(uv_varied);
 }
 
@@ -166,7 +170,8 @@ TEST(Samples, SimpleMeshesInstancesOneMeshTwice) {
   EXPECT_NEAR(d.y, 0.0f, 1e-6f);
   EXPECT_NEAR(d.z, 0.0f, 1e-6f);
   for (std::size_t i = 0; i < m.primitives[0].vertices.size(); ++i) {
-    const glm::vec3 di = m.primitives[1].vertices[i].position - m.primitives[0].vertices[i].position;
+    const glm::vec3 di =
+        m.primitives[1].vertices[i].position - m.primitives[0].vertices[i].position;
     EXPECT_NEAR(glm::length(di - d), 0.0f, 1e-6f);
   }
 }
@@ -189,34 +194,41 @@ TEST(Samples, OrientationTestBakesRotationsAndMatrices) {
     const Json& node = j["nodes"][0];
     const std::vector<double> r = node["rotation"].get<std::vector<double>>();
     const std::vector<double> s = node["scale"].get<std::vector<double>>();
-    const int accessor = j["meshes"][node["mesh"].get<int>()]["primitives"][0]["attributes"]["POSITION"];
+    const int accessor =
+        j["meshes"][node["mesh"].get<int>()]["primitives"][0]["attributes"]["POSITION"];
     const std::vector<glm::vec3> raw = raw_vec3(j, accessor);
     const gd::Primitive& p = m.primitives[9];
     ASSERT_EQ(p.vertices.size(), raw.size());
     const glm::dmat3 S(glm::dvec3(s[0], 0, 0), glm::dvec3(0, s[1], 0), glm::dvec3(0, 0, s[2]));
     const glm::dmat3 right = glm::mat3_cast(glm::dquat(r[3], r[0], r[1], r[2])) * S;
     EXPECT_LT(similarity_error(p.vertices, raw, right), 1e-5);
-    // The other component order, glm::dquat(x, y, z, w), is a different rotation: the test can tell.
+    // The other component order, glm::dquat(x, y, z, w), is a different rotation: the test can
+    // tell.
     const glm::dmat3 wrong = glm::mat3_cast(glm::normalize(glm::dquat(r[0], r[1], r[2], r[3]))) * S;
     EXPECT_GT(similarity_error(p.vertices, raw, wrong), 0.1);
-    // Concretely: the quaternion is a 35 degree turn, and the arrow sits on the +X side (translation 5).
+    // Concretely: the quaternion is a 35 degree turn, and the arrow sits on the +X side
+    // (translation 5).
     EXPECT_NEAR(glm::degrees(2.0 * std::acos(r[3])), 35.0, 0.01);
     glm::vec3 centre(0.0f);
-    for (const gd::Vertex& v : p.vertices) centre += v.position / static_cast<float>(p.vertices.size());
+    for (const gd::Vertex& v : p.vertices)
+      centre += v.position / static_cast<float>(p.vertices.size());
     EXPECT_GT(centre.x, 0.25f);
   }
   {  // ArrowX2: a column-major matrix (5 degrees about X, translation -5 in x).
     const Json& node = j["nodes"][1];
     const std::vector<double> mat = node["matrix"].get<std::vector<double>>();
-    const int accessor = j["meshes"][node["mesh"].get<int>()]["primitives"][0]["attributes"]["POSITION"];
+    const int accessor =
+        j["meshes"][node["mesh"].get<int>()]["primitives"][0]["attributes"]["POSITION"];
     const std::vector<glm::vec3> raw = raw_vec3(j, accessor);
     const gd::Primitive& p = m.primitives[4];
     ASSERT_EQ(p.vertices.size(), raw.size());
     const glm::dmat3 right(glm::make_mat4(mat.data()));
     EXPECT_LT(similarity_error(p.vertices, raw, right), 1e-5);
-    EXPECT_GT(similarity_error(p.vertices, raw, glm::transpose(right)), 1e-3);  // row-major would differ
+    EXPECT_GT(similarity_error(p.vertices, raw, glm::transpose(right)),
+              1e-3);  // row-major would differ
     glm::vec3 centre(0.0f);
-    for (const gd::Vertex& v : p.vertices) centre += v.position / static_cast<float>(p.vertices.size());
+    for (const gd::Vertex& v : p.vertices)
+      centre += v.position / static_cast<float>(p.vertices.size());
     EXPECT_LT(centre.x, -0.25f);
   }
 }

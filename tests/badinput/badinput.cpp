@@ -81,7 +81,8 @@ std::vector<Row> read_table(const std::string& path) {
     Row r;
     r.line = number;
     r.name = f[0];
-    if (f.size() != 6) table_error(r, "expected 6 fields separated by ' | ', got " + std::to_string(f.size()));
+    if (f.size() != 6)
+      table_error(r, "expected 6 fields separated by ' | ', got " + std::to_string(f.size()));
     r.what = f[1];
     r.input = f[2];
     r.args = f[3];
@@ -90,7 +91,8 @@ std::vector<Row> read_table(const std::string& path) {
     for (const Row& o : rows) {
       if (o.name == r.name) table_error(r, "name used twice");
     }
-    if (r.exit != 0 && r.message.empty()) table_error(r, "a failing row needs its expected message");
+    if (r.exit != 0 && r.message.empty())
+      table_error(r, "a failing row needs its expected message");
     // Exit 1 is a file, model, script or output problem: the message must name that file.
     if (r.exit == 1 && r.message.find('@') == std::string::npos && r.message[0] != '/')
       table_error(r, "an exit-1 row's message must name the file (@IN, @OUT, ... or a path)");
@@ -304,7 +306,8 @@ Result run(const std::string& demo, const std::vector<std::string>& args, const 
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kRowTimeoutSeconds);
   while (open_fds > 0) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now()).count();
+                          deadline - std::chrono::steady_clock::now())
+                          .count();
     if (left <= 0) {
       kill(pid, SIGKILL);
       res.timed_out = true;
@@ -337,8 +340,8 @@ Result run(const std::string& demo, const std::vector<std::string>& args, const 
 std::vector<std::string> files_below(const fs::path& dir) {
   std::vector<std::string> out;
   std::error_code ec;
-  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
-       it.increment(ec)) {
+  for (auto it = fs::recursive_directory_iterator(dir, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
     out.push_back(fs::relative(it->path(), dir).string());
   }
   return out;
@@ -402,7 +405,8 @@ int run_row(const Row& r, const std::string& demo, const fs::path& inputs, const
   std::vector<std::string> problems;
   const auto problem = [&](const std::string& s) { problems.push_back(s); };
   if (res.timed_out) problem("timed out after " + std::to_string(kRowTimeoutSeconds) + " s");
-  if (res.signal) problem("killed by signal " + std::to_string(res.signal) + " (" + strsignal(res.signal) + ")");
+  if (res.signal)
+    problem("killed by signal " + std::to_string(res.signal) + " (" + strsignal(res.signal) + ")");
   if (!res.signal && res.status != r.exit)
     problem("exit status " + std::to_string(res.status) + ", expected " + std::to_string(r.exit));
   const std::vector<std::string> left = files_below(p.outdir);
@@ -415,7 +419,8 @@ int run_row(const Row& r, const std::string& demo, const fs::path& inputs, const
     else if (nl != res.err.size() - 1) problem("stderr is not exactly one line");
     else if (res.err.find(expected) == std::string::npos)
       problem("stderr does not contain '" + show(expected) + "'");
-    else if (res.err.rfind("gimbal-demo: ", 0) != 0) problem("stderr does not start with 'gimbal-demo: '");
+    else if (res.err.rfind("gimbal-demo: ", 0) != 0)
+      problem("stderr does not start with 'gimbal-demo: '");
     for (const std::string& f : left) problem("left behind in out/: " + f);
   }
   if (!res.out.empty()) problem("stdout not empty: '" + show(res.out.substr(0, 200)) + "'");
@@ -431,7 +436,8 @@ int run_row(const Row& r, const std::string& demo, const fs::path& inputs, const
   std::printf("\n  exit %d%s, stderr: %s\n", res.status,
               res.signal ? (" signal " + std::to_string(res.signal)).c_str() : "",
               show(res.err.substr(0, 2000)).c_str());
-  if (!problems.empty() && is_context_failure(res.err) && expected.find("egl") == std::string::npos) {
+  if (!problems.empty() && is_context_failure(res.err) &&
+      expected.find("egl") == std::string::npos) {
     std::printf("SKIPPED: %s needs a GL context, and none can be made here\n", r.name.c_str());
     return kSkip;
   }
@@ -469,15 +475,19 @@ std::string markdown(const std::vector<Row>& rows) {
       "<!-- Generated from tests/badinput/cases.txt by tests/badinput/badinput --markdown; do not\n"
       "     edit. Regenerate: cmake --build BUILD --target update-badinput-table -->\n"
       "# Bad inputs\n\n"
-      "Each row runs the real `gimbal-demo` binary (CTest `badinput.NAME`). Every failing row must\n"
+      "Each row runs the real `gimbal-demo` binary (CTest `badinput.NAME`). Every failing row "
+      "must\n"
       "exit with the status shown (1: a file, model, script or output problem; 2: a bad command\n"
       "line), print exactly one line on stderr, `gimbal-demo: ` and then text containing the\n"
       "expected message, print nothing on stdout, not crash (the suite also runs under ASan and\n"
       "UBSan) and leave no file behind: neither the PNG nor a temporary file.\n\n"
-      "Placeholders: `@IN` is the row's input file (made as the input column says: `edit` replaces\n"
-      "text that occurs exactly once, `cut` keeps the first N bytes, `poke` overwrites bytes at an\n"
+      "Placeholders: `@IN` is the row's input file (made as the input column says: `edit` "
+      "replaces\n"
+      "text that occurs exactly once, `cut` keeps the first N bytes, `poke` overwrites bytes at "
+      "an\n"
       "offset, `text:` is the whole file with C escapes; the base files are in\n"
-      "`tests/badinput/inputs/`), `@OUT` is `out.png` in an empty folder `@OUTDIR` (also the working\n"
+      "`tests/badinput/inputs/`), `@OUT` is `out.png` in an empty folder `@OUTDIR` (also the "
+      "working\n"
       "folder), `@BLOCKED` is a regular file (so nothing can be created below it, even by root),\n"
       "`@FULL` a folder on a 64 KiB tmpfs filled to its last block (rows with it need root to\n"
       "mount it and are skipped, with the reason, elsewhere).\n"
@@ -486,9 +496,9 @@ std::string markdown(const std::vector<Row>& rows) {
       "|---|------|---------------|-------|-----------|------|-----------------|\n";
   int n = 0;
   for (const Row& r : rows) {
-    md += "| " + std::to_string(++n) + " | " + r.name + " | " + r.what + " | " + cell(r.input) + " | " + cell(r.args) +
-          " | " + std::to_string(r.exit) + " | " + (r.exit == 0 ? std::string("(nothing; writes `@OUT`)") : cell(r.message)) +
-          " |\n";
+    md += "| " + std::to_string(++n) + " | " + r.name + " | " + r.what + " | " + cell(r.input) +
+          " | " + cell(r.args) + " | " + std::to_string(r.exit) + " | " +
+          (r.exit == 0 ? std::string("(nothing; writes `@OUT`)") : cell(r.message)) + " |\n";
   }
   return md;
 }
@@ -527,11 +537,14 @@ int main(int argc, char** argv) {
     }
     if (!check_md.empty()) {
       if (read_file(check_md) == markdown(rows)) {
-        std::printf("%s is up to date with %s (%zu rows)\n", check_md.c_str(), table.c_str(), rows.size());
+        std::printf("%s is up to date with %s (%zu rows)\n", check_md.c_str(), table.c_str(),
+                    rows.size());
         return 0;
       }
-      std::printf("%s is out of date: regenerate it with\n  cmake --build BUILD --target update-badinput-table\n",
-                  check_md.c_str());
+      std::printf(
+          "%s is out of date: regenerate it with\n  cmake --build BUILD --target "
+          "update-badinput-table\n",
+          check_md.c_str());
       return 1;
     }
     if (demo.empty() || inputs.empty() || work.empty()) return usage();

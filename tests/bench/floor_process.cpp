@@ -4,7 +4,8 @@
 //
 //   bench_floor_process --backend egl|osmesa|auto --size WxH --out FILE.png|--no-png
 //
-// --no-png stops after the readback: the floor of everything but the PNG (the warm one-shot's baseline).
+// --no-png stops after the readback: the floor of everything but the PNG (the warm one-shot's
+// baseline).
 //
 // Note: a cleared image is one colour, so its PNG is cheaper to filter and deflate than a scene's;
 // the floor is a floor, not a like-for-like encode.

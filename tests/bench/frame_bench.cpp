@@ -267,7 +267,8 @@ void oneshot_phases(gd::Backend backend, const Args& args) {
 // The scene frame with parts of the FrameData left out; each variant timed like the scene.
 void breakdown(gd::Renderer& renderer, const gd::Offscreen& target, const Scene& scene,
                const Args& args, const char* bname) {
-  const gd::FrameData full = gd::build_frame(scene.state, *gd::hud_font(), target.width(), target.height());
+  const gd::FrameData full =
+      gd::build_frame(scene.state, *gd::hud_font(), target.width(), target.height());
   struct Variant {
     const char* name;
     gd::FrameData frame;

@@ -94,12 +94,9 @@ int main(int argc, char** argv) {
   std::string out;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--triangles" && i + 1 < argc)
-      triangles = std::atol(argv[++i]);
-    else if (a == "--normals")
-      normals = true;
-    else
-      out = a;
+    if (a == "--triangles" && i + 1 < argc) triangles = std::atol(argv[++i]);
+    else if (a == "--normals") normals = true;
+    else out = a;
   }
   if (triangles < 8 || triangles > 20'000'000 || out.empty()) {
     std::fprintf(stderr, "usage: bench_make_sphere --triangles N (8..2e7) [--normals] OUT.glb\n");

@@ -63,12 +63,9 @@ Args parse_args(int argc, char** argv) {
     const std::string f = argv[i];
     if (i + 1 >= argc) usage("every option takes a value");
     const std::string v = argv[++i];
-    if (f == "--model")
-      a.model_path = v;
-    else if (f == "--backend")
-      backend_text = v;
-    else if (f == "--frames")
-      a.frames = std::atoi(v.c_str());
+    if (f == "--model") a.model_path = v;
+    else if (f == "--backend") backend_text = v;
+    else if (f == "--frames") a.frames = std::atoi(v.c_str());
     else if (f == "--size") {
       const auto s = gd::bench::parse_size(v);
       if (!s) usage("bad --size");
@@ -127,7 +124,8 @@ int main(int argc, char** argv) {
     const gd::DemoState state;
     const auto frame = [&] {
       target.bind();
-      for (const gd::FrameData& f : gd::build_frames(state, *gd::hud_font(), size.width, size.height))
+      for (const gd::FrameData& f :
+           gd::build_frames(state, *gd::hud_font(), size.width, size.height))
         renderer.draw(f);
       target.read_rgba();
       gd::gl_check("a frame");

@@ -123,10 +123,8 @@ int main(int argc, char** argv) {
     Command c;
     c.name = a.substr(0, eq);
     for (const std::string& w : gd::bench::split(a.substr(eq + 1), ' ')) {
-      if (c.argv.empty() && w.find('=') != std::string::npos)
-        c.env.push_back(w);
-      else
-        c.argv.push_back(w);
+      if (c.argv.empty() && w.find('=') != std::string::npos) c.env.push_back(w);
+      else c.argv.push_back(w);
     }
     if (c.argv.empty()) {
       std::fprintf(stderr, "bench_spawn: '%s' has no program\n", c.name.c_str());

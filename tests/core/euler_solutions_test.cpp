@@ -29,9 +29,7 @@ double worst_rebuild(const EulerOrder& o, const glm::dmat3& r, const EulerSoluti
 }
 
 // The same angle, modulo 360.
-double angle_gap(double a, double b) {
-  return std::fabs(std::remainder(a - b, 360.0));
-}
+double angle_gap(double a, double b) { return std::fabs(std::remainder(a - b, 360.0)); }
 
 TEST(EulerSolutions, TwoForRandomOrientationsInEveryOrder) {
   std::mt19937 rng(1011);

@@ -56,7 +56,7 @@ TEST(Euler, GimbalAxesAreCarriedOutward) {
   const EulerOrder o = default_order();  // Y outer, X middle, Z inner
   const EulerAngles a{90.0, 0.0, 0.0};
   const auto u = gimbal_axes(o, a);
-  EXPECT_NEAR(glm::distance(u[0], glm::vec3(0, 1, 0)), 0, 1e-6);  // world-fixed
+  EXPECT_NEAR(glm::distance(u[0], glm::vec3(0, 1, 0)), 0, 1e-6);   // world-fixed
   EXPECT_NEAR(glm::distance(u[1], glm::vec3(0, 0, -1)), 0, 1e-6);  // X turned 90 about Y
   EXPECT_NEAR(glm::distance(u[2], glm::vec3(1, 0, 0)), 0, 1e-6);   // Z turned 90 about Y
   // Ring frames: ring k uses R_outer ... R_k; the inner ring turns with the aircraft.
@@ -67,10 +67,10 @@ TEST(Euler, GimbalAxesAreCarriedOutward) {
 
 TEST(Euler, LockAtTheRightMiddleAngles) {
   for (const EulerOrder& o : all_orders()) {
-    const std::vector<double> lock = o.is_proper() ? std::vector<double>{0.0, 180.0, -180.0}
-                                                    : std::vector<double>{90.0, -90.0};
-    const std::vector<double> free =
-        o.is_proper() ? std::vector<double>{90.0, -90.0, 45.0} : std::vector<double>{0.0, 45.0, 180.0};
+    const std::vector<double> lock =
+        o.is_proper() ? std::vector<double>{0.0, 180.0, -180.0} : std::vector<double>{90.0, -90.0};
+    const std::vector<double> free = o.is_proper() ? std::vector<double>{90.0, -90.0, 45.0}
+                                                   : std::vector<double>{0.0, 45.0, 180.0};
     for (double b : lock) {
       const LockInfo l = lock_info(o, {25.0, b, -40.0});
       EXPECT_TRUE(l.locked) << o.name() << " b=" << b;
@@ -124,9 +124,9 @@ TEST(Euler, RoundTripAwayFromLock) {
   std::mt19937 rng(42);
   for (const EulerOrder& o : all_orders()) {
     std::uniform_real_distribution<double> outer(-179, 179), inner(-179, 179);
-    std::uniform_real_distribution<double> middle = o.is_proper()
-                                                        ? std::uniform_real_distribution<double>(5, 175)
-                                                        : std::uniform_real_distribution<double>(-85, 85);
+    std::uniform_real_distribution<double> middle =
+        o.is_proper() ? std::uniform_real_distribution<double>(5, 175)
+                      : std::uniform_real_distribution<double>(-85, 85);
     for (int n = 0; n < 200; ++n) {
       const EulerAngles a{outer(rng), middle(rng), inner(rng)};
       const EulerAngles back = quat_to_euler(o, euler_quat(o, a));

@@ -12,9 +12,7 @@ namespace {
 
 using test::max_diff;
 
-glm::dquat rz(double deg) {
-  return axis_quat<double>(Axis::Z, deg);
-}
+glm::dquat rz(double deg) { return axis_quat<double>(Axis::Z, deg); }
 
 // Angle the body turns between t and t + dt, per unit t, from two samples.
 template <typename F>

@@ -20,13 +20,12 @@ glm::mat3 rows(float a, float b, float c, float d, float e, float f, float g, fl
 void expect_mat_near(const glm::mat3& got, const glm::mat3& want, float tol = 1e-6f) {
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r)
-      EXPECT_NEAR(got[c][r], want[c][r], tol) << "row " << r << " col " << c << "\n got "
-                                              << glm::to_string(got) << "\nwant "
-                                              << glm::to_string(want);
+      EXPECT_NEAR(got[c][r], want[c][r], tol)
+          << "row " << r << " col " << c << "\n got " << glm::to_string(got) << "\nwant "
+          << glm::to_string(want);
 }
 
-void expect_quat_near(const glm::quat& got, float w, float x, float y, float z,
-                      float tol = 1e-6f) {
+void expect_quat_near(const glm::quat& got, float w, float x, float y, float z, float tol = 1e-6f) {
   EXPECT_NEAR(got.w, w, tol) << format_quat(got, 6);
   EXPECT_NEAR(got.x, x, tol) << format_quat(got, 6);
   EXPECT_NEAR(got.y, y, tol) << format_quat(got, 6);
@@ -117,7 +116,8 @@ TEST(Lecture, Example61PrintedOrderIsNamed) {
   // GLM's to_string prints w first in 0.9.9.8; ours names every component.
   const glm::quat r(0, 1, -1, 1);
   EXPECT_EQ(format_quat(r, 0), "w=0 x=1 y=-1 z=1");
-  EXPECT_EQ(format_quat(glm::quat(0.70710678f, 0.70710678f, 0, 0)), "w=0.707 x=0.707 y=0.000 z=0.000");
+  EXPECT_EQ(format_quat(glm::quat(0.70710678f, 0.70710678f, 0, 0)),
+            "w=0.707 x=0.707 y=0.000 z=0.000");
 }
 
 TEST(Lecture, OneSidedProductIsNotPure) {
@@ -132,8 +132,8 @@ TEST(Lecture, Example62BasisProducts) {
   const auto eq = [](const glm::quat& a, const glm::quat& b) {
     expect_quat_near(a, b.w, b.x, b.y, b.z, 0.0f);
   };
-  for (auto mul : {+[](const glm::quat& a, const glm::quat& b) { return a * b; },
-                   +[](const glm::quat& a, const glm::quat& b) { return hamilton_product(a, b); }}) {
+  for (auto mul : {+[](const glm::quat&a, const glm::quat&b) { return a * b; },
+                   +[](const glm::quat&a, const glm::quat&b) { return hamilton_product(a, b); }}) {
     eq(mul(i, j), k);
     eq(mul(j, i), -k);
     eq(mul(j, k), i);

@@ -19,9 +19,10 @@ TEST(Matrix, DriftsWithoutReorthonormalisationAndNotWithIt) {
   cured.set_orthonormalise(true);
   drive(plain, 1'000'000);
   drive(cured, 1'000'000);
-  std::printf("[ figures  ] 1e6 float steps: ||R^T R - I|| without %.3g (det %.7f), with "
-              "re-orthonormalisation %.3g (det %.7f)\n",
-              plain.orthonormality_error(), plain.det(), cured.orthonormality_error(), cured.det());
+  std::printf(
+      "[ figures  ] 1e6 float steps: ||R^T R - I|| without %.3g (det %.7f), with "
+      "re-orthonormalisation %.3g (det %.7f)\n",
+      plain.orthonormality_error(), plain.det(), cured.orthonormality_error(), cured.det());
   EXPECT_GT(plain.orthonormality_error(), 1e-4f);
   EXPECT_LT(cured.orthonormality_error(), 1e-6f);
   EXPECT_GT(plain.orthonormality_error(), 100.0f * cured.orthonormality_error());
@@ -36,7 +37,7 @@ TEST(Matrix, ExaggerationShowsDriftInAFewHundredSteps) {
               m.orthonormality_error(), m.det());
   EXPECT_GT(m.orthonormality_error(), 0.02f);
   m.set_orthonormalise(true);
-  m.rotate(Axis::X, 0.0, Frame::Global);  // the cure snaps it back
+  m.rotate(Axis::X, 0.0, Frame::Global);       // the cure snaps it back
   EXPECT_LT(m.orthonormality_error(), 1e-2f);  // entries are still rounded to 8 bits
 }
 

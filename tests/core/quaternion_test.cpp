@@ -89,10 +89,11 @@ TEST(Quaternion, RenormalisationKeepsUnitLengthOverAMillionSteps) {
     off.rotate(a, 0.37, f);
     worst_on = std::max(worst_on, std::fabs(on.length() - 1.0f));
   }
-  std::printf("[ figures  ] 1e6 steps: worst | |q|-1 | with renormalisation %.3g (%llu "
-              "renormalisations), final without %.3g\n",
-              worst_on, static_cast<unsigned long long>(on.renormalisations()),
-              std::fabs(off.length() - 1.0f));
+  std::printf(
+      "[ figures  ] 1e6 steps: worst | |q|-1 | with renormalisation %.3g (%llu "
+      "renormalisations), final without %.3g\n",
+      worst_on, static_cast<unsigned long long>(on.renormalisations()),
+      std::fabs(off.length() - 1.0f));
   EXPECT_LT(worst_on, 1e-6f);
   EXPECT_GT(on.renormalisations(), 0u);
   EXPECT_EQ(off.renormalisations(), 0u);

@@ -41,8 +41,8 @@ void check_model(const gd::Model& m) {
       broken("index count", where + ": " + std::to_string(prim.indices.size()));
     for (std::uint32_t i : prim.indices) {
       if (i >= prim.vertices.size())
-        broken("index range", where + ": " + std::to_string(i) + " >= " +
-                                  std::to_string(prim.vertices.size()));
+        broken("index range",
+               where + ": " + std::to_string(i) + " >= " + std::to_string(prim.vertices.size()));
     }
     if (prim.image < -1 || prim.image >= static_cast<int>(m.images.size()))
       broken("image index", where + ": " + std::to_string(prim.image));
@@ -65,7 +65,8 @@ void check_model(const gd::Model& m) {
   // float rounding of the result is allowed for.
   const glm::vec3 size = hi - lo;
   const float extent = std::max(size.x, std::max(size.y, size.z));
-  if (!(std::fabs(extent - 1.0f) <= 1e-4f)) broken("fit", "largest extent " + std::to_string(extent));
+  if (!(std::fabs(extent - 1.0f) <= 1e-4f))
+    broken("fit", "largest extent " + std::to_string(extent));
   const glm::vec3 centre = (lo + hi) * 0.5f;
   if (!(glm::length(centre) <= 1e-4f)) broken("fit", "not centred");
   for (const gd::Image& img : m.images) {
@@ -87,8 +88,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string what = e.what();
     if (what.rfind(kName + ": ", 0) != 0 || what.size() <= kName.size() + 2)
       gd::fuzz::broken("LoadError must be \"NAME: problem\"", what);
-    if (!gd::fuzz::is_one_clean_line(what)) gd::fuzz::broken("LoadError must be one clean line", what);
+    if (!gd::fuzz::is_one_clean_line(what))
+      gd::fuzz::broken("LoadError must be one clean line", what);
   }
-  // Any other exception escapes and libFuzzer reports it: load_model_from_memory promises LoadError.
+  // Any other exception escapes and libFuzzer reports it: load_model_from_memory promises
+  // LoadError.
   return 0;
 }

@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/frame_builder.h"
 #include "app/animation.h"
+#include "app/frame_builder.h"
 #include "app/script.h"
 #include "app/state.h"
 #include "fuzz_check.h"
@@ -55,7 +55,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   gd::Script script;
   bool parsed = false;
-  for (gd::Mode start : {gd::Mode::Euler, gd::Mode::Quaternion, gd::Mode::Matrix, gd::Mode::Split}) {
+  for (gd::Mode start :
+       {gd::Mode::Euler, gd::Mode::Quaternion, gd::Mode::Matrix, gd::Mode::Split}) {
     try {
       gd::Script s = gd::parse_script(text, kName, start);
       if (start == gd::Mode::Euler) {  // the mode a run starts in (DemoState{}.mode)

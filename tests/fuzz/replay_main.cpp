@@ -25,7 +25,8 @@ bool replay(const fs::path& file) {
     std::fprintf(stderr, "%s: cannot open\n", file.c_str());
     return false;
   }
-  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
   std::fprintf(stderr, "replaying %s (%zu bytes)\n", file.c_str(), bytes.size());
   // A copy of exactly `size` bytes on the heap, as libFuzzer passes it: ASan sees any overread.
   std::vector<std::uint8_t> data(bytes.begin(), bytes.end());

@@ -3,8 +3,8 @@
 //
 // Golden-image comparison with three numbers (tests/golden/README.md): a per-channel tolerance
 // per pixel, the share of pixels allowed beyond it, and a bound on the mean absolute error over
-// all channels. On a mismatch writes DIFF (the golden in grey, differing pixels in magenta, scaled by
-// how far off they are) and prints the figures. Exit 0 match, 1 mismatch, 2 cannot compare.
+// all channels. On a mismatch writes DIFF (the golden in grey, differing pixels in magenta, scaled
+// by how far off they are) and prints the figures. Exit 0 match, 1 mismatch, 2 cannot compare.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -53,8 +53,8 @@ int main(int argc, char** argv) {
     else if (k == "--max-share") max_share = std::atof(argv[i + 1]);
     else if (k == "--max-mean") max_mean = std::atof(argv[i + 1]);
     else if (k == "--region") {
-      if (std::sscanf(argv[i + 1], "%d,%d,%d,%d", &region[0], &region[1], &region[2],
-                      &region[3]) != 4) {
+      if (std::sscanf(argv[i + 1], "%d,%d,%d,%d", &region[0], &region[1], &region[2], &region[3]) !=
+          4) {
         std::fprintf(stderr, "compare_png: --region wants LEFT,TOP,RIGHT,BOTTOM\n");
         return 2;
       }
@@ -93,8 +93,8 @@ int main(int argc, char** argv) {
     worst = std::max(worst, d);
     const bool off = d > tolerance;
     beyond += off;
-    const unsigned char grey = static_cast<unsigned char>(
-        (g.px[p * 4] + g.px[p * 4 + 1] + g.px[p * 4 + 2]) / 3 / 3);
+    const unsigned char grey =
+        static_cast<unsigned char>((g.px[p * 4] + g.px[p * 4 + 1] + g.px[p * 4 + 2]) / 3 / 3);
     const unsigned char hot = static_cast<unsigned char>(std::min(255, 96 + d * 4));
     diff[p * 4 + 0] = off ? hot : grey;
     diff[p * 4 + 1] = off ? 0 : grey;
@@ -104,10 +104,11 @@ int main(int argc, char** argv) {
   const double share = static_cast<double>(beyond) / static_cast<double>(pixels);
   const double mean = sum / static_cast<double>(pixels * 4);
   const bool ok = share <= max_share && mean <= max_mean;
-  std::printf("compare_png: %s: %zu of %zu pixels beyond %d (share %.6f, allowed %.6f), mean abs "
-              "error %.5f (allowed %.5f), worst channel difference %d: %s\n",
-              argv[1], beyond, pixels, tolerance, share, max_share, mean, max_mean, worst,
-              ok ? "match" : "MISMATCH");
+  std::printf(
+      "compare_png: %s: %zu of %zu pixels beyond %d (share %.6f, allowed %.6f), mean abs "
+      "error %.5f (allowed %.5f), worst channel difference %d: %s\n",
+      argv[1], beyond, pixels, tolerance, share, max_share, mean, max_mean, worst,
+      ok ? "match" : "MISMATCH");
   if (!ok) {
     if (!stbi_write_png(argv[3], a.w, a.h, 4, diff.data(), a.w * 4)) {
       std::fprintf(stderr, "compare_png: %s: cannot write diff image\n", argv[3]);

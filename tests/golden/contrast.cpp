@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <stb_image.h>
+#include <nlohmann/json.hpp>
 
 #include "app/palette.h"
 #include "render/frame_data.h"
@@ -68,8 +68,9 @@ int main(int argc, char** argv) {
   std::nth_element(lum.begin(), lum.begin() + static_cast<long>(lum.size() / 2), lum.end());
   const double l = lum[lum.size() / 2];
   const double c_bg = ratio(l, l_bg), c_grid = ratio(l, l_grid);
-  std::printf("%s: %zu pixels, median luminance %.3f: %.2f:1 against the background, %.2f:1 "
-              "against the grid\n",
-              part.c_str(), lum.size(), l, c_bg, c_grid);
+  std::printf(
+      "%s: %zu pixels, median luminance %.3f: %.2f:1 against the background, %.2f:1 "
+      "against the grid\n",
+      part.c_str(), lum.size(), l, c_bg, c_grid);
   return c_bg >= 3.0 && c_grid >= 3.0 ? 0 : fail(part + ": less than 3:1");
 }

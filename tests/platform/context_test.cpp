@@ -18,9 +18,7 @@
 namespace gd {
 
 // Names the parameter in test names and logs ("egl"), instead of "4-byte object <01-00 00-00>".
-void PrintTo(Backend backend, std::ostream* os) {
-  *os << backend_name(backend);
-}
+void PrintTo(Backend backend, std::ostream* os) { *os << backend_name(backend); }
 
 namespace {
 

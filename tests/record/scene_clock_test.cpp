@@ -12,9 +12,7 @@
 namespace gd {
 namespace {
 
-Script script(const std::string& text) {
-  return parse_script(text, "s.txt", Mode::Euler);
-}
+Script script(const std::string& text) { return parse_script(text, "s.txt", Mode::Euler); }
 
 struct Frame {
   long long tick;

@@ -36,9 +36,7 @@ class SlowSink : public FrameSink {
   int fail_at_;
 };
 
-std::vector<std::uint8_t> frame(int id) {
-  return std::vector<std::uint8_t>(8, std::uint8_t(id));
-}
+std::vector<std::uint8_t> frame(int id) { return std::vector<std::uint8_t>(8, std::uint8_t(id)); }
 
 TEST(ThreadedSink, FramesArriveInOrder) {
   Log log;

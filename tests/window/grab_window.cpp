@@ -92,10 +92,8 @@ int changed(const char* a_path, const char* b_path, const Box& box) {
   }
   stbi_image_free(a);
   stbi_image_free(b);
-  if (count == 0)
-    std::printf("0\n");
-  else
-    std::printf("%ld %d %d %d %d\n", count, x0, y0, x1, y1);
+  if (count == 0) std::printf("0\n");
+  else std::printf("%ld %d %d %d %d\n", count, x0, y0, x1, y1);
   return 0;
 }
 

@@ -11,8 +11,8 @@
 #include <fstream>
 #include <thread>
 
-#include "viewer/frame_clock.h"
 #include "viewer/file_watch.h"
+#include "viewer/frame_clock.h"
 #include "viewer/glfw_input.h"
 #include "viewer/render_size.h"
 #include "viewer/screenshot.h"
