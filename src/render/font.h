@@ -27,6 +27,8 @@ class FontAtlas {
   int width() const { return width_; }
   int height() const { return height_; }
   const std::vector<std::uint8_t>& pixels() const { return pixels_; }
+  // Frees the pixels once a texture holds them (the glyph boxes stay for layout).
+  void release_pixels() { std::vector<std::uint8_t>().swap(pixels_); }
   const TextMetrics& metrics() const { return metrics_; }
   glm::vec2 solid_uv() const;  // a texel block of full coverage, for panels
 

@@ -119,6 +119,7 @@ struct Renderer::Impl {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, f->atlas.width(), f->atlas.height(), 0, GL_RED,
                  GL_UNSIGNED_BYTE, f->atlas.pixels().data());
+    f->atlas.release_pixels();
     // Nearest: glyphs are placed on whole pixels and sampled texel for texel.
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
