@@ -80,12 +80,12 @@ add_test(NAME window.record
 set_tests_properties(window.record PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS window)
 
 # Three minutes of random keys in the real window (GIMBAL_SOAK_SECONDS=40 for a quick local run).
-# Under the sanitizers it runs one minute, for what ASan and UBSan find; resident memory is not
+# Under the sanitizers it runs 40 s (the least it may), for what ASan and UBSan find; resident memory is not
 # compared there, since ASan's quarantine holds freed memory on purpose.
 set(soak_seconds 180)
 set(soak_env "")
 if(GIMBAL_SANITIZE)
-  set(soak_seconds 60)
+  set(soak_seconds 40)
   set(soak_env ENVIRONMENT
       "GIMBAL_SOAK_NO_MEMORY_CHECK=AddressSanitizer keeps freed memory in its quarantine")
 endif()

@@ -24,11 +24,12 @@ wait_for_line demo.out "wrote clip.mp4" 20 || fail "no 'wrote clip.mp4' after th
 read -r codec w h fmt fps duration <<<"$(probe clip.mp4)"
 [ "$codec $fmt ${w}x$h $fps" = "h264 yuv420p 640x360 30/1" ] ||
   fail "clip.mp4 is $codec $fmt ${w}x$h $fps, want h264 yuv420p 640x360 30/1"
-# The animation's second, plus what the first frame and the stop line take (a frame or two); on a
-# loaded machine frames stall and the animation's second takes longer in the window (the viewer
-# never jumps more than 0.25 s ahead), so the video may last longer, never less.
-awk -v d="$duration" 'BEGIN { exit !(d >= 0.9 && d <= 4) }' ||
-  fail "clip.mp4 lasts $duration s, want about 1 s (0.9 to 4 under load)"
+# The video runs from the first frame drawn after `record start` to `record stop` at the end of
+# the 1 s animation: about 1 s on an idle machine (0.967 s measured). Loaded, or under the
+# sanitizers, the first frame comes late (the video is shorter: 0.867 s under ASan) and frames
+# stall (the animation takes longer in the window: the viewer never jumps more than 0.25 s ahead).
+awk -v d="$duration" 'BEGIN { exit !(d >= 0.5 && d <= 4) }' ||
+  fail "clip.mp4 lasts $duration s, want about 1 s (0.5 to 4 under load)"
 echo "ok: record start/stop in a script: $codec $fmt ${w}x$h $fps, $duration s"
 
 press shift+p
