@@ -10,26 +10,11 @@
 set -u
 demo=$1 compare=$2 work=$3 tolerance=$4 max_share=$5 max_mean=$6
 
-skip() { echo "SKIPPED: $*"; exit 77; }
-fail() { echo "FAIL: $*"; [ -f "$work/demo.log" ] && sed 's/^/  demo: /' "$work/demo.log"; exit 1; }
-command -v Xvfb >/dev/null 2>&1 || skip "Xvfb is not installed (apt-get install xvfb)"
-command -v xdotool >/dev/null 2>&1 || skip "xdotool is not installed (apt-get install xdotool)"
-
 demo=$(realpath -m "$demo") compare=$(realpath -m "$compare") work=$(realpath -m "$work")
+. "$(dirname "$0")/lib.sh"
+need Xvfb xdotool
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || fail "cannot make $work"
-xvfb_pid='' demo_pid=''
-cleanup() {
-  [ -n "$demo_pid" ] && kill "$demo_pid" 2>/dev/null
-  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null
-  wait 2>/dev/null
-}
-trap cleanup EXIT
-Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>display.txt >xvfb.log 2>&1 &
-xvfb_pid=$!
-for _ in $(seq 200); do [ -s display.txt ] && break; kill -0 $xvfb_pid 2>/dev/null || break; sleep 0.05; done
-[ -s display.txt ] || fail "Xvfb did not start: $(cat xvfb.log)"
-export DISPLAY=":$(head -n1 display.txt)"
-unset WAYLAND_DISPLAY
+start_xvfb 1280x800x24
 
 # A scene of two steps; the second comes after an animation.
 write_scene() {
@@ -55,10 +40,7 @@ same() {  # same ACTUAL EXPECTED WHAT [extra compare_png options]
     --max-mean "$max_mean" "${@:4}" >/dev/null || fail "$3: $1 differs from $2 (diff-$1)"
 }
 
-"$demo" --size 640x360 --script scene.txt >demo.log 2>&1 &
-demo_pid=$!
-wid=$(timeout 20 xdotool search --sync --onlyvisible --name '^gimbal-demo$' 2>/dev/null | head -n1)
-[ -n "$wid" ] || fail "no gimbal-demo window appeared on $DISPLAY"
+start_demo --size 640x360 --script scene.txt
 sleep 0.5
 expect 1 step1.png
 expect 2 step2.png
@@ -75,8 +57,8 @@ shoot; b2=$shot; same "$b2" step2.png "step 2 after stray keys and PgDn"
 # The file edited: it reloads at step 2 (the viewer looks four times a second).
 write_scene "Step two, edited: a = 50"
 expect 2 edited2.png
-for _ in $(seq 40); do grep -q "reloaded" demo.log && break; sleep 0.1; done
-grep -q "reloaded" demo.log || fail "the edited scene was not reloaded"
+for _ in $(seq 40); do grep -q "reloaded" demo.out && break; sleep 0.1; done
+grep -q "reloaded" demo.out || fail "the edited scene was not reloaded"
 sleep 0.3
 shoot; c=$shot; same "$c" edited2.png "step 2 of the edited scene"
 # The help overlay over two different pictures: the same pixels inside its panel.
@@ -93,11 +75,6 @@ shoot; h2=$shot
   >/dev/null || fail "the help panel ($rect) shows what is behind it: $h1 vs $h2"
 "$compare" "$h1" "$h2" diff-whole.png --tolerance 0 --max-share 0 --max-mean 0 >/dev/null &&
   fail "the two pictures behind the help are the same: the test would prove nothing"
-xdotool key --window "$wid" Escape 2>/dev/null
-for _ in $(seq 200); do kill -0 $demo_pid 2>/dev/null || break; sleep 0.05; done
-wait $demo_pid
-rc=$?
-demo_pid=''
-[ $rc -eq 0 ] || fail "gimbal-demo exited with status $rc after Esc"
+quit_demo
 echo "window scene e2e: steps, PgUp, stray keys, reload and an opaque help all checked"
 exit 0
