@@ -1,6 +1,7 @@
 // Script playback over time (waits, steps, animations) and the viewer's session driven by key
 // commands, with no window.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -155,8 +156,8 @@ class SessionScenes : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() /
-           ("gimbal-session-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "-" + std::to_string(reinterpret_cast<std::uintptr_t>(this)));
+           ("gimbal-session-" + std::to_string(::getpid()) + "-" +
+            std::to_string(reinterpret_cast<std::uintptr_t>(this)));
     std::filesystem::create_directories(dir_);
     write("02-second.txt", "# Second scene\ncaption second\nstep\ncaption second, later\n");
     write("01-first.txt", "# First scene\nmode matrix\ncaption first\nanimate 1 rotate y 90\n");

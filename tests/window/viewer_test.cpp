@@ -1,6 +1,7 @@
 // The viewer's parts that need no display: GLFW key codes -> Key, the screenshot files, and the
 // frame clock and counter.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <GLFW/glfw3.h>
 
@@ -39,8 +40,11 @@ TEST(GlfwKeys, Translate) {
 class Screenshots : public ::testing::Test {
  protected:
   void SetUp() override {
+    // The process id too: ctest runs each test in its own process, several at once, and the
+    // fixture's address alone repeats between them (it did under ASan: one removed another's).
     dir_ = std::filesystem::temp_directory_path() /
-           ("gimbal-shots-" + std::to_string(reinterpret_cast<std::uintptr_t>(this)));
+           ("gimbal-shots-" + std::to_string(::getpid()) + "-" +
+            std::to_string(reinterpret_cast<std::uintptr_t>(this)));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }
