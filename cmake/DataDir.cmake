@@ -1,5 +1,5 @@
 # Where the bundled data (assets/: aircraft.glb, scenes/) lives once installed, and the step from
-# the program's folder to it, which the program follows at run time (src/app/data_paths.h).
+# the program's folder to it, which the program follows at run time (src/app/session/data_paths.h).
 include(GNUInstallDirs)
 set(GIMBAL_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/gimbal-demo)
 file(RELATIVE_PATH GIMBAL_DATA_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}

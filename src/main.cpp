@@ -5,14 +5,14 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.h"
-#include "app/command.h"
-#include "app/data_paths.h"
-#include "app/frame_builder.h"
-#include "app/keymap.h"
-#include "app/layout.h"
-#include "app/script.h"
-#include "app/state.h"
+#include "app/scenes/script.h"
+#include "app/screen/frame_builder.h"
+#include "app/screen/layout.h"
+#include "app/session/cli.h"
+#include "app/session/data_paths.h"
+#include "app/state/state.h"
+#include "app/verbs/command.h"
+#include "app/verbs/keymap.h"
 #include "platform/heap.h"
 #include "run_headless.h"
 #if GIMBAL_HAVE_GLFW

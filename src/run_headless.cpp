@@ -3,9 +3,9 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "app/data_paths.h"
-#include "app/frame_builder.h"
-#include "app/script.h"
+#include "app/scenes/script.h"
+#include "app/screen/frame_builder.h"
+#include "app/session/data_paths.h"
 #include "asset/gltf_loader.h"
 #include "platform/context.h"
 #include "platform/gl_check.h"

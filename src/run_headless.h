@@ -1,7 +1,7 @@
 // gimbal-demo --headless: render the scripted state with no window and write PNG files.
 #pragma once
 
-#include "app/cli.h"
+#include "app/session/cli.h"
 
 namespace gd {
 

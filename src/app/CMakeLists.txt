@@ -1,36 +1,41 @@
 # Demo state, the command layer (keys and script lines become the same Commands), scripts and
 # the command line. No GL.
 add_library(gimbal_app STATIC
-  animation.cpp
-  cli.cpp
-  data_paths.cpp
-  hud.cpp
-  hud_text.cpp
-  keymap.cpp
-  motion.cpp
-  motion_types.cpp
-  player.cpp
-  plot_history.cpp
-  plot_panel.cpp
-  scene_geometry.cpp
-  frame_builder.cpp
-  layout.cpp
-  lecture_geometry.cpp
-  lecture_scenes.cpp
-  script.cpp
-  script_source.cpp
-  session.cpp
-  stage.cpp
-  state.cpp
-  verb_args.cpp
-  verb_table.cpp
-  verbs_camera.cpp
-  verbs_complex.cpp
-  verbs_display.cpp
-  verbs_forms.cpp
-  verbs_motion.cpp
-  verbs_orientation.cpp
-  verbs_timeline.cpp)
+  # state/: what the demo shows, as plain data, and the motions that change it
+  state/motion.cpp
+  state/motion_types.cpp
+  state/plot_history.cpp
+  state/state.cpp
+  # verbs/: the command layer: one table of verbs, the key table
+  verbs/keymap.cpp
+  verbs/verb_args.cpp
+  verbs/verb_table.cpp
+  verbs/verbs_camera.cpp
+  verbs/verbs_complex.cpp
+  verbs/verbs_display.cpp
+  verbs/verbs_forms.cpp
+  verbs/verbs_motion.cpp
+  verbs/verbs_orientation.cpp
+  verbs/verbs_timeline.cpp
+  # scenes/: scripts, lecture scenes and their timed playback
+  scenes/animation.cpp
+  scenes/lecture_scenes.cpp
+  scenes/player.cpp
+  scenes/script.cpp
+  scenes/script_source.cpp
+  # screen/: state -> what a frame shows: layout, HUD, plots, 3D stage
+  screen/frame_builder.cpp
+  screen/hud.cpp
+  screen/hud_text.cpp
+  screen/layout.cpp
+  screen/lecture_geometry.cpp
+  screen/plot_panel.cpp
+  screen/scene_geometry.cpp
+  screen/stage.cpp
+  # session/: the command line, bundled data, and a session without the window
+  session/cli.cpp
+  session/data_paths.cpp
+  session/session.cpp)
 target_include_directories(gimbal_app PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(gimbal_app PUBLIC gimbal_core gimbal_text PRIVATE gimbal_warnings)
 target_compile_definitions(gimbal_app PUBLIC GIMBAL_VERSION="${PROJECT_VERSION}"

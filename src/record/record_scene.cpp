@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "app/player.h"
+#include "app/scenes/player.h"
 #include "record/interrupt.h"
 #include "record/progress.h"
 #include "record/threaded_sink.h"

@@ -6,9 +6,9 @@
 #include <functional>
 #include <vector>
 
-#include "app/cli.h"
-#include "app/script.h"
-#include "app/state.h"
+#include "app/scenes/script.h"
+#include "app/session/cli.h"
+#include "app/state/state.h"
 #include "record/frame_sink.h"
 #include "record/scene_clock.h"
 

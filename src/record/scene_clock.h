@@ -1,15 +1,15 @@
 // Scene time for a recording. Output frame k shows the scene as it is k / fps seconds in: the
 // script's waits and animations take their time, each `step` holds for step_hold seconds (as if
 // the lecturer pressed Space after that long), and the final state holds for final_hold seconds,
-// after which the recording ends. Time runs in the script's ticks (1/60 s, app/state.h), and
+// after which the recording ends. Time runs in the script's ticks (1/60 s, app/state/state.h), and
 // frame k shows tick floor(k * 60 / fps): at 30 fps every other tick, at 24 fps ticks 0, 2, 5,
 // 7, 10, ..., above 60 fps some ticks twice. A recording of T ticks has ceil(T * fps / 60)
 // frames, so its length is the scene's time to within one frame.
 #pragma once
 
-#include "app/player.h"
-#include "app/script.h"
-#include "app/state.h"
+#include "app/scenes/player.h"
+#include "app/scenes/script.h"
+#include "app/state/state.h"
 
 namespace gd {
 

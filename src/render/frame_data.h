@@ -95,8 +95,8 @@ struct Fill {
   glm::vec4 color{0.0f, 0.0f, 0.0f, 1.0f};
 };
 
-// A named rectangle of the layout (app/layout.h): left, top, right, bottom in pixels from the
-// viewport's top left.
+// A named rectangle of the layout (app/screen/layout.h): left, top, right, bottom in pixels from
+// the viewport's top left.
 struct NamedRect {
   std::string name;
   glm::vec4 rect{0.0f};

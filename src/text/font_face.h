@@ -48,7 +48,8 @@ class FontFace {
   const std::string& name() const { return name_; }
   TextMetrics metrics(float em_px) const;
   // The code points the HUD draws: those of hud_code_points() this face has a glyph for, in
-  // ascending order. Anything else is shown as '?' (and a script refuses it: app/verb_args.h).
+  // ascending order. Anything else is shown as '?' (and a script refuses it:
+  // app/verbs/verb_args.h).
   const std::vector<std::uint32_t>& drawable() const { return drawable_; }
   bool can_draw(std::uint32_t code_point) const;
   float advance_units(std::uint32_t code_point) const;  // in font units

@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "app/frame_builder.h"
+#include "app/screen/frame_builder.h"
 #include "asset/model.h"
 #include "platform/offscreen.h"
 #include "render/renderer.h"

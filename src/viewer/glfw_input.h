@@ -1,11 +1,11 @@
-// GLFW events -> inputs (commands and driver actions), through app/keymap.h. The only file that
-// knows GLFW key codes.
+// GLFW events -> inputs (commands and driver actions), through app/verbs/keymap.h. The only file
+// that knows GLFW key codes.
 #pragma once
 
 #include <bitset>
 #include <vector>
 
-#include "app/keymap.h"
+#include "app/verbs/keymap.h"
 
 struct GLFWwindow;
 

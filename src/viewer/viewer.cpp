@@ -8,8 +8,8 @@
 #include <cstring>
 #include <memory>
 
-#include "app/frame_builder.h"
-#include "app/session.h"
+#include "app/screen/frame_builder.h"
+#include "app/session/session.h"
 #include "asset/gltf_loader.h"
 #include "platform/gl_check.h"
 #include "platform/glfw_window.h"

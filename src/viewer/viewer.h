@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "app/cli.h"
+#include "app/session/cli.h"
 
 namespace gd {
 

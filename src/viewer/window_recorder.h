@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "app/command.h"
+#include "app/verbs/command.h"
 
 namespace gd {
 

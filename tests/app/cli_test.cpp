@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "app/cli.h"
-#include "app/state.h"
+#include "app/session/cli.h"
+#include "app/state/state.h"
 
 namespace gd {
 namespace {

@@ -1,5 +1,5 @@
 // Where the program looks for its data: $GIMBAL_ASSET_DIR, else beside its own executable.
-#include "app/data_paths.h"
+#include "app/session/data_paths.h"
 
 #include <gtest/gtest.h>
 #include <stdlib.h>

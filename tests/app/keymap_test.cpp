@@ -4,8 +4,8 @@
 
 #include <set>
 
-#include "app/keymap.h"
-#include "app/verb_args.h"
+#include "app/verbs/keymap.h"
+#include "app/verbs/verb_args.h"
 
 namespace gd {
 namespace {

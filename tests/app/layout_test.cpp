@@ -10,12 +10,12 @@
 #include <filesystem>
 #include <limits>
 
-#include "app/frame_builder.h"
-#include "app/layout.h"
-#include "app/lecture_scenes.h"
-#include "app/plot_panel.h"
-#include "app/script.h"
-#include "app/session.h"
+#include "app/scenes/lecture_scenes.h"
+#include "app/scenes/script.h"
+#include "app/screen/frame_builder.h"
+#include "app/screen/layout.h"
+#include "app/screen/plot_panel.h"
+#include "app/session/session.h"
 
 namespace gd {
 namespace {

@@ -1,19 +1,20 @@
 // Spins, interpolation methods, q and -q, the rate map through the app, the plot history and
-// the plot panel (app/verbs_motion.cpp, app/animation.cpp, app/plot_history.h, app/plot_panel.h).
+// the plot panel (app/verbs/verbs_motion.cpp, app/scenes/animation.cpp, app/state/plot_history.h,
+// app/screen/plot_panel.h).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <random>
 
-#include "app/animation.h"
-#include "app/frame_builder.h"
-#include "app/hud.h"
-#include "app/palette.h"
-#include "app/plot_history.h"
-#include "app/plot_panel.h"
-#include "app/script.h"
-#include "app/session.h"
+#include "app/scenes/animation.h"
+#include "app/scenes/script.h"
+#include "app/screen/frame_builder.h"
+#include "app/screen/hud.h"
+#include "app/screen/palette.h"
+#include "app/screen/plot_panel.h"
+#include "app/session/session.h"
+#include "app/state/plot_history.h"
 #include "core/angles.h"
 #include "core/rate_map.h"
 

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/keymap.h"
-#include "app/session.h"
+#include "app/session/session.h"
+#include "app/verbs/keymap.h"
 
 namespace gd {
 namespace {

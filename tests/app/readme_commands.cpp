@@ -6,8 +6,8 @@
 #include <sstream>
 #include <string>
 
-#include "app/command.h"
-#include "app/keymap.h"
+#include "app/verbs/command.h"
+#include "app/verbs/keymap.h"
 
 namespace {
 

@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "app/frame_builder.h"
-#include "app/hud.h"
-#include "app/lecture_scenes.h"
-#include "app/player.h"
-#include "app/plot_history.h"
-#include "app/script.h"
+#include "app/scenes/lecture_scenes.h"
+#include "app/scenes/player.h"
+#include "app/scenes/script.h"
+#include "app/screen/frame_builder.h"
+#include "app/screen/hud.h"
+#include "app/state/plot_history.h"
 #include "core/rate_map.h"
 
 #include <limits>

@@ -5,7 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "app/script.h"
+#include "app/scenes/script.h"
 
 namespace gd {
 namespace {

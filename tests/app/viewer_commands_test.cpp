@@ -2,10 +2,10 @@
 // exactly where the untimed command would.
 #include <gtest/gtest.h>
 
-#include "app/animation.h"
-#include "app/command.h"
-#include "app/motion.h"
-#include "app/script.h"
+#include "app/scenes/animation.h"
+#include "app/scenes/script.h"
+#include "app/state/motion.h"
+#include "app/verbs/command.h"
 
 namespace gd {
 namespace {

@@ -36,9 +36,9 @@
 
 #include <unistd.h>
 
-#include "app/frame_builder.h"
-#include "app/script.h"
-#include "app/state.h"
+#include "app/scenes/script.h"
+#include "app/screen/frame_builder.h"
+#include "app/state/state.h"
 #include "asset/gltf_loader.h"
 #include "bench_util.h"
 #include "platform/context.h"

@@ -6,10 +6,10 @@
 // Argument 0: euler mode (the stack's angles), 1: quaternion mode (the angles read back).
 #include <benchmark/benchmark.h>
 
-#include "app/animation.h"
-#include "app/plot_history.h"
-#include "app/plot_panel.h"
-#include "app/script.h"
+#include "app/scenes/animation.h"
+#include "app/scenes/script.h"
+#include "app/screen/plot_panel.h"
+#include "app/state/plot_history.h"
 
 namespace {
 

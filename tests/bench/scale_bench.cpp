@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "app/frame_builder.h"
-#include "app/state.h"
+#include "app/screen/frame_builder.h"
+#include "app/state/state.h"
 #include "asset/gltf_loader.h"
 #include "bench_util.h"
 #include "platform/context.h"

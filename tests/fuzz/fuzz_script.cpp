@@ -10,10 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/animation.h"
-#include "app/frame_builder.h"
-#include "app/script.h"
-#include "app/state.h"
+#include "app/scenes/animation.h"
+#include "app/scenes/script.h"
+#include "app/screen/frame_builder.h"
+#include "app/state/state.h"
 #include "fuzz_check.h"
 
 namespace {

@@ -17,7 +17,7 @@
 #include <stb_image.h>
 #include <nlohmann/json.hpp>
 
-#include "app/palette.h"
+#include "app/screen/palette.h"
 #include "render/frame_data.h"
 
 namespace {

@@ -1,8 +1,8 @@
-// --record, --fps and --step-hold on the command line (app/cli.h), the request they make, and the
-// progress line's text.
+// --record, --fps and --step-hold on the command line (app/session/cli.h), the request they make,
+// and the progress line's text.
 #include <gtest/gtest.h>
 
-#include "app/cli.h"
+#include "app/session/cli.h"
 #include "record/progress.h"
 #include "record/record_scene.h"
 

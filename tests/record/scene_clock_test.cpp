@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "app/lecture_scenes.h"
+#include "app/scenes/lecture_scenes.h"
 #include "record/scene_clock.h"
 
 namespace gd {

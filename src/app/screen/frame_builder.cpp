@@ -1,0 +1,358 @@
+#include "app/screen/frame_builder.h"
+
+#include <algorithm>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "app/screen/hud.h"
+#include "app/screen/layout.h"
+#include "app/screen/palette.h"
+#include "app/screen/plot_panel.h"
+#include "app/screen/stage.h"
+#include "core/angles.h"
+
+namespace gd {
+
+namespace {
+
+// The main HUD panel's widest share of its view before its text shrinks (then goes compact).
+constexpr float kHudShare = 0.45f, kSplitHudShare = 0.62f;
+constexpr float kSplitHudScale = 0.62f;
+constexpr float kSidePanelShare = 0.3f;  // the converter and vector panels' widest share
+// The smallest room, as a share of a view's shorter side, that the stage is drawn in.
+constexpr float kLeastStage = 0.25f;
+
+TextSizes text_sizes(const DemoState& s, const FontFace& font, int height) {
+  const float em = hud_em_px(height, s.hud_scale), min = min_text_em(font, height);
+  const auto at_least = [&](float v) { return std::max(v, min); };
+  return {at_least(em), at_least(em * 1.1f), at_least(em * 0.9f), min, at_least(em * 0.75f), min};
+}
+
+Rect rect_of(const HudBlock& b) { return Rect::of(b.rect); }
+
+// A block at em `size`, made smaller (down to `min`) until its panel fits `max_w` x `max_h`.
+template <typename Make>
+HudBlock fitted(const FontFace& font, float size, float min, float max_w, float max_h, int vw,
+                int vh, Make make) {
+  for (;;) {
+    HudBlock b = make(size);
+    place_block(b, font, vw, vh);
+    const Rect r = rect_of(b);
+    if ((r.width() <= max_w && r.height() <= max_h) || size <= min) return b;
+    size = std::max(min, size * 0.92f);
+  }
+}
+
+// The main HUD panel of one view, full or compact as asked, at a size that fits its share of the
+// view (its text shrinks down to the legible minimum).
+HudBlock main_block(const DemoState& s, Mode shown, bool compact, const FontFace& font,
+                    const TextSizes& t, int vw, int vh, float bottom_reserve) {
+  const float share = s.mode == Mode::Split ? kSplitHudShare : kHudShare;
+  const float max_w = share * static_cast<float>(vw);
+  const float max_h = static_cast<float>(vh) - bottom_reserve;
+  const float size = s.mode == Mode::Split ? std::max(t.min, t.main * kSplitHudScale) : t.main;
+  HudBlock b = fitted(font, size, t.min, max_w, max_h, vw, vh,
+                      [&](float em) { return hud_main(s, shown, em, compact); });
+  // Where even the smallest full panel is taller than the room above the panels at the bottom
+  // (a plot and a caption), the compact one.
+  if (!compact && rect_of(b).height() > max_h)
+    return main_block(s, shown, true, font, t, vw, vh, bottom_reserve);
+  return b;
+}
+
+void add_panel(FrameData& f, const HudBlock& b, const std::string& name) {
+  f.panels.push_back({name, b.rect});
+  f.hud.push_back(b);
+}
+
+// The room the stage may take in a view: the largest rectangle that meets no panel, kept a
+// margin away from them and from the edges.
+Rect free_rect(int vw, int vh, const std::vector<Rect>& panels, float margin) {
+  std::vector<Rect> grown;
+  for (const Rect& p : panels) grown.push_back(p.inset(-margin));
+  const Rect area = Rect{0, 0, static_cast<float>(vw), static_cast<float>(vh)}.inset(margin);
+  return largest_free(area, grown);
+}
+
+HudBlock caption_block(const DemoState& s, const FontFace& font, const TextSizes& t, int w, int h) {
+  return fitted(font, t.caption, t.min, static_cast<float>(w), 0.3f * static_cast<float>(h), w, h,
+                [&](float em) {
+                  const TextMetrics m = font.metrics(em);
+                  return hud_caption(s, m, caption_width(w, m));
+                });
+}
+
+HudBlock help_block(const Overlay& overlay, const FontFace& font, const TextSizes& t, int w,
+                    int h) {
+  const float margin = font.metrics(t.min).margin;
+  const float max_w = static_cast<float>(w) - 2 * margin,
+              max_h = static_cast<float>(h) - 2 * margin;
+  HudBlock b = fitted(font, t.help, t.min, max_w, max_h, w, h,
+                      [&](float em) { return hud_help(overlay.scenes, em); });
+  // Too tall even at the legible minimum: the scenes by number only.
+  if (rect_of(b).height() > max_h)
+    b = fitted(font, t.help, t.min, max_w, max_h, w, h,
+               [&](float em) { return hud_help(overlay.scenes, em, false); });
+  b.anchor = Anchor::TopLeft;
+  place_block(b, font, w, h);
+  // Taller than the room inside the margins (a small window, text at the legible minimum): it
+  // takes the margins above and below instead of running off the bottom.
+  const float height = b.rect.w - b.rect.y;
+  if (b.rect.w > static_cast<float>(h) - margin) {
+    b.offset.y = std::max(-margin, std::floor(0.5f * (static_cast<float>(h) - height)) - margin);
+    place_block(b, font, w, h);
+  }
+  return b;
+}
+
+HudBlock status_block(const Overlay& overlay, const FontFace& font, const TextSizes& t, int w,
+                      int h, float left) {
+  const TextMetrics m = font.metrics(t.status);
+  const float room = std::max(static_cast<float>(w) - left - 2 * m.margin - 2 * m.pad,
+                              0.3f * static_cast<float>(w));
+  HudBlock b = hud_status(overlay.status, m, room);
+  place_block(b, font, w, h);
+  return b;
+}
+
+// The converter and the vector panels, right of `left`: stacked down from `edge` pixels below the
+// top, or (from_bottom) up from `edge` pixels above the bottom, no further than `end` pixels from
+// that side. One column at the largest common size that fits (down to the legible minimum);
+// where even that is too tall (a large HUD and caption on a short screen), one column each.
+std::vector<HudBlock> side_panels(const DemoState& s, const FontFace& font, const TextSizes& t,
+                                  int w, int h, float left, float edge, bool from_bottom,
+                                  float end) {
+  const float margin = font.metrics(t.min).margin;
+  // Their text grows with the HUD's only to half again the legible minimum (as the plot's): two
+  // panels of 12 and 14 lines beside a large HUD and caption would leave the stage no room.
+  const float largest = std::max(t.min, std::min(t.main * 0.8f, 1.5f * t.min));
+  // At most a share of the width, so that the stage keeps room between them and the HUD.
+  const float max_w =
+      std::min(static_cast<float>(w) - left - 3 * margin, kSidePanelShare * static_cast<float>(w));
+  std::vector<HudBlock (*)(const DemoState&, float)> makes;
+  if (s.forms) makes.push_back(hud_forms);
+  if (s.vector) makes.push_back(hud_vector);
+  const auto place = [&](HudBlock b, float column_x, float at) {
+    b.anchor = from_bottom ? Anchor::BottomRight : Anchor::TopRight;
+    b.offset = {-column_x, from_bottom ? -(at - margin) : at};
+    place_block(b, font, w, h);
+    return b;
+  };
+  const auto height_of = [](const HudBlock& b) { return b.rect.w - b.rect.y; };
+  for (float size = largest;; size = std::max(t.min, size * 0.92f)) {
+    std::vector<HudBlock> out;
+    float at = edge;
+    bool fits = true;
+    for (auto make : makes) {
+      HudBlock b = place(make(s, size), 0.0f, at);
+      if (b.lines.empty()) continue;
+      fits &= b.rect.z - b.rect.x <= max_w;
+      at += height_of(b) + margin;
+      out.push_back(b);
+    }
+    if (fits && at <= end) return out;
+    if (size <= t.min) break;
+  }
+  std::vector<HudBlock> out;
+  float column_x = 0.0f;
+  for (auto make : makes) {
+    HudBlock b = fitted(font, largest, t.min, max_w, end - edge - margin, w, h,
+                        [&](float em) { return make(s, em); });
+    if (b.lines.empty()) continue;
+    b = place(b, column_x, edge);
+    column_x += b.rect.z - b.rect.x + margin;
+    out.push_back(b);
+  }
+  return out;
+}
+
+}  // namespace
+
+FrameData build_frame(const DemoState& s, const FontFace& font, int width, int height) {
+  return build_frames(s, font, width, height)[0];
+}
+
+namespace {
+
+// One view: its own HUD, the window-wide panels it shares (in its own coordinates), the stage.
+FrameData build_view(const DemoState& s, Mode shown, const FontFace& font, const TextSizes& t,
+                     int x, int width, int height, const std::vector<Rect>& shared,
+                     float bottom_reserve, const std::string& prefix) {
+  FrameData f;
+  f.x = x;
+  f.width = width;
+  f.height = height;
+  const float margin = font.metrics(t.min).margin;
+  Rect free = free_rect(width, height, shared, margin);
+  if (s.hud && !s.help) {
+    // The full panel, unless it leaves the stage less than half the view's height and the
+    // compact one leaves more (small screens, split halves).
+    const auto room_with = [&](const HudBlock& b) {
+      std::vector<Rect> panels = shared;
+      panels.push_back(rect_of(b));
+      return free_rect(width, height, panels, margin);
+    };
+    const auto side = [](const Rect& r) { return std::min(r.width(), r.height()); };
+    HudBlock b = main_block(s, shown, s.hud_compact, font, t, width, height, bottom_reserve);
+    free = room_with(b);
+    if (!s.hud_compact && side(free) < 0.5f * static_cast<float>(height)) {
+      const HudBlock c = main_block(s, shown, true, font, t, width, height, bottom_reserve);
+      const Rect compact_free = room_with(c);
+      if (side(compact_free) > side(free)) {
+        b = c;
+        free = compact_free;
+      }
+    }
+    add_panel(f, b, prefix.empty() ? "hud" : "hud " + std::string(mode_name(shown)));
+  }
+  // Where the panels leave the stage next to no room (the help overlay on a narrow screen, at a
+  // large HUD size), the view shows no stage rather than one under a panel.
+  const float room = std::min(free.width(), free.height());
+  if (room >= kLeastStage * static_cast<float>(std::min(width, height)))
+    add_stage(f, s, shown, font, t.label, t.min, free, prefix);
+  return f;
+}
+
+// The plot: a strip across the window above the caption; the views keep the room above.
+// Returns the room the bottom panels now take.
+float add_plot(FrameData& over, const DemoState& s, const FontFace& font, const TextSizes& t,
+               int width, int height, float bottom_reserve) {
+  if (!plot_shown(s)) return bottom_reserve;
+  const float margin = font.metrics(t.min).margin;
+  // Its text grows with the HUD's only to half again the legible minimum: the stage keeps room.
+  const PlotPanel p = plot_panel(s, font, std::min(t.help, 1.5f * t.min), t.min, width, height,
+                                 margin, static_cast<float>(height) - bottom_reserve);
+  over.panels.push_back({"plot", p.rect});
+  over.fills.insert(over.fills.end(), p.fills.begin(), p.fills.end());
+  over.strokes.insert(over.strokes.end(), p.strokes.begin(), p.strokes.end());
+  over.hud.insert(over.hud.end(), p.text.begin(), p.text.end());
+  return static_cast<float>(height) - p.rect.y + margin;
+}
+
+// What every frame shares: the text sizes, and the window-wide panels placed first (caption,
+// help), which the views are framed around.
+struct Window {
+  const DemoState& s;
+  const FontFace& font;
+  const Overlay& overlay;
+  int width, height;
+  TextSizes t;
+  float margin;
+  float bottom_reserve;  // the caption's band at the bottom (the HUD stays above it)
+  FrameData over;        // the window-wide panels
+
+  std::vector<Rect> shared(float dx) const {
+    std::vector<Rect> r;
+    for (const NamedRect& p : over.panels) r.push_back(Rect::of(p.rect).moved(-dx, 0.0f));
+    return r;
+  }
+  // From the top down to the caption's band, or (split) from above it up to the top.
+  void add_side_panels(float left, float edge, bool from_bottom) {
+    const float end = static_cast<float>(height) - (from_bottom ? 0.0f : bottom_reserve);
+    for (const HudBlock& b : side_panels(s, font, t, width, height, left, edge, from_bottom, end))
+      add_panel(over, b, b.lines.front().text.rfind("FOUR", 0) == 0 ? "forms" : "vector");
+  }
+};
+
+Window window_panels(const DemoState& s, const FontFace& font, const Overlay& overlay, int width,
+                     int height) {
+  Window w{s, font, overlay, width, height, text_sizes(s, font, height), 0.0f, 0.0f, {}};
+  w.margin = font.metrics(w.t.min).margin;
+  w.over.width = width;
+  w.over.height = height;
+  w.over.clear_first = false;
+  w.bottom_reserve = 2 * w.margin;
+  // The help is modal: while it shows, it takes the caption's place too.
+  if (s.hud && !s.caption.empty() && !s.help) {
+    const HudBlock c = caption_block(s, font, w.t, width, height);
+    w.bottom_reserve = static_cast<float>(height) - c.rect.y + w.margin;
+    add_panel(w.over, c, "caption");
+  }
+  if (s.help) add_panel(w.over, help_block(overlay, font, w.t, width, height), "help");
+  w.bottom_reserve = add_plot(w.over, s, font, w.t, width, height, w.bottom_reserve);
+  return w;
+}
+
+// One view: the status line and the side panels go right of the HUD (or the help), so the view
+// (and its HUD) is placed first without them. A status line that meets nothing placed leaves the
+// stage where it was (a message appearing must not move the aircraft); otherwise, and for the
+// side panels, the view is placed again around them.
+FrameData single_view(Window& w) {
+  FrameData f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0),
+                           w.bottom_reserve, "");
+  if (!w.overlay.status.empty() || w.s.forms || w.s.vector) {
+    float left = 0.0f;
+    for (const NamedRect& p : f.panels) left = std::max(left, p.rect.z);
+    for (const NamedRect& p : w.over.panels)
+      if (p.name == "help") left = std::max(left, p.rect.z);
+    float top = 0.0f;
+    bool reframe = w.s.forms || w.s.vector;
+    if (!w.overlay.status.empty()) {
+      add_panel(w.over, status_block(w.overlay, w.font, w.t, w.width, w.height, left), "status");
+      const Rect status = Rect::of(w.over.panels.back().rect).inset(-w.margin);
+      top = w.over.panels.back().rect.w;
+      for (const NamedRect& p : f.placed) reframe |= status.meets(Rect::of(p.rect));
+    }
+    w.add_side_panels(left, top, false);
+    if (reframe)
+      f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0),
+                     w.bottom_reserve, "");
+  }
+  for (const HudBlock& b : w.over.hud) f.hud.push_back(b);
+  for (const NamedRect& p : w.over.panels) f.panels.push_back(p);
+  f.fills = std::move(w.over.fills);  // the plot's (the view draws none of its own)
+  f.strokes = std::move(w.over.strokes);
+  return f;
+}
+
+// Split: a dark background shows as a two-pixel divider between the halves; the status and the
+// side panels go at the bottom, above the caption (the top belongs to the halves' HUDs).
+std::vector<FrameData> split_views(Window& w) {
+  const float half = 0.5f * static_cast<float>(w.width);
+  if (!w.overlay.status.empty()) {
+    HudBlock b = status_block(w.overlay, w.font, w.t, w.width, w.height, half);
+    b.anchor = Anchor::BottomLeft;
+    b.offset.y = -(w.bottom_reserve - 2 * w.margin);
+    place_block(b, w.font, w.width, w.height);
+    add_panel(w.over, b, "status");
+  }
+  w.add_side_panels(half, w.bottom_reserve - w.margin, true);
+  std::vector<FrameData> frames(1);
+  frames[0].width = w.width;
+  frames[0].height = w.height;
+  frames[0].clear = {0.04f, 0.04f, 0.05f, 1.0f};
+  const int left_w = std::max(1, w.width / 2 - 1);
+  const int right_x = std::min(w.width - 1, w.width / 2 + 1);
+  const struct {
+    Mode mode;
+    int x, w;
+  } halves[] = {{Mode::Euler, 0, left_w}, {Mode::Quaternion, right_x, w.width - right_x}};
+  for (const auto& h : halves) {
+    const std::string name = mode_name(h.mode);
+    frames.push_back(build_view(w.s, h.mode, w.font, w.t, h.x, h.w, w.height,
+                                w.shared(static_cast<float>(h.x)), w.bottom_reserve, name + ": "));
+    frames.back().panels.insert(
+        frames.back().panels.begin(),
+        {"view " + name, {0, 0, static_cast<float>(h.w), static_cast<float>(w.height)}});
+  }
+  frames.push_back(std::move(w.over));
+  return frames;
+}
+
+}  // namespace
+
+std::vector<FrameData> build_frames(const DemoState& s, const FontFace& font, int width, int height,
+                                    const Overlay& overlay) {
+  if (s.blank) {
+    FrameData black;
+    black.width = width;
+    black.height = height;
+    black.clear = {0.0f, 0.0f, 0.0f, 1.0f};
+    return {black};
+  }
+  Window w = window_panels(s, font, overlay, width, height);
+  if (s.mode == Mode::Split) return split_views(w);
+  return {single_view(w)};
+}
+
+}  // namespace gd

@@ -1,0 +1,52 @@
+// The HUD text for a state: plain lines, so tests can read what the lecturer will see.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/state/state.h"
+#include "render/frame_data.h"
+#include "text/font_face.h"
+
+namespace gd {
+
+// The main panel (top left) for the model `shown` (s.mode, or one half of a split view: euler
+// or quaternion): full (order and reading, angles, lock, q, R, errors) or compact (the essentials).
+// Lines are at most kHudColumns characters: the panel is a narrow column.
+constexpr size_t kHudColumns = 26;
+HudBlock hud_main(const DemoState& s, Mode shown, float size_px, bool compact);
+// Side panels (top right): the sandwich product's steps for the vector shown, and the converter
+// (the orientation as Euler angles, both solutions, axis and angle, q and R).
+HudBlock hud_vector(const DemoState& s, float size_px);
+HudBlock hud_forms(const DemoState& s, float size_px);
+
+// The caption (bottom centre): its words in balanced lines no wider than max_width pixels.
+HudBlock hud_caption(const DemoState& s, const TextMetrics& m, float max_width);
+// How wide a caption's text may be across a frame of this width.
+float caption_width(int frame_width, const TextMetrics& m);
+
+// The key overlay: every row of the key table, then the lecture scenes by number. Opaque.
+// `titles` false: the scenes as one line of numbers, for a window too small for their titles
+// (each scene shows its title in the status line when it starts).
+HudBlock hud_help(const std::vector<std::string>& scenes, float size_px, bool titles = true);
+// The viewer's own lines (top right, not part of the state): first dim, the rest in yellow, each
+// wrapped to max_width pixels.
+HudBlock hud_status(const std::vector<std::string>& lines, const TextMetrics& m, float max_width);
+
+// Sets b.rect: the block's panel in a frame of this size, from its anchor, offset and lines.
+void place_block(HudBlock& b, const FontFace& font, int frame_width, int frame_height);
+
+// Em sizes: the requested size for a frame height (0.036 H times the HUD scale), and the
+// smallest size whose lines are 3% of the frame's height (legible from the back of a hall).
+float hud_em_px(int frame_height, float scale);
+float min_text_em(const FontFace& font, int frame_height);
+
+// Text broken at spaces into lines of at most `columns` characters, later lines indented; and
+// into balanced lines of at most max_width pixels (as few lines as fit, each as even as that
+// number of lines allows).
+std::vector<std::string> wrap_words(const std::string& text, size_t columns,
+                                    const std::string& indent);
+std::vector<std::string> balanced_lines(const std::string& text, const TextMetrics& m,
+                                        float max_width);
+
+}  // namespace gd

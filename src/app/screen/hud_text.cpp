@@ -1,0 +1,300 @@
+// The main HUD panel's lines: what the model shown holds, in a narrow column so that the panel
+// leaves the stage its room. Full (every number the lecture uses) or compact (the essentials).
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "app/screen/hud.h"
+#include "app/screen/palette.h"
+#include "core/axis_angle.h"
+#include "core/euler_solutions.h"
+#include "core/quaternion_math.h"
+#include "core/rate_map.h"
+
+namespace gd {
+
+namespace {
+
+std::string fmt(const char* f, double v) {
+  if (std::fabs(v) < 5e-7) v = 0.0;  // no "-0.000"
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::string matrix_row(const glm::mat3& r, int row) {
+  return fmt("%+.3f", r[0][row]) + " " + fmt("%+.3f", r[1][row]) + " " + fmt("%+.3f", r[2][row]);
+}
+
+void add(HudBlock& b, std::string text, glm::vec4 color = palette::kText) {
+  b.lines.push_back({std::move(text), color});
+}
+
+// A sentence broken at spaces into lines of at most kHudColumns characters; the lines after the
+// first are indented.
+void add_wrapped(HudBlock& b, const std::string& text, glm::vec4 color) {
+  for (const std::string& line : wrap_words(text, kHudColumns, "  ")) add(b, line, color);
+}
+
+const char* gimbal_word(int k) { return k == 0 ? "outer " : k == 1 ? "middle" : "inner "; }
+
+std::string lock_bar(double measure) {
+  const int filled = static_cast<int>(std::lround(measure * 10.0));
+  return "[" + std::string(static_cast<size_t>(filled), '#') +
+         std::string(static_cast<size_t>(10 - filled), '.') + "]";
+}
+
+std::string vec(const glm::vec3& v) {
+  return "(" + fmt("%.2f", v.x) + ", " + fmt("%.2f", v.y) + ", " + fmt("%.2f", v.z) + ")";
+}
+
+void add_quaternion_lines(HudBlock& b, const glm::quat& q, const char* indent) {
+  add(b, std::string(indent) + "w=" + fmt("%.3f", q.w) + " x=" + fmt("%.3f", q.x));
+  add(b, std::string(indent[0] ? "   " : "") + "y=" + fmt("%.3f", q.y) + " z=" + fmt("%.3f", q.z));
+}
+
+void add_orientation(HudBlock& b, const DemoState& s, Mode shown) {
+  add_quaternion_lines(b, s.orientation_quat_in(shown), "q  ");
+  const glm::mat3 r = s.orientation_in(shown);
+  add(b, "R  " + matrix_row(r, 0));
+  add(b, "   " + matrix_row(r, 1));
+  add(b, "   " + matrix_row(r, 2));
+}
+
+void add_angles(HudBlock& b, const DemoState& s, bool compact) {
+  const char* names = "abc";
+  for (int k = 0; k < 3; ++k) {
+    const Axis a = s.order.axes[k];
+    add(b,
+        (compact ? std::string() : std::string(gimbal_word(k)) + " ") + axis_letter(a) + "  " +
+            names[k] + " = " + fmt("%7.1f", s.angles[k]) + "\xc2\xb0",
+        palette::axis(a));
+  }
+}
+
+// ---- The rate gain beside the lock bar, while a plot shows (app/verbs/verbs_motion.cpp) ----
+// The most gimbal rate a 1 deg/s turn of the body can need here (core/rate_map.h).
+void add_gain(HudBlock& b, const DemoState& s, bool compact, bool near) {
+  const glm::vec4 colour = near ? palette::kLock : palette::kText;
+  const std::optional<glm::dmat3> map = rate_map(s.order, s.angles);
+  if (!map) {
+    add_wrapped(b, compact ? "gain: none at lock" : "gain: none at lock, no rates reach every turn",
+                colour);
+    return;
+  }
+  const double gain = rate_gain(*map);
+  add(b, "gain x " + fmt(gain < 100.0 ? "%.2f" : "%.0f", gain), colour);
+  if (!compact) add(b, "  gimbal \xc2\xb0/s per 1\xc2\xb0/s turn", palette::kDim);
+}
+// What an interpolation in progress does to the stack or to the quaternion: "angle lerp  t =
+// 0.50", "nlerp long  t = 0.50", "re-solved: slerp  t = 0.50".
+std::string interpolation_line(const Animation& a, bool stack) {
+  const MotionPlan& p = a.plan;
+  std::string what = "angle lerp";
+  if (p.method != InterpMethod::Euler && (!stack || p.resolve_stack))
+    what = std::string(stack ? "re-solved: " : "") + method_name(p.method) +
+           (p.way == Way::Long ? " long" : "");
+  return what + "  t = " + fmt("%.2f", a.fraction());
+}
+// ---- end of the rate gain block ----
+
+// The lock bar; near lock, which axes line up and the direction the gimbals can hardly turn
+// about; at lock, that no gimbal turns about it.
+void add_lock(HudBlock& b, const DemoState& s, bool compact) {
+  const EulerOrder& o = s.order;
+  const LockInfo lock = lock_info(o, s.angles);
+  add(b, "lock " + fmt("%.3f", lock.measure) + " " + lock_bar(lock.measure),
+      lock.near ? palette::kLock : palette::kText);
+  if (s.plot != PlotKind::Off) add_gain(b, s, compact, lock.near);
+  if (!lock.near) return;
+  const std::string axes =
+      std::string("outer ") + axis_letter(o.axes[0]) + " and inner " + axis_letter(o.axes[2]);
+  if (lock.locked)
+    add_wrapped(b,
+                "LOCKED: " + axes + " are parallel" +
+                    (compact ? "" : "; no gimbal turns about " + vec(lock.lost)),
+                palette::kLock);
+  else
+    add_wrapped(b,
+                "near lock: " + axes + " almost parallel" +
+                    (compact ? "" : "; weakest turn about " + vec(lock.lost)),
+                palette::kLock);
+}
+
+void add_axis_angle(HudBlock& b, const DemoState& s, Mode shown) {
+  const glm::quat q = s.orientation_quat_in(shown);
+  const AxisAngle aa = axis_angle(glm::dquat(q.w, q.x, q.y, q.z));
+  add(b, "axis " + vec(glm::vec3(aa.axis)) + " " + fmt("%.1f", aa.degrees) + "\xc2\xb0");
+}
+
+void add_euler(HudBlock& b, const DemoState& s, bool compact) {
+  const EulerOrder& o = s.order;
+  if (compact) {
+    add(b, "EULER  " + o.name());
+    add_angles(b, s, true);
+    add_lock(b, s, true);
+    return;
+  }
+  add(b, "EULER GIMBALS  " + o.name());
+  const auto lower = [](Axis a) { return static_cast<char>(axis_letter(a) - 'A' + 'a'); };
+  add(b,
+      std::string(o.is_proper() ? "proper Euler" : "Tait-Bryan") + ", intrinsic:", palette::kDim);
+  add(b,
+      std::string("R = R") + lower(o.axes[0]) + "(a) R" + lower(o.axes[1]) + "(b) R" +
+          lower(o.axes[2]) + "(c)",
+      palette::kDim);
+  add(b, "outer turns first", palette::kDim);
+  add_angles(b, s, false);
+  add_lock(b, s, false);
+  add_orientation(b, s, Mode::Euler);
+  // Each of these appears only when its flag is on.
+  if (s.mode == Mode::Split && s.follow)
+    add_wrapped(b, "follows the quaternion: the angles it needs", palette::kDim);
+  if (s.animation && s.animation->kind == Animation::Kind::Interpolate)
+    add(b, interpolation_line(*s.animation, true), palette::kTrailStack);
+  if (s.trail) add(b, "trail: path of the nose", palette::kTrailStack);
+}
+
+const char* frame_rule(const DemoState& s, const char* global, const char* local) {
+  return s.frame == Frame::Global ? global : local;
+}
+
+void add_quaternion(HudBlock& b, const DemoState& s, bool compact) {
+  const char* rule = frame_rule(s, "q <- dq q", "q <- q dq");
+  if (compact) {
+    add(b, std::string("QUATERNION  ") + frame_name(s.frame));
+    add_quaternion_lines(b, s.orientation_quat_in(Mode::Quaternion), "");
+    add(b, "|q| = " + fmt("%.7f", s.quat.length()));
+    return;
+  }
+  add(b, "ACCUMULATED QUATERNION");
+  add(b, std::string("frame ") + frame_name(s.frame) + "  " + rule, palette::kDim);
+  add_orientation(b, s, Mode::Quaternion);
+  add_axis_angle(b, s, Mode::Quaternion);
+  add(b, "|q| = " + fmt("%.7f", s.quat.length()));
+  add(b,
+      std::string("renormalise ") + (s.quat.renormalise_enabled() ? "on" : "off") + "  count " +
+          std::to_string(s.quat.renormalisations()),
+      s.quat.renormalise_enabled() ? palette::kText : palette::kLock);
+  if (s.animation && s.animation->kind == Animation::Kind::Interpolate)
+    add(b, interpolation_line(*s.animation, false), palette::kTrailModel);
+  if (s.trail) add(b, "trail: path of the nose", palette::kTrailModel);
+}
+
+void add_matrix(HudBlock& b, const DemoState& s, bool compact) {
+  const glm::mat3 r = s.orientation_in(Mode::Matrix);
+  add(b, compact ? std::string("MATRIX  ") + frame_name(s.frame) : "ACCUMULATED MATRIX");
+  if (!compact) {
+    add(b,
+        std::string("float 3x3, ") + frame_name(s.frame) + "  " +
+            frame_rule(s, "R <- dR R", "R <- R dR"),
+        palette::kDim);
+    add_quaternion_lines(b, s.orientation_quat_in(Mode::Matrix), "q  ");
+  }
+  for (int row = 0; row < 3; ++row) add(b, (row ? "   " : "R  ") + matrix_row(r, row));
+  if (!compact) add_axis_angle(b, s, Mode::Matrix);
+  const float err = s.matrix.orthonormality_error();
+  char e[32];
+  std::snprintf(e, sizeof e, "%.2e", static_cast<double>(err));  // small errors are the point
+  add(b, std::string("||RtR - I|| = ") + e, err > 1e-3f ? palette::kLock : palette::kText);
+  add(b, "det R = " + fmt("%.6f", s.matrix.det()));
+  // The exaggeration is always labelled, compact or not: the drift shown is not float's own.
+  if (s.matrix.exaggerate_bits() > 0)
+    add_wrapped(b,
+                "DRIFT EXAGGERATED: " + std::to_string(s.matrix.exaggerate_bits()) +
+                    " mantissa bits (float: 24)",
+                palette::kLock);
+  if (compact) return;
+  add(b, std::string("re-orthonormalise ") + (s.matrix.orthonormalise_enabled() ? "on" : "off"));
+  if (s.trail) add(b, "trail: path of the nose", palette::kTrailModel);
+}
+
+// "0.707 + 0.707i", "2.000 - 1.000i"
+std::string complex_text(const Complex& z) {
+  return fmt("%.3f", z.real()) + (z.imag() < 0 ? " - " : " + ") + fmt("%.3f", std::fabs(z.imag())) +
+         "i";
+}
+
+void add_complex(HudBlock& b, const DemoState& s, bool compact) {
+  add(b, "COMPLEX PLANE");
+  add(b, "z = " + complex_text(s.z));
+  add(b, "|z| = " + fmt("%.3f", complex_length(s.z)) + "  arg " +
+             fmt("%.1f", complex_angle_deg(s.z)) + "\xc2\xb0");
+  if (!compact) {
+    const glm::dmat2 m = complex_matrix(s.z);
+    add(b, "as a 2x2 matrix [a -b; b a]:", palette::kDim);
+    for (int row = 0; row < 2; ++row)
+      add(b, "  " + fmt("%+.3f", m[0][row]) + " " + fmt("%+.3f", m[1][row]));
+  }
+  if (!s.z_factor) return;
+  // The last product: magnitudes multiply, angles add.
+  const Complex& w = *s.z_factor;
+  add(b, "times w = " + complex_text(w), palette::kTrailModel);
+  add(b,
+      "|z| " + fmt("%.3f", complex_length(s.z_before)) + " x " + fmt("%.3f", complex_length(w)) +
+          " = " + fmt("%.3f", complex_length(s.z)),
+      palette::kTrailModel);
+  add(b,
+      "arg " + fmt("%.1f", complex_angle_deg(s.z_before)) + " + " +
+          fmt("%.1f", complex_angle_deg(w)) + " = " + fmt("%.1f", complex_angle_deg(s.z)),
+      palette::kTrailModel);
+}
+
+}  // namespace
+
+HudBlock hud_vector(const DemoState& s, float size_px) {
+  HudBlock b;
+  b.anchor = Anchor::TopRight;
+  b.size_px = size_px;
+  if (!s.vector) return b;
+  const glm::quat qf = s.orientation_quat();
+  const SandwichSteps st = sandwich_steps(glm::dquat(qf.w, qf.x, qf.y, qf.z), *s.vector);
+  const auto q_lines = [&](const std::string& head, const glm::dquat& q, glm::vec4 color) {
+    add(b, head + "w=" + fmt("%.3f", q.w) + " x=" + fmt("%.3f", q.x), color);
+    add(b, std::string(head.size(), ' ') + "y=" + fmt("%.3f", q.y) + " z=" + fmt("%.3f", q.z),
+        color);
+  };
+  add(b, "v' = q v q\xe2\x81\xbb\xc2\xb9");
+  q_lines("q  ", st.q, palette::kText);
+  q_lines("v  ", st.pure, palette::kText);
+  q_lines("qv ", st.qv, palette::kDim);
+  add(b, "   w != 0: not a vector", palette::kDim);
+  q_lines("v' ", st.result, palette::kTrailModel);
+  return b;
+}
+
+HudBlock hud_forms(const DemoState& s, float size_px) {
+  HudBlock b;
+  b.anchor = Anchor::TopRight;
+  b.size_px = size_px;
+  const glm::quat qf = s.orientation_quat();
+  const glm::dquat q(qf.w, qf.x, qf.y, qf.z);
+  add(b, "FOUR FORMS  " + s.order.name());
+  const EulerSolutions e = euler_solutions(s.order, q);
+  for (size_t i = 0; i < e.angles.size(); ++i)
+    add(b, std::string(i ? "or " : "   ") + "a " + fmt("%.1f", e.angles[i][0]) + " b " +
+               fmt("%.1f", e.angles[i][1]) + " c " + fmt("%.1f", e.angles[i][2]));
+  if (e.lock) add_wrapped(b, describe_lock(s.order, *e.lock), palette::kLock);
+  const AxisAngle aa = axis_angle(q);
+  add(b, "axis " + vec(glm::vec3(aa.axis)));
+  add(b, "angle " + fmt("%.1f", aa.degrees) + "\xc2\xb0");
+  add_orientation(b, s, s.mode == Mode::Split ? Mode::Quaternion : s.mode);
+  return b;
+}
+
+HudBlock hud_main(const DemoState& s, Mode shown, float size_px, bool compact) {
+  HudBlock b;
+  b.anchor = Anchor::TopLeft;
+  b.size_px = size_px;
+  switch (shown) {
+    case Mode::Euler: add_euler(b, s, compact); break;
+    case Mode::Quaternion: add_quaternion(b, s, compact); break;
+    case Mode::Matrix: add_matrix(b, s, compact); break;
+    case Mode::Complex: add_complex(b, s, compact); break;
+    case Mode::Split: break;  // two views, each built as euler or quaternion (frame_builder)
+  }
+  if (!s.note.empty()) add_wrapped(b, s.note, palette::kLock);
+  return b;
+}
+
+}  // namespace gd

@@ -1,0 +1,196 @@
+#include "app/screen/layout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace gd {
+
+Rect Rect::united(const Rect& o) const {
+  if (empty()) return o;
+  if (o.empty()) return *this;
+  return {std::min(l, o.l), std::min(t, o.t), std::max(r, o.r), std::max(b, o.b)};
+}
+
+Rect largest_free(const Rect& area, const std::vector<Rect>& panels) {
+  // Every free rectangle that cannot grow has its sides on the area's or the panels' edges.
+  std::vector<float> xs = {area.l, area.r}, ys = {area.t, area.b};
+  for (const Rect& p : panels) {
+    xs.insert(xs.end(), {std::clamp(p.l, area.l, area.r), std::clamp(p.r, area.l, area.r)});
+    ys.insert(ys.end(), {std::clamp(p.t, area.t, area.b), std::clamp(p.b, area.t, area.b)});
+  }
+  std::sort(xs.begin(), xs.end());
+  std::sort(ys.begin(), ys.end());
+  Rect best;
+  const auto better = [](const Rect& a, const Rect& b) {
+    const float sa = std::min(a.width(), a.height()), sb = std::min(b.width(), b.height());
+    return sa != sb ? sa > sb : a.width() * a.height() > b.width() * b.height();
+  };
+  for (size_t i = 0; i < xs.size(); ++i)
+    for (size_t j = i + 1; j < xs.size(); ++j)
+      for (size_t k = 0; k < ys.size(); ++k)
+        for (size_t n = ys.size(); n-- > k + 1;) {  // tallest first: stop at the first that fits
+          const Rect c{xs[i], ys[k], xs[j], ys[n]};
+          if (c.empty()) break;
+          if (std::none_of(panels.begin(), panels.end(),
+                           [&](const Rect& p) { return c.meets(p); })) {
+            if (better(c, best)) best = c;
+            break;
+          }
+        }
+  return best;
+}
+
+namespace {
+
+// A sphere's extent in tangent space (x / depth, y / depth of the view space, camera looking
+// down -z), along one axis: the two tangent lines from the eye.
+void tangent_range(float along, float depth, float radius, float& lo, float& hi) {
+  const float d = std::sqrt(along * along + depth * depth);
+  if (depth <= radius || d <= radius) {  // the eye is inside or beside it: all of the view
+    lo = -1e4f;
+    hi = 1e4f;
+    return;
+  }
+  const float theta = std::atan2(along, depth), alpha = std::asin(radius / d);
+  lo = std::tan(theta - alpha);
+  hi = std::tan(theta + alpha);
+}
+
+struct Extent {
+  float x0, x1, y0, y1;  // tangent space, y up
+  glm::vec4 margin;      // pixels: left, top, right, bottom
+};
+
+Extent extent_of(const glm::mat4& view, const Keep& k) {
+  const glm::vec3 c = glm::vec3(view * glm::vec4(k.centre, 1.0f));
+  Extent e{};
+  tangent_range(c.x, -c.z, k.radius, e.x0, e.x1);
+  tangent_range(c.y, -c.z, k.radius, e.y0, e.y1);
+  e.margin = k.margin;
+  return e;
+}
+
+// Where the picture can sit for a scale of `k` pixels per tangent unit: the range of the centre's
+// pixel column (x) and row (y) that keeps every extent inside `free`. Empty when lo > hi.
+struct Room {
+  float x_lo, x_hi, y_lo, y_hi;
+  bool fits() const { return x_lo <= x_hi && y_lo <= y_hi; }
+};
+
+Room room(const std::vector<Extent>& ext, const Rect& free, float k) {
+  Room r{-1e9f, 1e9f, -1e9f, 1e9f};
+  for (const Extent& e : ext) {
+    r.x_lo = std::max(r.x_lo, free.l - k * e.x0 + e.margin.x);
+    r.x_hi = std::min(r.x_hi, free.r - k * e.x1 - e.margin.z);
+    r.y_lo = std::max(r.y_lo, free.t + k * e.y1 + e.margin.y);  // rows grow downwards
+    r.y_hi = std::min(r.y_hi, free.b + k * e.y0 - e.margin.w);
+  }
+  return r;
+}
+
+}  // namespace
+
+glm::mat4 framed_projection(const glm::mat4& view, float fov_deg, int width, int height,
+                            const Rect& free, const std::vector<Keep>& keep, bool* fits) {
+  const float w = static_cast<float>(width), h = static_cast<float>(height);
+  glm::mat4 proj = glm::perspective(glm::radians(fov_deg), w / h, 0.05f, 50.0f);
+  std::vector<Extent> ext;
+  for (const Keep& k : keep) ext.push_back(extent_of(view, k));
+  // The largest scale that fits (feasibility only shrinks as the scale grows).
+  float lo = 0.0f, hi = 1e5f;
+  for (int i = 0; i < 48; ++i) {
+    const float mid = 0.5f * (lo + hi);
+    (room(ext, free, mid).fits() ? lo : hi) = mid;
+  }
+  const float k = std::max(lo, 1.0f);
+  const Room r = room(ext, free, k);
+  if (fits) *fits = r.fits();
+  const float cx = r.fits() ? 0.5f * (r.x_lo + r.x_hi) : 0.5f * (free.l + free.r);
+  const float cy = r.fits() ? 0.5f * (r.y_lo + r.y_hi) : 0.5f * (free.t + free.b);
+  // pixel x = cx + k * tx, pixel y = cy - k * ty, where (tx, ty) = (x, y) / depth.
+  proj[0][0] = 2.0f * k / w;
+  proj[1][1] = 2.0f * k / h;
+  proj[2][0] = 1.0f - 2.0f * cx / w;
+  proj[2][1] = 2.0f * cy / h - 1.0f;
+  return proj;
+}
+
+Rect sphere_rect(const glm::mat4& view, const glm::mat4& proj, int width, int height,
+                 const glm::vec3& centre, float radius) {
+  const Extent e = extent_of(view, {centre, radius, glm::vec4(0.0f)});
+  // ndc = proj[0][0] * tx - proj[2][0] (and the same for y), for the projections made here.
+  const float w = static_cast<float>(width), h = static_cast<float>(height);
+  const auto px = [&](float tx) { return (proj[0][0] * tx - proj[2][0] + 1.0f) * 0.5f * w; };
+  const auto py = [&](float ty) { return (1.0f - (proj[1][1] * ty - proj[2][1])) * 0.5f * h; };
+  return {px(e.x0), py(e.y1), px(e.x1), py(e.y0)};
+}
+
+bool to_pixels(const glm::mat4& view_proj, int width, int height, const glm::vec3& p,
+               glm::vec2& out) {
+  const glm::vec4 clip = view_proj * glm::vec4(p, 1.0f);
+  if (clip.w <= 1e-6f) return false;
+  out = {(clip.x / clip.w + 1.0f) * 0.5f * static_cast<float>(width),
+         (1.0f - clip.y / clip.w) * 0.5f * static_cast<float>(height)};
+  return true;
+}
+
+ScreenLayout screen_layout(const std::vector<FrameData>& frames, int width, int height) {
+  ScreenLayout l;
+  l.width = width;
+  l.height = height;
+  for (const FrameData& f : frames) {
+    // Frame viewports are GL's, from the bottom left; the layout's origin is the top left.
+    const float dx = static_cast<float>(f.x);
+    const float dy = static_cast<float>(height - f.y - f.height);
+    for (const NamedRect& p : f.panels)
+      l.panels.push_back({p.name, p.rect + glm::vec4(dx, dy, dx, dy)});
+    for (const NamedRect& i : f.placed)
+      l.items.push_back({i.name, i.rect + glm::vec4(dx, dy, dx, dy)});
+  }
+  return l;
+}
+
+namespace {
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+void rects(std::ostringstream& o, const std::vector<NamedRect>& list) {
+  for (size_t i = 0; i < list.size(); ++i) {
+    const glm::vec4& r = list[i].rect;
+    // Whole pixels, conservative: the rectangle covers every pixel the thing touches.
+    o << (i ? ",\n  " : "\n  ") << "{\"name\": " << json_string(list[i].name) << ", \"rect\": ["
+      << std::floor(r.x) << ", " << std::floor(r.y) << ", " << std::ceil(r.z) << ", "
+      << std::ceil(r.w) << "]}";
+  }
+}
+
+}  // namespace
+
+std::string layout_json(const ScreenLayout& l) {
+  std::ostringstream o;
+  o << "{\"size\": [" << l.width << ", " << l.height << "],\n \"panels\": [";
+  rects(o, l.panels);
+  o << "],\n \"items\": [";
+  rects(o, l.items);
+  o << "]}\n";
+  return o.str();
+}
+
+}  // namespace gd

@@ -1,0 +1,25 @@
+// The 3D stage of one view: what it shows (the gimbal or the body axes, ghosts, trails, a vector
+// under the sandwich product, the rotation's axis, or the complex plane), framed into the room the
+// panels leave, with the rectangle of every item that teaches (for the layout).
+#pragma once
+
+#include <string>
+
+#include "app/screen/layout.h"
+#include "app/state/state.h"
+#include "render/frame_data.h"
+#include "text/font_face.h"
+
+namespace gd {
+
+// Text sizes for the window's height and the user's HUD scale, none under the legible minimum.
+struct TextSizes {
+  float main, caption, label, status, help, min;
+};
+
+// Adds the stage of model `shown` to `f` (its width and height set), framed into `free`; labels
+// at `label_em`, or at `min_em` where that does not fit. Item names start with `prefix`.
+void add_stage(FrameData& f, const DemoState& s, Mode shown, const FontFace& font, float label_em,
+               float min_em, const Rect& free, const std::string& prefix);
+
+}  // namespace gd

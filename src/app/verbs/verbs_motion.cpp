@@ -1,0 +1,140 @@
+// Verbs about motion and its plots: a spin at a steady angular velocity, q and -q, and the strip
+// chart of the angles, their rates or the angular speed.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/scenes/animation.h"
+#include "app/verbs/verb_args.h"
+#include "app/verbs/verbs.h"
+#include "core/axis_angle.h"
+#include "core/double_cover.h"
+
+namespace gd::verbs {
+
+namespace {
+
+// Four turns a second: faster, a tick's step (1/60 s) would be too coarse to solve the stack
+// continuously from.
+constexpr double kMaxSpinRate = 1440.0;
+constexpr const char* kSpinUsage =
+    "spin x|y|z DEG_PER_S SECONDS or spin axis X Y Z DEG_PER_S SECONDS";
+
+std::string parse_rate(std::string_view w, double& out) {
+  const auto d = parse_number(w, kMaxSpinRate);
+  if (!d)
+    return "bad rate " + quoted(w) +
+           ": expected degrees per second, a number from -1440 to 1440 (four turns a second)";
+  out = *d;
+  return {};
+}
+
+// The axis of `spin axis X Y Z`, made unit; a zero axis is the problem core/axis_angle names.
+std::string parse_spin_axis(const Verb::Words& a, glm::dvec3& out) {
+  if (auto e = parse_vec3(a, 1, kMaxDegrees, "bad spin axis component ", "a number up to 1e6", out);
+      !e.empty())
+    return e;
+  const Checked<glm::dquat> q = axis_angle_quat(out, 1.0);
+  if (!q) return "'spin axis': " + q.error;
+  const double big = std::max({std::fabs(out.x), std::fabs(out.y), std::fabs(out.z)});
+  out = glm::normalize(out / big);  // scaled first: tiny or huge components normalise exactly
+  return {};
+}
+
+std::string parse_spin(const Verb::Words& a, std::string_view, Command& c) {
+  const bool general = !a.empty() && a[0] == "axis";
+  if (a.size() != (general ? 6u : 3u))
+    return "'spin' takes 3 arguments, or 6 after 'axis' (" + std::string(kSpinUsage) + "), got " +
+           std::to_string(a.size());
+  if (general) {
+    if (auto e = parse_spin_axis(a, c.vec); !e.empty()) return e;
+  } else {
+    Axis axis = Axis::X;
+    if (auto e = parse_axis_word(a[0], axis); !e.empty()) return e + " (or 'axis X Y Z')";
+    c.vec = glm::dvec3(0.0);
+    c.vec[static_cast<int>(axis)] = 1.0;
+  }
+  if (auto e = parse_rate(a[a.size() - 2], c.degrees); !e.empty()) return e;
+  return parse_seconds(a.back(), "spin", c.seconds);
+}
+
+// c.degrees is the rate in deg/s.
+void apply_spin(DemoState& s, const Command& c) {
+  start_spin(s, c.vec, c.degrees * c.seconds, c.seconds);
+}
+
+std::string parse_negate(const Verb::Words& a, std::string_view, Command&) {
+  return expect_args("negate", 0, a, "negate");
+}
+
+std::string quat_text(const glm::quat& q) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "w=%.3f x=%.3f y=%.3f z=%.3f", static_cast<double>(q.w),
+                static_cast<double>(q.x), static_cast<double>(q.y), static_cast<double>(q.z));
+  return buf;
+}
+
+void apply_negate(DemoState& s, const Command&) {
+  const glm::quat before = s.quat.q();
+  s.quat.set(negated(before));
+  s.note =
+      "-q: every component negated, the same rotation (R unchanged); q was " + quat_text(before);
+}
+
+constexpr PlotKind kPlotCycle[] = {PlotKind::Off, PlotKind::Angles, PlotKind::Rates,
+                                   PlotKind::Speed};
+
+// c.count: the kind; c.step: +1 for the next one instead.
+std::string parse_plot(const Verb::Words& a, std::string_view, Command& c) {
+  if (auto e = expect_args("plot", 1, a, "plot angles|rates|speed|off|next"); !e.empty()) return e;
+  if (a[0] == "next") {
+    c.step = 1;
+    return {};
+  }
+  for (PlotKind k : kPlotCycle) {
+    if (a[0] == plot_name(k)) {
+      c.count = static_cast<std::uint64_t>(k);
+      return {};
+    }
+  }
+  return "bad plot " + quoted(a[0]) + ": expected angles, rates, speed or off (or next)";
+}
+
+void apply_plot(DemoState& s, const Command& c) {
+  if (c.step == 0) {
+    s.plot = static_cast<PlotKind>(c.count);
+    return;
+  }
+  const int n = static_cast<int>(std::size(kPlotCycle));
+  s.plot = kPlotCycle[(static_cast<int>(s.plot) + 1) % n];
+}
+
+std::string says_plot(const DemoState& s) { return std::string("plot: ") + plot_name(s.plot); }
+
+}  // namespace
+
+const std::vector<Verb>& motion() {
+  static const std::vector<Verb> rows = {
+      state_verb("spin", "x|y|z DEG_PER_S SECONDS or axis X Y Z DEG_PER_S SECONDS",
+                 "turn the body at a steady angular velocity in the current frame; the stack is "
+                 "re-solved every tick (continuously)",
+                 parse_spin, apply_spin)
+          .moving(),
+      state_verb("negate", "",
+                 "replace q with -q: every component negated, the same rotation (double cover)",
+                 parse_negate, apply_negate)
+          .moving()
+          .only_in(mode_bit(Mode::Quaternion) | mode_bit(Mode::Split),
+                   "negates the accumulated quaternion, which exists in quaternion mode and "
+                   "split view",
+                   "use 'mode quaternion' first"),
+      state_verb("plot", "angles|rates|speed|off|next",
+                 "strip chart of the last 10 s: the stack's angles, their rates (deg/s), or the "
+                 "angular speed (deg/s)",
+                 parse_plot, apply_plot)
+          .saying(says_plot),
+  };
+  return rows;
+}
+
+}  // namespace gd::verbs
