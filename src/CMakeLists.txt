@@ -10,7 +10,7 @@ if(GIMBAL_HAVE_GLFW)
   add_subdirectory(viewer)
 endif()
 
-add_executable(gimbal-demo main.cpp run_headless.cpp)
+add_executable(gimbal-demo main.cpp run_batch.cpp run_headless.cpp)
 target_link_libraries(gimbal-demo PRIVATE gimbal_app gimbal_asset gimbal_platform gimbal_record
                       gimbal_render gimbal_warnings)
 if(GIMBAL_HAVE_GLFW)

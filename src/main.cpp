@@ -14,6 +14,7 @@
 #include "app/verbs/command.h"
 #include "app/verbs/keymap.h"
 #include "platform/heap.h"
+#include "run_batch.h"
 #include "run_headless.h"
 #if GIMBAL_HAVE_GLFW
 #include "viewer/viewer.h"
@@ -76,6 +77,7 @@ int main(int argc, char** argv) {
   // 2. State from the script, then the chosen output.
   try {
     if (o.scene) o.script = gd::scene_script(o.scene);  // a bundled scene is played as a script
+    if (!o.batch.empty()) return gd::run_batch(o);
     if (o.print_state) return print_state(o);
     if (o.print_layout) return print_layout(o);
     if (o.headless) return gd::run_headless(o);

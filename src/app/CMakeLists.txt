@@ -34,6 +34,7 @@ add_library(gimbal_app STATIC
   screen/stage.cpp
   # session/: the command line, bundled data, and a session without the window
   session/cli.cpp
+  session/batch_list.cpp
   session/data_paths.cpp
   session/session.cpp)
 target_include_directories(gimbal_app PUBLIC ${CMAKE_SOURCE_DIR}/src)

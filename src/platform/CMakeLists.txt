@@ -6,6 +6,7 @@ add_library(gimbal_platform STATIC
   context.cpp
   offscreen.cpp
   png_writer.cpp
+  atomic_file.cpp
   gl_check.cpp
   heap.cpp
 )

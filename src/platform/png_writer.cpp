@@ -1,13 +1,11 @@
 #include "platform/png_writer.h"
 
-#include <fcntl.h>
+#include "platform/atomic_file.h"
+
 #include <libdeflate.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
-#include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <memory>
@@ -17,7 +15,6 @@ namespace gd {
 namespace {
 
 constexpr int kMaxPngSide = 16384;  // (4w + 1) * h stays far below any size_t limit
-std::atomic<unsigned> temp_counter{0};
 
 [[noreturn]] void cannot_write(const std::string& path, const std::string& reason) {
   throw OutputError(path + ": cannot write (" + reason + ")");
@@ -115,20 +112,6 @@ EncodedPng encode_png(int width, int height, std::vector<std::uint8_t>& buf, int
   return png;
 }
 
-// Writes all of `bytes` to `fd`; false with errno set on failure.
-bool write_all(int fd, const unsigned char* bytes, std::size_t size) {
-  while (size > 0) {
-    const ssize_t n = ::write(fd, bytes, size);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    bytes += n;
-    size -= static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
 }  // namespace
 
 void write_png(const std::string& path, int width, int height,
@@ -158,25 +141,7 @@ void write_png(const std::string& path, int width, int height,
     cannot_write(path, "out of memory while encoding the PNG");
   }
 
-  // A temporary name in the same folder, so that rename() is atomic: PATH is never half-written.
-  // No fsync: this protects against our own crash, not against losing power.
-  const std::string temp =
-      path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(temp_counter++);
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) cannot_write(path, std::strerror(errno));
-  const bool written = write_all(fd, png.bytes.get(), png.size);
-  int saved_errno = errno;
-  const bool closed = ::close(fd) == 0;
-  if (written && !closed) saved_errno = errno;
-  if (!written || !closed) {
-    ::unlink(temp.c_str());
-    cannot_write(path, std::strerror(saved_errno));
-  }
-  if (::rename(temp.c_str(), path.c_str()) != 0) {
-    saved_errno = errno;
-    ::unlink(temp.c_str());
-    cannot_write(path, std::strerror(saved_errno));
-  }
+  write_file_atomic(path, png.bytes.get(), png.size);
 }
 
 void write_png(const std::string& path, int width, int height,

@@ -43,3 +43,8 @@ add_test(NAME cli.second_half_examples
 add_test(NAME cli.script_from_stdin_and_pipes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/script_pipes.sh $<TARGET_FILE:gimbal-demo>)
 set_tests_properties(cli.script_from_stdin_and_pipes PROPERTIES TIMEOUT 60)
+# --headless --batch: a folder, a list, stdin, and each kind of bad list (needs a GL context).
+add_test(NAME batch.lists_and_bad_input
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.sh $<TARGET_FILE:gimbal-demo>)
+set_tests_properties(batch.lists_and_bad_input PROPERTIES LABELS batch TIMEOUT 240
+                     SKIP_RETURN_CODE 77)

@@ -66,10 +66,37 @@ TEST(Cli, Scene) {
             "--scene and --script do not go together");
 }
 
+TEST(Cli, Batch) {
+  const CliResult r = parse_cli({"--headless", "--batch", "scenes/", "--out-dir", "out",
+                                 "--print-state", "--print-layout", "--time-limit", "2.5"});
+  ASSERT_TRUE(r.options) << r.error;
+  EXPECT_EQ(r.options->batch, "scenes/");
+  EXPECT_EQ(r.options->out_dir, "out");
+  EXPECT_TRUE(r.options->print_state);
+  EXPECT_TRUE(r.options->print_layout);
+  EXPECT_DOUBLE_EQ(r.options->time_limit, 2.5);
+  EXPECT_EQ(error_of({"--batch", "l.txt"}), "--batch is for --headless");
+  EXPECT_EQ(error_of({"--headless", "--batch"}),
+            "--batch needs a folder of scripts, a list file or -");
+  EXPECT_EQ(error_of({"--headless", "--batch", "l.txt", "--out", "a.png"}),
+            "--batch takes its scripts and images from the list: no --script, --scene, --out or "
+            "--record");
+  EXPECT_EQ(error_of({"--headless", "--batch", "l.txt", "--scene", "1"}),
+            "--batch takes its scripts and images from the list: no --script, --scene, --out or "
+            "--record");
+  EXPECT_EQ(error_of({"--headless", "--out", "a.png", "--out-dir", "d"}),
+            "--out-dir is for --batch");
+  EXPECT_EQ(error_of({"--headless", "--out", "a.png", "--time-limit", "3"}),
+            "--time-limit is for --batch");
+  EXPECT_EQ(error_of({"--headless", "--batch", "-", "--time-limit", "0"}),
+            "--time-limit '0': expected seconds above 0, up to 3600");
+}
+
 TEST(Cli, HelpListsEveryOption) {
   const std::string h = help_text();
-  for (const char* opt : {"--headless", "--out", "--backend", "--size", "--model", "--script",
-                          "--scene", "--print-state", "--version", "--help"})
+  for (const char* opt :
+       {"--headless", "--out", "--backend", "--size", "--model", "--script", "--scene",
+        "--print-state", "--version", "--help", "--batch", "--out-dir", "--time-limit"})
     EXPECT_NE(h.find(opt), std::string::npos) << opt;
 }
 

@@ -27,7 +27,43 @@ if(GIMBAL_HAVE_OSMESA)
   list(APPEND backends osmesa)
 endif()
 
+# One batch per backend renders every scene in one process (golden.batch.BACKEND, a fixture);
+# then golden.NAME.BACKEND compares NAME's image with its golden, one result per golden, writing
+# the diff image on a mismatch as before. batch.oneshot_identical.BACKEND renders each scene
+# one-shot too and requires the two images to be identical.
 set(update_cmds "")
+foreach(backend IN LISTS backends)
+  set(batch_out ${CMAKE_CURRENT_BINARY_DIR}/batch-${backend})
+  set(list_text "# written by tests/golden/CMakeLists.txt: every golden scene, as run_golden.cmake renders it\n")
+  foreach(scene IN LISTS scenes)
+    get_filename_component(name ${scene} NAME_WE)
+    file(STRINGS ${scene} header REGEX "^# golden-args:")
+    set(args "")
+    if(header)
+      # A list line takes --model only; anything else in golden-args makes that line fail.
+      string(REGEX REPLACE "^# golden-args:[ ]*" "" args "${header}")
+      string(REPLACE "@SAMPLES@" "${samples_dir}" args "${args}")
+    endif()
+    string(APPEND list_text "${scene} ${name}.png 640x360 ${args}\n")
+  endforeach()
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/batch.${backend}.txt "${list_text}")
+  add_test(NAME golden.batch.${backend}
+           COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:gimbal-demo> -DBACKEND=${backend}
+                   -DLIST=${CMAKE_CURRENT_BINARY_DIR}/batch.${backend}.txt -DOUT=${batch_out}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_batch.cmake)
+  # GIMBAL_GL_DEBUG=1: a KHR_debug error anywhere in the run (destructors too) fails the test.
+  set_tests_properties(golden.batch.${backend} PROPERTIES LABELS golden
+                       ENVIRONMENT GIMBAL_GL_DEBUG=1 FIXTURES_SETUP golden_batch_${backend})
+  add_test(NAME batch.oneshot_identical.${backend}
+           COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:gimbal-demo>
+                   -DCOMPARE=$<TARGET_FILE:compare_png> -DSCENES=${CMAKE_CURRENT_SOURCE_DIR}/scenes
+                   -DBACKEND=${backend} -DBATCH_OUT=${batch_out} -DSAMPLES=${samples_dir}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/oneshot-${backend}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/oneshot_vs_batch.cmake)
+  set_tests_properties(batch.oneshot_identical.${backend} PROPERTIES LABELS batch
+                       ENVIRONMENT GIMBAL_GL_DEBUG=1 FIXTURES_REQUIRED golden_batch_${backend})
+endforeach()
+
 foreach(scene IN LISTS scenes)
   get_filename_component(name ${scene} NAME_WE)
   set(golden ${CMAKE_CURRENT_SOURCE_DIR}/images/${name}.png)
@@ -38,10 +74,10 @@ foreach(scene IN LISTS scenes)
   foreach(backend IN LISTS backends)
     add_test(NAME golden.${name}.${backend}
              COMMAND ${CMAKE_COMMAND} ${common} -DBACKEND=${backend}
+                     -DBATCH_OUT=${CMAKE_CURRENT_BINARY_DIR}/batch-${backend}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_golden.cmake)
-    # GIMBAL_GL_DEBUG=1: a KHR_debug error anywhere in the run (destructors too) fails the test.
     set_tests_properties(golden.${name}.${backend} PROPERTIES LABELS golden
-                         ENVIRONMENT GIMBAL_GL_DEBUG=1)
+                         FIXTURES_REQUIRED golden_batch_${backend})
   endforeach()
   list(APPEND update_cmds COMMAND ${CMAKE_COMMAND} ${common} -DBACKEND=egl -DUPDATE=ON
                           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_golden.cmake)

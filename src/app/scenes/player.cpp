@@ -1,6 +1,7 @@
 #include "app/scenes/player.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 
 #include "app/scenes/animation.h"
@@ -13,9 +14,26 @@ Player::Player(Script script) : script_(std::move(script)) {
     steps_total_ += l.action() && l.action()->kind == DriverAction::Kind::Step;
 }
 
+void Player::set_time_limit(double seconds) {
+  limit_s_ = seconds;
+  deadline_ = std::chrono::steady_clock::now() +
+              std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                  std::chrono::duration<double>(seconds));
+}
+
+void Player::check_time() const {
+  if (limit_s_ <= 0 || std::chrono::steady_clock::now() < deadline_) return;
+  const int line = next_ > 0 ? script_.lines[next_ - 1].line : 0;
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%g", limit_s_);
+  throw ScriptError(script_.name + ":" + std::to_string(line) + ": still running after " + seconds +
+                    " s, the time limit for one script (--time-limit)");
+}
+
 bool Player::run(DemoState& s, long long ticks, const ScreenshotFn& shot) {
   bool changed = false;
   for (;;) {
+    check_time();
     if (s.animation) {
       if (ticks <= 0) return changed;
       advance_animation(s);

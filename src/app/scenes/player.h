@@ -3,6 +3,7 @@
 // much as it needs, so a scene renders its final state at once).
 #pragma once
 
+#include <chrono>
 #include <string>
 
 #include "app/scenes/script.h"
@@ -26,6 +27,10 @@ class Player {
   // end (steps_total() + 1); the caller sets the state that goes with it.
   void seek_step(int n);
 
+  // From now on, run() throws a ScriptError naming the line it is at once `seconds` have passed
+  // (a batch's guard against a script that would run for hours).
+  void set_time_limit(double seconds);
+
   bool paused_at_step() const { return at_step_; }
   bool needs_time(const DemoState& s) const { return wait_left_ > 0 || s.animation.has_value(); }
   bool finished(const DemoState& s) const {
@@ -42,6 +47,7 @@ class Player {
   std::vector<DriverAction> take_records() { return std::move(records_); }
 
  private:
+  void check_time() const;
   void act(const DriverAction& a, const DemoState& s, const ScreenshotFn& shot,
            const std::string& where);
 
@@ -52,6 +58,8 @@ class Player {
   int steps_done_ = 0;
   int steps_total_ = 0;
   bool record_allowed_ = false;
+  double limit_s_ = 0;
+  std::chrono::steady_clock::time_point deadline_{};
   std::vector<DriverAction> records_;
 };
 

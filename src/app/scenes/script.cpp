@@ -45,9 +45,11 @@ Script load_script(const std::string& path, Mode start_mode) {
   return parse_script(src.text, src.name, start_mode);
 }
 
-void run_script(const Script& script, DemoState& state, const ScreenshotFn& on_screenshot) {
+void run_script(const Script& script, DemoState& state, const ScreenshotFn& on_screenshot,
+                double time_limit_s) {
   // All the time it needs, and every step taken at once: the final state of the scene.
   Player player(script);
+  if (time_limit_s > 0) player.set_time_limit(time_limit_s);
   while (!player.finished(state)) {
     player.run(state, std::numeric_limits<long long>::max(), on_screenshot);
     if (player.paused_at_step()) player.skip(state);

@@ -43,7 +43,10 @@ Script load_script(const std::string& path, Mode start_mode);
 // animation runs all its ticks (app/scenes/player.h plays one over time). on_screenshot is called
 // for each screenshot line with the state as it is at that line; a screenshot line with no callback
 // is an error, since its image would be lost.
+// With time_limit_s > 0 a script still running after that many seconds (of the clock, checked
+// between lines and between the ticks of an animation) stops with a ScriptError at its line.
 using ScreenshotFn = std::function<void(const DemoState&, const std::string& path)>;
-void run_script(const Script& script, DemoState& state, const ScreenshotFn& on_screenshot);
+void run_script(const Script& script, DemoState& state, const ScreenshotFn& on_screenshot,
+                double time_limit_s = 0);
 
 }  // namespace gd

@@ -26,6 +26,22 @@ bool parse_seconds(const std::string& s, double& out) {
   return end == s.c_str() + s.size() && std::isfinite(out);
 }
 
+}  // namespace
+
+std::string parse_size(const std::string& v, int& width, int& height) {
+  const size_t x = v.find('x');
+  int w = 0, h = 0;
+  if (x == std::string::npos || !parse_side(v.substr(0, x), w) || !parse_side(v.substr(x + 1), h))
+    return "'" + v + "': expected WIDTHxHEIGHT, e.g. 1280x720";
+  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
+    return "'" + v + "': each side must be from 1 to " + std::to_string(kMaxImageSide) + " pixels";
+  width = w;
+  height = h;
+  return {};
+}
+
+namespace {
+
 CliResult fail(std::string e) { return {std::nullopt, std::move(e)}; }
 
 // The options of --record; "" when fine, else the error.
@@ -61,6 +77,7 @@ Usage:
   gimbal-demo [--model FILE] [--script FILE]                 open the viewer window
   gimbal-demo --headless --out FILE.png [--backend B] [--size WxH] [--model FILE] [--script FILE]
   gimbal-demo --headless --record OUT [--fps N] [--step-hold S] [--size WxH] [--script FILE] ...
+  gimbal-demo --headless --batch LIST [--out-dir DIR] [--print-state] [--print-layout] ...
   gimbal-demo --script FILE --print-state                    run a script, print the state as JSON
   gimbal-demo [--headless] --print-layout [--size WxH] [--script FILE]   print the layout as JSON
 
@@ -73,6 +90,15 @@ Options:
                      take their time, the final state holds 2 s
   --fps N            --record: frames a second, 1 to 240 [30]
   --step-hold S      --record: seconds each `step` of the script holds, 0 to 60 [1.5]
+  --batch LIST       headless: render many scripts in one process, each from the default
+                     state, as one-shot renders do. LIST is a folder (every *.txt in name order,
+                     to DIR/NAME.png), a list file with lines `SCRIPT OUT.png [WxH] [--model
+                     FILE]` (# comments; relative paths from the list's folder, OUT from
+                     --out-dir when given), or - (that list on standard input). A failing
+                     script prints FILE:LINE: problem and the batch goes on; the last line is
+                     `N rendered, M failed`; exit 0 only if none failed
+  --out-dir DIR      --batch: the folder for the images (made if missing)
+  --time-limit S     --batch: seconds one script may run before it fails [60]
   --backend B        headless context: auto (EGL, then OSMesa), egl or osmesa [auto]
   --size WxH         image or window size in pixels, 1 to 8192 each [1280x720]
   --model FILE       a glTF 2.0 model (.gltf or .glb) instead of the bundled aircraft
@@ -80,8 +106,10 @@ Options:
   --scene N          instead of --script: bundled lecture scene N, as the number key N plays
                      it in the window (headless and --print-state: its final state)
   --print-state      run --script without any GL context and print one JSON object
+                     (--batch: write it to NAME.json beside each NAME.png)
   --print-layout     run --script (if any) and print where everything goes at --size, as JSON:
-                     panels and items, pixel rectangles [left, top, right, bottom]
+                     panels and items, pixel rectangles [left, top, right, bottom] (--batch:
+                     to NAME.json; with --print-state too, {"state": ..., "layout": ...})
   --commands         list the script commands, one a line: name, arguments, what it does
   --version          print the version
   -h, --help         print this help
@@ -126,16 +154,7 @@ CliResult parse_cli(const std::vector<std::string>& args) {
     } else if (a == "--size") {
       std::string v;
       if (!value(v)) return fail("--size needs a value like 1280x720");
-      const size_t x = v.find('x');
-      int w = 0, h = 0;
-      if (x == std::string::npos || !parse_side(v.substr(0, x), w) ||
-          !parse_side(v.substr(x + 1), h))
-        return fail("--size '" + v + "': expected WIDTHxHEIGHT, e.g. 1280x720");
-      if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
-        return fail("--size '" + v + "': each side must be from 1 to " +
-                    std::to_string(kMaxImageSide) + " pixels");
-      o.width = w;
-      o.height = h;
+      if (std::string e = parse_size(v, o.width, o.height); !e.empty()) return fail("--size " + e);
       o.size_given = true;
     } else if (a == "--model") {
       if (!value(o.model)) return fail("--model needs a file name");
@@ -149,6 +168,18 @@ CliResult parse_cli(const std::vector<std::string>& args) {
                     std::to_string(kMaxSceneNumber));
     } else if (a == "--out") {
       if (!value(o.out)) return fail("--out needs a file name");
+    } else if (a == "--batch") {
+      if (!value(o.batch)) return fail("--batch needs a folder of scripts, a list file or -");
+    } else if (a == "--out-dir") {
+      if (!value(o.out_dir)) return fail("--out-dir needs a folder");
+    } else if (a == "--time-limit") {
+      std::string v;
+      if (!value(v)) return fail("--time-limit needs seconds");
+      if (!parse_seconds(v, o.time_limit) || o.time_limit <= 0 ||
+          o.time_limit > kMaxTimeLimitSeconds)
+        return fail("--time-limit '" + v + "': expected seconds above 0, up to " +
+                    std::to_string(static_cast<int>(kMaxTimeLimitSeconds)));
+      o.time_limit_given = true;
     } else if (a == "--record" || a == "--fps" || a == "--step-hold") {
       if (std::string e = parse_record_option(a, args, i, o); !e.empty()) return fail(e);
     } else {
@@ -157,6 +188,16 @@ CliResult parse_cli(const std::vector<std::string>& args) {
   }
   if (o.help || o.version || o.commands || o.key_table) return {o, {}};
   if (o.scene && !o.script.empty()) return fail("--scene and --script do not go together");
+  if (!o.batch.empty()) {
+    if (!o.headless) return fail("--batch is for --headless");
+    if (!o.script.empty() || o.scene || !o.out.empty() || !o.record.empty())
+      return fail(
+          "--batch takes its scripts and images from the list: no --script, --scene, "
+          "--out or --record");
+    return {o, {}};
+  }
+  if (!o.out_dir.empty()) return fail("--out-dir is for --batch");
+  if (o.time_limit_given) return fail("--time-limit is for --batch");
   if (o.print_state && o.script.empty() && !o.scene)
     return fail("--print-state needs --script FILE (or --scene N)");
   if (o.print_state && o.headless) return fail("--print-state and --headless do not go together");

@@ -28,12 +28,21 @@ struct Options {
   double step_hold = 1.5;  // --record: seconds each `step` of the script holds
   bool fps_given = false;
   bool step_hold_given = false;
+  std::string batch;    // headless: a folder of scripts, a list file, or "-" (the list on stdin)
+  std::string out_dir;  // --batch: where the images go
+  double time_limit = 60.0;  // --batch: seconds one script may run before it counts as failed
+  bool time_limit_given = false;
 };
 
 constexpr int kMaxImageSide = 8192;
 constexpr int kMaxSceneNumber = 999;
 constexpr int kMaxRecordFps = 240;
 constexpr double kMaxStepHoldSeconds = 60.0;
+constexpr double kMaxTimeLimitSeconds = 3600.0;
+
+// "WxH" with each side from 1 to kMaxImageSide: "" and the sides set, else the problem (for the
+// command line and for --batch lists alike), e.g. "'0x5': each side must be from 1 to 8192 pixels".
+std::string parse_size(const std::string& text, int& width, int& height);
 
 struct CliResult {
   std::optional<Options> options;
