@@ -192,6 +192,28 @@ else
 fi
 
 # ---------------------------------------------------------------------------------------------
+# --batch: 60 scripts (the golden scenes, twice) at $ONESHOT in one process, against what each image
+# needs at the least: a steady frame (frame_bench, same size, the default scene) and its PNG.
+section "batch of 60 scripts at $ONESHOT (bench_spawn, one process each run)"
+: >"$TMP/batch60.txt"
+for rep in 1 2; do
+  for f in "$SRC"/tests/golden/scenes/*.txt; do
+    n=$(basename "$f" .txt)
+    args=$(sed -n 's/^# golden-args:[ ]*//p' "$f" | sed "s|@SAMPLES@|$SRC/tests/data/gltf-samples|")
+    echo "$f $n-$rep.png $ONESHOT $args" >>"$TMP/batch60.txt"
+  done
+done
+BATCH_COUNT=$(wc -l <"$TMP/batch60.txt")
+bcmds=()
+for b in $backends; do
+  bcmds+=("batch-$b=$DEMO --headless --backend $b --batch $TMP/batch60.txt --out-dir $TMP/batch-$b")
+done
+: >"$TMP/batch_spawn.txt"
+if [[ ${#bcmds[@]} -gt 0 ]]; then
+  "$BENCH/bench_spawn" --reps 3 --warmup 1 "${bcmds[@]}" | tee "$TMP/batch_spawn.txt"
+fi
+
+# ---------------------------------------------------------------------------------------------
 section "golden suite (ctest -L golden -j2, $GOLDEN_REPS runs)"
 golden_times=()
 golden_cpu=()
@@ -360,9 +382,25 @@ echo
 GOLDEN_MED=$(printf '%s\n' "${golden_times[@]}" | sort -n | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}')
 GOLDEN_CPU_MED=$(printf '%s\n' "${golden_cpu[@]}" | sort -n | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}')
 echo "5. Golden suite: ctest -L golden -j2, $golden_tests tests, median of $GOLDEN_REPS runs ($(IFS=,; echo "${golden_times[*]}") s)"
-printf '   %.2f s wall   target < 10 s on 2 cores: %s\n' "$GOLDEN_MED" "$(verdict "$GOLDEN_MED" "<" 10)"
+printf '   %.2f s wall   target <= 4 s on 2 cores: %s\n' "$GOLDEN_MED" "$(verdict "$GOLDEN_MED" "<=" 4)"
 printf '   %.2f s CPU (user + system, all processes): %.2f s of work per core; wall above that is waiting for a core\n' \
   "$GOLDEN_CPU_MED" "$(awk -v c="$GOLDEN_CPU_MED" -v n="$NPROC" 'BEGIN {print c / (n < 2 ? n : 2)}')"
+echo "   batch (--batch, $BATCH_COUNT scripts at $ONESHOT, one process, median of 3): per image against a steady frame of"
+echo "   the default scene + its write_png (frame_bench, same run); the scripts' own work (drift, repeats) is inside"
+for b in $backends; do
+  bt=$(spawn_field "$TMP/batch_spawn.txt" "batch-$b" 2)
+  fr=$(awk -v b="$b" -v s="$ONESHOT" '$1 == "@frame" && $2 == b && $3 == s && $4 == "default" {print $5; exit}' "$TMP/frame.txt")
+  png=$(awk -v b="$b" -v s="$ONESHOT" '$1 == "@phase" && $2 == b && $3 == s {for (i = 4; i <= NF; ++i) if ($i ~ /^png=/) {split(substr($i, 5), v, "/"); print v[1]}}' "$TMP/frame.txt")
+  if [[ -z $bt || -z $fr || -z $png ]]; then
+    echo "   $b: no figures (batch '$bt', frame '$fr', png '$png')"
+    continue
+  fi
+  per=$(awk -v t="$bt" -v n="$BATCH_COUNT" 'BEGIN {printf "%.1f", t / n}')
+  base=$(awk -v a="$fr" -v p="$png" 'BEGIN {printf "%.1f", a + p}')
+  r=$(div "$per" "$base")
+  printf '   %-7s %.0f ms in all, %s ms an image; frame %s + PNG %s = %s ms; ratio %s  target <= 1.3x: %s\n' \
+    "$b" "$bt" "$per" "$fr" "$png" "$base" "$r" "$(verdict "$r" "<=" 1.3)"
+done
 echo
 echo "6. Accumulation, per step (Google Benchmark, median of 5; 'Step' = rotate(dq, frame), 'Axis' = rotate(axis, degrees, frame))"
 printf '   %-24s %-7s %-20s %10s %10s\n' benchmark frame setting "real ns" "CPU ns"

@@ -79,7 +79,8 @@ add_test(NAME window.record
                  ${CMAKE_CURRENT_BINARY_DIR}/record)
 set_tests_properties(window.record PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS window)
 
-# Three minutes of random keys in the real window (GIMBAL_SOAK_SECONDS=40 for a quick local run).
+# Three minutes of random keys in the real window in CI (GIMBAL_TEST_FULL=1, which .ci/run sets);
+# 40 s, with the same checks, in a plain ctest run (soak.sh).
 # Under the sanitizers it runs 40 s (the least it may), for what ASan and UBSan find; resident memory is not
 # compared there, since ASan's quarantine holds freed memory on purpose.
 set(soak_seconds 180)

@@ -10,14 +10,17 @@
 #
 #   soak.sh DEMO COMPARE WORKDIR START_SCRIPT SCENE_NUMBER SCENE_FILE SECONDS TOLERANCE MAX_SHARE MAX_MEAN
 #
-# GIMBAL_SOAK_SECONDS overrides SECONDS (local runs: 40; the long run: 1800, see
-# tests/window/README.md); GIMBAL_SOAK_SEED repeats a run's key sequence (it prints its seed);
+# SECONDS is CI's length: .ci/run sets GIMBAL_TEST_FULL=1. Without it (the README's test command)
+# the soak runs 40 s, the shortest that still compares memory from 30 s on, with the same checks.
+# GIMBAL_SOAK_SECONDS overrides both (the long run: 1800, see tests/window/README.md); GIMBAL_SOAK_SEED repeats a run's key sequence (it prints its seed);
 # GIMBAL_SOAK_NO_MEMORY_CHECK=REASON reports the memory figures without judging them (the
 # sanitizer build).
 set -u
 demo=$(realpath -m "$1") compare=$(realpath -m "$2") work=$(realpath -m "$3")
 start=$(realpath -m "$4") scene_number=$5 scene_file=$(realpath -m "$6")
-seconds=${GIMBAL_SOAK_SECONDS:-$7} tolerance=$8 max_share=$9 max_mean=${10}
+seconds=$7 tolerance=$8 max_share=$9 max_mean=${10}
+[ "${GIMBAL_TEST_FULL:-0}" = 1 ] || [ "$seconds" -le 40 ] || seconds=40
+seconds=${GIMBAL_SOAK_SECONDS:-$seconds}
 . "$(dirname "$0")/lib.sh"
 need Xvfb xdotool
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || fail "cannot make $work"
