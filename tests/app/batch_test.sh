@@ -104,6 +104,7 @@ rc=$?
 [ $(( $(date +%s) - start )) -lt 30 ] || fail "refusing the big lists took over 30 s"
 
 # 6. A script that would run for hours: stopped at its line by --time-limit, the next one renders.
+# One `repeat` line alone is 10^8 products (seconds): the limit stops it inside the line, too.
 { echo 'mode quaternion'; for _ in $(seq 1000); do echo 'repeat 100000000 rotate y 1'; done; } \
   >"$work/loops.txt"
 printf 'loops.txt loops.png 16x16\nscenes/b_lock.txt after.png 16x16\n' >"$work/loop_list.txt"
@@ -112,11 +113,11 @@ out=$(timeout 120 "$demo" --headless --batch "$work/loop_list.txt" --out-dir "$w
   --time-limit 1 2>"$work/err")
 rc=$?
 [ $rc -eq 1 ] && [ "$(echo "$out" | tail -n 1)" = "1 rendered, 1 failed" ] &&
-  grep -q "^$work/loops.txt:[0-9]*: still running after 1 s, the time limit for one script (--time-limit)$" \
+  grep -q "^$work/loops.txt:2: still running after 1 s, the time limit for one script (--time-limit)$" \
     "$work/err" && [ -s "$work/out5/after.png" ] && [ ! -e "$work/out5/loops.png" ] &&
   ok "a looping script stopped, the batch went on" ||
   fail "looping script: exit $rc, '$out', $(cat "$work/err")"
-[ $(( $(date +%s) - start )) -lt 60 ] || fail "the time limit did not stop the script in time"
+[ $(( $(date +%s) - start )) -lt 30 ] || fail "the time limit did not stop the script in time"
 
 [ -z "$(find "$work" -name '*.tmp-*')" ] || fail "temporary files left: $(find "$work" -name '*.tmp-*')"
 [ $fails -eq 0 ] && echo "all batch cases passed" || echo "$fails batch case(s) failed"

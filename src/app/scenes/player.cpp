@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "app/scenes/animation.h"
+#include "app/state/motion.h"
 #include "app/state/plot_history.h"
 
 namespace gd {
@@ -31,6 +32,18 @@ void Player::check_time() const {
 }
 
 bool Player::run(DemoState& s, long long ticks, const ScreenshotFn& shot) {
+  // With a time limit, a long `repeat` line is stopped inside too (app/state/motion.h).
+  struct Guard {
+    LongWorkCheck previous;
+    bool set = false;
+    ~Guard() {
+      if (set) set_long_work_check(std::move(previous));
+    }
+  } guard;
+  if (limit_s_ > 0) {
+    guard.previous = set_long_work_check([this] { check_time(); });
+    guard.set = true;
+  }
   bool changed = false;
   for (;;) {
     check_time();

@@ -1,10 +1,26 @@
 #include "app/state/motion.h"
 
+#include <utility>
+
 #include "core/angles.h"
 #include "core/axis_angle.h"
 #include "core/euler_continuity.h"
 
 namespace gd {
+
+namespace {
+thread_local LongWorkCheck long_work_check;
+constexpr std::uint64_t kProductsBetweenChecks = 65536;
+inline void poll(std::uint64_t n) {
+  if (n % kProductsBetweenChecks == kProductsBetweenChecks - 1 && long_work_check)
+    long_work_check();
+}
+}  // namespace
+
+LongWorkCheck set_long_work_check(LongWorkCheck check) {
+  std::swap(check, long_work_check);
+  return check;
+}
 
 void rotate_models(DemoState& s, Axis axis, double degrees, Frame frame, std::uint64_t times) {
   const glm::quat dq = axis_quat(axis, degrees);
@@ -12,6 +28,7 @@ void rotate_models(DemoState& s, Axis axis, double degrees, Frame frame, std::ui
   for (std::uint64_t n = 0; n < times; ++n) {
     s.quat.rotate(dq, frame);
     s.matrix.rotate(dr, frame);
+    poll(n);
   }
 }
 
@@ -24,6 +41,7 @@ void rotate_models(DemoState& s, const glm::dvec3& axis, double degrees, Frame f
   for (std::uint64_t n = 0; n < times; ++n) {
     s.quat.rotate(dq, frame);
     s.matrix.rotate(dr, frame);
+    poll(n);
   }
 }
 

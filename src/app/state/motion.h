@@ -2,6 +2,8 @@
 // turns, the nose trail, and the split view's stack that follows the quaternion.
 #pragma once
 
+#include <functional>
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -11,6 +13,12 @@
 namespace gd {
 
 // Both stores take every rotation, so that switching between them compares like with like.
+// Polled between blocks of 65,536 products while a long `repeat` runs (up to 10^8 products, many
+// seconds): it may throw to stop the work (a batch's time limit, app/scenes/player.cpp). One per
+// thread; empty: nothing is polled. Returns the one it replaces.
+using LongWorkCheck = std::function<void()>;
+LongWorkCheck set_long_work_check(LongWorkCheck check);
+
 void rotate_models(DemoState& s, Axis axis, double degrees, Frame frame, std::uint64_t times);
 // The same about any unit axis.
 void rotate_models(DemoState& s, const glm::dvec3& axis, double degrees, Frame frame,
