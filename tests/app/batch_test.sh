@@ -37,6 +37,17 @@ err=$("$demo" --headless --batch "$work/scenes" 2>&1 >/dev/null)
 [ "$err" = "gimbal-demo: $work/scenes: a folder of scripts needs --out-dir DIR for its images" ] &&
   ok "folder without --out-dir" || fail "folder without --out-dir: '$err'"
 
+# --print-layout with --print-state: one object, its layout the one-shot --print-layout's.
+out=$("$demo" --headless --size 320x180 --batch "$work/scenes" --out-dir "$work/out_pl" \
+  --print-state --print-layout 2>&1)
+"$demo" --print-layout --size 320x180 --script "$work/scenes/b_lock.txt" >"$work/layout.json"
+python3 - "$work/out_pl/b_lock.json" "$work/layout.json" <<'PY' && ok "state + layout JSON" ||
+import json, sys
+both, alone = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+sys.exit(0 if both["layout"] == alone and both["state"]["angles_deg"] == [30, 90, 0] else 1)
+PY
+  fail "--print-state --print-layout: $out; $(head -c 300 "$work/out_pl/b_lock.json")"
+
 # 2. A list with bad lines among good ones: one line each, the good ones render, exit 1.
 printf 'euler 10 20 30\nfrobnicate\n' >"$work/bad_line.txt"
 cat >"$work/list.txt" <<LIST

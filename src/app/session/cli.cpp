@@ -92,7 +92,7 @@ Options:
   --step-hold S      --record: seconds each `step` of the script holds, 0 to 60 [1.5]
   --batch LIST       headless: render many scripts in one process, each from the default
                      state, as one-shot renders do. LIST is a folder (every *.txt in name order,
-                     to DIR/NAME.png), a list file with lines `SCRIPT OUT.png [WxH] [--model
+                     to --out-dir DIR as NAME.png), a list file of `SCRIPT OUT.png [WxH] [--model
                      FILE]` (# comments; relative paths from the list's folder, OUT from
                      --out-dir when given), or - (that list on standard input). A failing
                      script prints FILE:LINE: problem and the batch goes on; the last line is
