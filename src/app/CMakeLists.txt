@@ -24,6 +24,7 @@ add_library(gimbal_app STATIC
   scenes/script.cpp
   scenes/script_source.cpp
   # screen/: state -> what a frame shows: layout, HUD, plots, 3D stage
+  screen/claims.cpp
   screen/frame_builder.cpp
   screen/hud.cpp
   screen/hud_text.cpp

@@ -199,11 +199,18 @@ class Viewer {
     if (const std::string note = target_.take_note(); !note.empty()) show(note, false);
     overlay_.status = {status, message_};
     if (status.empty() && message_.empty()) overlay_.status.clear();
-    target_.draw(session_.state(), overlay_);
     if (recorder_.active()) {
+      // A recording leaves out the viewer's own lines, as a screenshot does: the frame is drawn
+      // without them and read back, then drawn again with them for the window.
+      Overlay recorded = overlay_;
+      recorded.status.clear();
+      target_.draw(session_.state(), recorded);
       const std::string m =
           recorder_.frame(target_.width(), target_.height(), target_.read_frame(), glfwGetTime());
+      if (!overlay_.status.empty()) target_.draw(session_.state(), overlay_);
       if (!m.empty()) show(m, true);
+    } else {
+      target_.draw(session_.state(), overlay_);
     }
     target_.present();
     dirty_ = false;

@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <random>
 
 #include "app/scenes/animation.h"
+#include "app/scenes/lecture_scenes.h"
 #include "app/scenes/script.h"
 #include "app/screen/frame_builder.h"
 #include "app/screen/hud.h"
@@ -15,11 +17,14 @@
 #include "app/screen/plot_panel.h"
 #include "app/session/session.h"
 #include "app/state/plot_history.h"
+#include "app/verbs/keymap.h"
 #include "core/angles.h"
 #include "core/rate_map.h"
 
 namespace gd {
 namespace {
+
+Input key_input(Key k) { return *map_key(k, Mods{}, KeyEvent::Press); }
 
 DemoState run(const std::string& text, DemoState s = {}) {
   run_script(parse_script(text, "t.txt", s.mode), s, nullptr);
@@ -398,16 +403,53 @@ TEST(Hud, TheGainShowsBesideTheLockBarWhileAPlotShows) {
   EXPECT_NE(std::find(at_lock.begin(), at_lock.end(), "gain: none at lock"), at_lock.end());
 }
 
-TEST(Session, APlotScrollsWhileItHasMotionToShowThenRests) {
+// The history moves on only with scene time: a key's jump, then the viewer's idle time, leave the
+// chart as it was (no frames needed, the same samples, the same clock).
+TEST(Session, APlotHoldsStillWhileNothingMoves) {
   Session session;
   EXPECT_EQ(session.handle(*parse_line("plot rates").command()).note, "plot: rates");
   EXPECT_FALSE(session.needs_time());  // nothing moved yet: no frames needed
   session.handle(*parse_line("nudge x 5").command());
+  EXPECT_FALSE(session.needs_time());
+  const PlotHistory before = session.state().history;
+  session.advance(2 * kPlotTicks, nullptr);
+  EXPECT_EQ(session.state().history.now, before.now);
+  EXPECT_EQ(session.state().history.samples.size(), before.samples.size());
+  // An animation is scene time: it moves the history on, and then it rests again.
+  session.handle(*parse_line("spin axis 1 0 0 30 1").command());
   EXPECT_TRUE(session.needs_time());
-  const long long before = session.state().history.now;
-  session.advance(kPlotTicks, nullptr);
-  EXPECT_EQ(session.state().history.now, before + kPlotTicks);
-  EXPECT_FALSE(session.needs_time());  // only flat lines left
+  session.advance(kTicksPerSecond, nullptr);
+  EXPECT_EQ(session.state().history.now, before.now + kTicksPerSecond);
+  EXPECT_FALSE(session.needs_time());
+}
+
+// Scene 6 stopped at its rates peak (step 4): a minute of the viewer's time later the peak and
+// the chart's scale are where they were.
+TEST(Session, SceneSixPeakIsStillThereAMinuteLater) {
+  Session session(list_scenes(GIMBAL_SCENES_DIR));
+  session.handle(key_input(Key::Num6));
+  for (int presses = 0; presses < 10; ++presses) {
+    session.advance(std::numeric_limits<long long>::max() / 4, nullptr);
+    if (session.status().find("step 4/") != std::string::npos) break;
+    session.handle(key_input(Key::Space));
+  }
+  ASSERT_NE(session.status().find("step 4/"), std::string::npos) << session.status();
+  const auto peak = [&] {
+    double most = 0;
+    for (const PlotSample& x : session.state().history.samples)
+      if (x.joined)
+        for (int k = 0; k < 3; ++k) most = std::max(most, std::fabs(x.rates[k]));
+    return most;
+  };
+  const double at_step = peak();
+  EXPECT_GT(at_step, 300.0);  // "outer and inner peaked near 375 deg/s"
+  const auto samples = session.state().history.samples.size();
+  const long long now = session.state().history.now;
+  EXPECT_FALSE(session.needs_time());
+  for (int second = 0; second < 60; ++second) session.advance(kTicksPerSecond, nullptr);
+  EXPECT_EQ(peak(), at_step);
+  EXPECT_EQ(session.state().history.samples.size(), samples);
+  EXPECT_EQ(session.state().history.now, now);
 }
 
 }  // namespace

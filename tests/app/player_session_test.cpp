@@ -152,6 +152,36 @@ TEST(Session, TogglesSayWhatChangedAndWhereItApplies) {
   EXPECT_TRUE(session.state().blank);
 }
 
+// A presenter's blank: while black, any key only brings the picture back. PgDn then does not
+// move on (the audience has not seen the step), H shows no help, W turns nothing; B toggles.
+TEST(Session, WhileBlankedAnyKeyOnlyUnblanks) {
+  Session session;
+  session.play(script("caption one\nstep\ncaption two\nstep\n"));
+  session.advance(0, nullptr);
+  ASSERT_EQ(session.status(), "script s.txt | step 1/2: Space for the next");
+  const DemoState before = session.state();
+  for (Key k :
+       {Key::PageDown, Key::Space, Key::H, Key::W, Key::M, Key::B, Key::Period, Key::Escape}) {
+    ASSERT_TRUE(session.handle(key(Key::B)).changed);
+    ASSERT_TRUE(session.state().blank);
+    const Session::Result r = session.handle(key(k));
+    EXPECT_TRUE(r.changed);
+    EXPECT_FALSE(r.quit);
+    EXPECT_TRUE(r.screenshot.empty());
+    EXPECT_FALSE(session.state().blank) << static_cast<int>(k);
+    session.advance(1000, nullptr);
+    EXPECT_EQ(session.status(), "script s.txt | step 1/2: Space for the next");
+    EXPECT_EQ(session.state().caption, before.caption);
+    EXPECT_EQ(session.state().angles, before.angles);
+    EXPECT_EQ(session.state().mode, before.mode);
+    EXPECT_EQ(session.state().help, before.help);
+  }
+  // Not blanked, PgDn goes on as before.
+  session.handle(key(Key::PageDown));
+  session.advance(1000, nullptr);
+  EXPECT_EQ(session.status(), "script s.txt | step 2/2: Space for the next");
+}
+
 class SessionScenes : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -82,6 +82,56 @@ TEST(Script, ResetKeepsSwitches) {
   EXPECT_NEAR(s.quat.q().w, 1.0f, 0.0f);
 }
 
+// Messages that help: a typing slip gets the nearest verbs that work in the mode at hand; a verb
+// refused in this mode is told only of verbs that work in it (from the rows); the README's and the
+// lecture's words are accepted: frame world|body, 90 with a degree sign.
+TEST(Script, MessagesSuggestWhatWorksHere) {
+  EXPECT_EQ(error_of("mode quaternion\nrotat y 10\n"),
+            "scene.txt:2: unknown command 'rotat' (did you mean 'rotate'?)");
+  EXPECT_EQ(error_of("mode matrix\nroatte y 10\n"),
+            "scene.txt:2: unknown command 'roatte' (did you mean 'rotate'?)");
+  EXPECT_EQ(error_of("eulr 0 90 0\n"),
+            "scene.txt:1: unknown command 'eulr' (did you mean 'euler'?)");
+  // 'cturn' is one edit from 'cturm' but works only in complex mode: not offered in euler mode.
+  EXPECT_EQ(error_of("mode complex\ncturm 90\n"),
+            "scene.txt:2: unknown command 'cturm' (did you mean 'cturn'?)");
+  EXPECT_EQ(error_of("cturm 90\n"), "scene.txt:1: unknown command 'cturm' (did you mean 'turn'?)");
+  // Far from every verb: the whole table.
+  EXPECT_NE(error_of("frobnicate\n").find("unknown command 'frobnicate' (known: "),
+            std::string::npos);
+  // Refused in complex mode: 'turn' and 'euler' do not work there either, so only the mode.
+  EXPECT_EQ(error_of("mode complex\nrotate x 10\n"),
+            "scene.txt:2: 'rotate' accumulates in quaternion and matrix modes; the mode here is "
+            "complex (use 'mode quaternion' first)");
+  EXPECT_EQ(error_of("mode complex\nturn outer 10\n"),
+            "scene.txt:2: 'turn' sets the gimbal stack, which exists in euler mode; the mode here "
+            "is complex (use 'mode euler' first)");
+  // Every refusal's hint names only verbs that work in the mode it was refused in.
+  for (const Verb* v : verb_table())
+    for (Mode m : {Mode::Euler, Mode::Quaternion, Mode::Matrix, Mode::Split, Mode::Complex}) {
+      Command c;
+      c.verb = v;
+      const std::string p = mode_problem(c, m);
+      if (p.empty()) continue;
+      const std::string hint = p.substr(p.rfind(" (use ") + 6);
+      for (size_t at = hint.find('\''); at != std::string::npos; at = hint.find('\'', at)) {
+        const size_t end = hint.find('\'', at + 1);
+        const std::string named = hint.substr(at + 1, end - at - 1);
+        const Verb* alt = find_verb(named.substr(0, named.find(' ')));
+        ASSERT_TRUE(alt) << p;
+        EXPECT_TRUE(alt->modes & mode_bit(m)) << p;
+        at = end + 1;
+      }
+    }
+  // frame world|body, and angles with a degree sign.
+  EXPECT_EQ(run("mode quaternion\nframe body\n").frame, Frame::Local);
+  EXPECT_EQ(run("mode quaternion\nframe local\nframe world\n").frame, Frame::Global);
+  EXPECT_EQ(run("euler 0 90\xc2\xb0 0\n").angles, EulerAngles(0.0, 90.0, 0.0));
+  EXPECT_EQ(run("turn outer -30\xc2\xb0\n").angles, EulerAngles(-30.0, 0.0, 0.0));
+  EXPECT_NE(error_of("euler 0 \xc2\xb0 0\n").find("bad angle '\xc2\xb0'"), std::string::npos);
+  EXPECT_NE(error_of("euler 0 90\xc2\xb0\xc2\xb0 0\n").find("bad angle"), std::string::npos);
+}
+
 TEST(Script, ErrorsNameFileLineAndProblem) {
   // The known list is the verb table, in its order.
   std::string known;
@@ -102,7 +152,10 @@ TEST(Script, ErrorsNameFileLineAndProblem) {
             "is matrix (use 'mode euler' first)");
   EXPECT_NE(error_of("order XYW\n").find("scene.txt:1: bad order 'XYW'"), std::string::npos);
   EXPECT_NE(error_of("mode quaternions\n").find("scene.txt:1: bad mode"), std::string::npos);
-  EXPECT_NE(error_of("frame world\n").find("scene.txt:1: bad frame"), std::string::npos);
+  EXPECT_NE(error_of("frame sideways\n")
+                .find("scene.txt:1: bad frame 'sideways': expected global or local, world or "
+                      "body (or toggle)"),
+            std::string::npos);
   EXPECT_NE(error_of("turn side 3\n").find("bad gimbal 'side'"), std::string::npos);
   EXPECT_NE(error_of("mode matrix\nrotate w 3\n").find("scene.txt:2: bad axis 'w'"),
             std::string::npos);

@@ -27,7 +27,7 @@ Script parse_script(const std::string& text, const std::string& name, Mode start
     const std::string where = name + ":" + std::to_string(number) + ": ";
     if (line.find('\0') != std::string::npos)
       throw ScriptError(where + "not a text file (NUL byte)");
-    ParsedLine r = parse_line(line);
+    ParsedLine r = parse_line(line, mode);
     if (!r.error.empty()) throw ScriptError(where + r.error);
     if (const Command* c = r.command()) {
       if (const std::string p = mode_problem(*c, mode); !p.empty()) throw ScriptError(where + p);

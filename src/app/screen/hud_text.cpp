@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "app/screen/claims.h"
 #include "app/screen/hud.h"
 #include "app/screen/palette.h"
 #include "core/axis_angle.h"
@@ -44,9 +45,7 @@ std::string lock_bar(double measure) {
          std::string(static_cast<size_t>(10 - filled), '.') + "]";
 }
 
-std::string vec(const glm::vec3& v) {
-  return "(" + fmt("%.2f", v.x) + ", " + fmt("%.2f", v.y) + ", " + fmt("%.2f", v.z) + ")";
-}
+std::string vec(const glm::vec3& v) { return direction_text(v); }
 
 void add_quaternion_lines(HudBlock& b, const glm::quat& q, const char* indent) {
   add(b, std::string(indent) + "w=" + fmt("%.3f", q.w) + " x=" + fmt("%.3f", q.x));
@@ -76,13 +75,11 @@ void add_angles(HudBlock& b, const DemoState& s, bool compact) {
 // The most gimbal rate a 1 deg/s turn of the body can need here (core/rate_map.h).
 void add_gain(HudBlock& b, const DemoState& s, bool compact, bool near) {
   const glm::vec4 colour = near ? palette::kLock : palette::kText;
-  const std::optional<glm::dmat3> map = rate_map(s.order, s.angles);
-  if (!map) {
-    add_wrapped(b, compact ? "gain: none at lock" : "gain: none at lock, no rates reach every turn",
-                colour);
+  if (const auto none = no_gain_claim(s.order, s.angles, compact)) {
+    add_wrapped(b, *none, colour);
     return;
   }
-  const double gain = rate_gain(*map);
+  const double gain = rate_gain(*rate_map(s.order, s.angles));
   add(b, "gain x " + fmt(gain < 100.0 ? "%.2f" : "%.0f", gain), colour);
   if (!compact) add(b, "  gimbal \xc2\xb0/s per 1\xc2\xb0/s turn", palette::kDim);
 }
@@ -106,19 +103,7 @@ void add_lock(HudBlock& b, const DemoState& s, bool compact) {
   add(b, "lock " + fmt("%.3f", lock.measure) + " " + lock_bar(lock.measure),
       lock.near ? palette::kLock : palette::kText);
   if (s.plot != PlotKind::Off) add_gain(b, s, compact, lock.near);
-  if (!lock.near) return;
-  const std::string axes =
-      std::string("outer ") + axis_letter(o.axes[0]) + " and inner " + axis_letter(o.axes[2]);
-  if (lock.locked)
-    add_wrapped(b,
-                "LOCKED: " + axes + " are parallel" +
-                    (compact ? "" : "; no gimbal turns about " + vec(lock.lost)),
-                palette::kLock);
-  else
-    add_wrapped(b,
-                "near lock: " + axes + " almost parallel" +
-                    (compact ? "" : "; weakest turn about " + vec(lock.lost)),
-                palette::kLock);
+  if (const auto claim = lock_claim(o, s.angles, compact)) add_wrapped(b, *claim, palette::kLock);
 }
 
 void add_axis_angle(HudBlock& b, const DemoState& s, Mode shown) {
@@ -258,7 +243,9 @@ HudBlock hud_vector(const DemoState& s, float size_px) {
   q_lines("q  ", st.q, palette::kText);
   q_lines("v  ", st.pure, palette::kText);
   q_lines("qv ", st.qv, palette::kDim);
-  add(b, "   w != 0: not a vector", palette::kDim);
+  // Under the qv rows, in their column (three characters in).
+  for (const std::string& line : wrap_words(qv_note(st.qv), kHudColumns - 3, "  "))
+    add(b, "   " + line, palette::kDim);
   q_lines("v' ", st.result, palette::kTrailModel);
   return b;
 }

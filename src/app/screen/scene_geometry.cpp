@@ -94,9 +94,11 @@ void add_rings(FrameData& f, const DemoState& s) {
     f.items.push_back(ball(glm::mat4(1.0f), side * a0 * (kRingRadius[0] + 0.28f), 0.05f,
                            dim(palette::axis(o.axes[0]), 0.8f)));
   if (lock.near) {
-    // The direction no gimbal can turn about, shown as a yellow arrow both ways.
+    // The direction no gimbal can turn about: a yellow line through the centre, its one head
+    // and its label on the side of LockInfo::lost, the direction the HUD prints.
     add_arrow(f, glm::mat4(1.0f), lock.lost, 1.35f, 0.016f, palette::kLock);
-    add_arrow(f, glm::mat4(1.0f), -lock.lost, 1.35f, 0.016f, palette::kLock);
+    f.items.push_back(
+        rod(glm::mat4(1.0f), -lock.lost, 0.0f, 1.35f - 0.12f, 0.016f, palette::kLock));
     f.labels.push_back({lock.lost * 1.45f, "lost", palette::kLock, 0.0f});
   }
 }

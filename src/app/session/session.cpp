@@ -127,6 +127,14 @@ Session::Result Session::step_back() {
 }
 
 Session::Result Session::handle(const Input& in) {
+  // A presenter's blank: while the screen is black, any key (B and '.' too) only brings the
+  // picture back, so the audience sees the step it was shown, not one a key moved on to.
+  if (state_.blank) {
+    state_.blank = false;
+    Result r;
+    r.changed = true;
+    return r;
+  }
   if (const DriverAction* a = std::get_if<DriverAction>(&in)) return act(*a);
   return handle(std::get<Command>(in));
 }
@@ -154,23 +162,18 @@ Session::Result Session::handle(const Command& c) {
   return r;
 }
 
-bool Session::needs_time() const { return player_.needs_time(state_) || plot_needs_time(state_); }
+// Only the scene's own time (its waits and animations) moves the plots: while it rests at a step,
+// or nothing moves, the chart and its scale hold still for as long as the lecturer talks.
+bool Session::needs_time() const { return player_.needs_time(state_); }
 
 Session::Result Session::advance(long long ticks, const ScreenshotFn& shot) {
   Result r;
   try {
-    const long long clock = state_.history.now;
     r.changed = player_.run(state_, ticks, shot);
     r.records = player_.take_records();
-    const long long idle = ticks - (state_.history.now - clock);  // ticks the script left
     // At a step the picture is the step's own (the same state the lines gave, by construction).
     if (player_.paused_at_step() && r.changed)
       state_ = at_step_[static_cast<size_t>(player_.steps_done() - 1)];
-    // The time the script did not take passes for a plot that still scrolls.
-    if (idle > 0 && idle <= ticks && plot_needs_time(state_)) {
-      pass_time(state_, idle);
-      r.changed = true;
-    }
   } catch (const ScriptError& e) {
     r.message = e.what();
     player_ = Player();

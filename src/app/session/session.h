@@ -51,8 +51,8 @@ class Session {
   // stops the script and comes back as the message.
   Result advance(long long ticks, const ScreenshotFn& shot);
 
-  // Whether time must pass for the script to go on (animation or wait), or for a plot that
-  // still scrolls: keep drawing frames.
+  // Whether time must pass for the script to go on (animation or wait): keep drawing frames.
+  // Nothing else moves the plots, so a resting chart needs none.
   bool needs_time() const;
 
   // One line on the scene being played, e.g. "scene 2/5 Example 3.1 | step 2/6: Space"; empty

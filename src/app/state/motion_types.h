@@ -41,7 +41,6 @@ struct PlotSample {
 struct PlotHistory {
   long long now = 0;               // ticks of script time since the history started
   std::deque<PlotSample> samples;  // oldest first, tick <= now; about kPlotSeconds of them
-  long long last_change = std::numeric_limits<long long>::min() / 2;  // tick of the last motion
 };
 
 // How `interpolate` moves the current orientation: slerp or nlerp along a quaternion path

@@ -58,9 +58,7 @@ const PlotSample* last(const PlotHistory& h) {
 void tick_history(DemoState& s) {
   PlotHistory& h = s.history;
   ++h.now;
-  const PlotSample x = sample_of(s, last(h), h.now);
-  if (last(h) && !same_state(x, *last(h))) h.last_change = h.now;
-  push(h, x);
+  push(h, sample_of(s, last(h), h.now));
 }
 
 void pass_time(DemoState& s, long long ticks) {
@@ -87,14 +85,9 @@ void note_jump(DemoState& s) {
   // At the same tick as `back`, so it does not join it.
   const PlotSample x = sample_of(s, back, h.now);
   if (back && same_state(x, *back)) return;
-  if (back) h.last_change = h.now;  // the first sample is where the lines start, not a motion
   push(h, x);
 }
 
 void clear_history(DemoState& s) { s.history = PlotHistory{}; }
-
-bool plot_needs_time(const DemoState& s) {
-  return s.plot != PlotKind::Off && s.history.now - s.history.last_change < kPlotTicks;
-}
 
 }  // namespace gd

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -89,7 +90,8 @@ struct Verb {
   bool moves = false;              // changes the orientation: a running animation ends first
   ModeSet modes = kAllModes;
   const char* mode_why = "";       // "accumulates in quaternion and matrix modes"
-  const char* mode_hint = "";      // "use 'mode euler' first"
+  const char* mode_instead = "";   // verbs that do it elsewhere, "turn euler" (hints list those
+                                   // that work in the mode at hand)
   NextModeFn next_mode = nullptr;  // for verbs that change the mode (script checks follow it)
   CheckFn check = nullptr;         // what else the state must allow (e.g. room for one more ghost)
   SaysFn says = nullptr;           // the new setting in words, shown briefly when a key changes it
@@ -97,7 +99,7 @@ struct Verb {
   Verb moving() const;
   Verb checked(CheckFn f) const;
   Verb saying(SaysFn f) const;
-  Verb only_in(ModeSet m, const char* why, const char* hint) const;
+  Verb only_in(ModeSet m, const char* why, const char* instead = "") const;
   Verb changes_mode(NextModeFn f) const;
 };
 Verb state_verb(const char* name, const char* usage, const char* help, Verb::ParseFn parse,
@@ -117,7 +119,7 @@ struct ParsedLine {
   const Command* command() const { return std::get_if<Command>(&what); }
   const DriverAction* action() const { return std::get_if<DriverAction>(&what); }
 };
-ParsedLine parse_line(std::string_view line);
+ParsedLine parse_line(std::string_view line, std::optional<Mode> mode = std::nullopt);
 
 // The mode rule, the one place it is checked: why `c` may not run in `mode`, or "" when it may.
 std::string mode_problem(const Command& c, Mode mode);

@@ -86,10 +86,19 @@ std::string expect_args(const Verb& v, size_t want, const Verb::Words& args) {
 namespace {
 constexpr const char* kBadAngle = "bad angle ";
 constexpr const char* kDegrees = "degrees, a number up to 1e6";
+
+// "90" or "90°": the lecture writes angles with a degree sign.
+std::string_view without_degree_sign(std::string_view w) {
+  constexpr std::string_view kSign = "\xc2\xb0";
+  if (w.size() > kSign.size() && w.substr(w.size() - kSign.size()) == kSign)
+    w.remove_suffix(kSign.size());
+  return w;
+}
+
 }  // namespace
 
 std::string parse_degrees(std::string_view w, double& out) {
-  const auto d = parse_number(w, kMaxDegrees);
+  const auto d = parse_number(without_degree_sign(w), kMaxDegrees);
   if (!d) return kBadAngle + quoted(w) + ": expected " + kDegrees;
   out = *d;
   return {};
@@ -123,7 +132,10 @@ std::string parse_vec3(const Verb::Words& args, size_t first, double limit, cons
 }
 
 std::string parse_angles(const Verb::Words& args, size_t first, glm::dvec3& out) {
-  return parse_vec3(args, first, kMaxDegrees, kBadAngle, kDegrees, out);
+  for (int k = 0; k < 3; ++k)
+    if (std::string e = parse_degrees(args[first + static_cast<size_t>(k)], out[k]); !e.empty())
+      return e;
+  return {};
 }
 
 std::string parse_switch(std::string_view w, const char* one_shot, std::string_view choices,

@@ -1,6 +1,9 @@
 // The verb table and what is derived from it: parsing a line, the mode rule, running a command,
 // the "known" list of an unknown command's message, and `--commands`.
+#include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "app/scenes/animation.h"
 #include "app/state/motion.h"
@@ -42,10 +45,10 @@ Verb Verb::checked(CheckFn f) const { return with(*this, &Verb::check, f); }
 Verb Verb::saying(SaysFn f) const { return with(*this, &Verb::says, f); }
 Verb Verb::changes_mode(NextModeFn f) const { return with(*this, &Verb::next_mode, f); }
 
-Verb Verb::only_in(ModeSet m, const char* why, const char* hint) const {
+Verb Verb::only_in(ModeSet m, const char* why, const char* instead) const {
   Verb v = with(*this, &Verb::modes, m);
   v.mode_why = why;
-  v.mode_hint = hint;
+  v.mode_instead = instead;
   return v;
 }
 
@@ -95,7 +98,50 @@ std::string describe(const DriverAction& a) {
 
 namespace {
 
-std::string unknown(std::string_view name) {
+bool works_in(const Verb& v, std::optional<Mode> mode) {
+  return !mode || (v.modes & mode_bit(*mode));
+}
+
+// Edits (insert, delete, replace, swap two neighbours) from a to b: "rotat" is 1 from "rotate".
+size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (size_t i = 1; i <= a.size(); ++i)
+    for (size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min(
+          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+// "'a'", "'a' or 'b'", "'a', 'b' or 'c'"
+std::string one_of(const std::vector<std::string>& names) {
+  std::string out;
+  for (size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + ("'" + names[i] + "'");
+  return out;
+}
+
+// A name a typing slip away from a verb gets "did you mean" with the nearest verbs that work in
+// the mode at hand (at most 2 edits, and fewer than half the name's letters); any other name,
+// the whole table.
+std::string unknown(std::string_view name, std::optional<Mode> mode) {
+  const size_t most = std::min<size_t>(2, (name.size() - 1) / 2);
+  size_t best = most + 1;
+  std::vector<std::string> near;
+  for (const Verb* v : verb_table()) {
+    if (!works_in(*v, mode)) continue;
+    const size_t d = edit_distance(name, v->name);
+    if (d > most || d > best) continue;
+    if (d < best) near.clear();
+    best = d;
+    if (near.size() < 3) near.push_back(v->name);
+  }
+  if (!near.empty())
+    return "unknown command " + quoted(name) + " (did you mean " + one_of(near) + "?)";
   std::string known;
   for (const Verb* v : verb_table()) known += std::string(known.empty() ? "" : " ") + v->name;
   return "unknown command " + quoted(name) + " (known: " + known + ")";
@@ -103,7 +149,7 @@ std::string unknown(std::string_view name) {
 
 }  // namespace
 
-ParsedLine parse_line(std::string_view line) {
+ParsedLine parse_line(std::string_view line, std::optional<Mode> mode) {
   const std::string_view whole = line;
   if (const size_t hash = line.find('#'); hash != std::string_view::npos)
     line = line.substr(0, hash);
@@ -112,7 +158,7 @@ ParsedLine parse_line(std::string_view line) {
   if (words.empty()) return r;
   const Verb* verb = find_verb(words[0]);
   if (!verb) {
-    r.error = unknown(words[0]);
+    r.error = unknown(words[0], mode);
     return r;
   }
   const Verb::Words args(words.begin() + 1, words.end());
@@ -136,8 +182,18 @@ std::string mode_problem(const Command& c, Mode mode) {
   // A timed command may run wherever the command it spreads may.
   const Verb& v = *(c.inner ? c.inner->verb : c.verb);
   if (v.modes & mode_bit(mode)) return {};
+  // The hint, from the rows: those of the verbs named instead that work here, then the first
+  // mode this verb works in.
+  std::vector<std::string> instead;
+  for (std::string_view w : split_words(v.mode_instead))
+    if (const Verb* alt = find_verb(w); alt && works_in(*alt, mode)) instead.emplace_back(w);
+  std::string first;
+  for (Mode m : {Mode::Euler, Mode::Quaternion, Mode::Matrix, Mode::Complex, Mode::Split})
+    if (first.empty() && (v.modes & mode_bit(m))) first = std::string("mode ") + mode_name(m);
+  const std::string hint =
+      "use " + (instead.empty() ? "" : one_of(instead) + ", or ") + one_of({first}) + " first";
   return "'" + std::string(v.name) + "' " + v.mode_why + "; the mode here is " + mode_name(mode) +
-         " (" + v.mode_hint + ")";
+         " (" + hint + ")";
 }
 
 Mode mode_after(const Command& c, Mode current) {

@@ -10,7 +10,6 @@ namespace {
 
 constexpr ModeSet kComplexMode = mode_bit(Mode::Complex);
 constexpr const char* kComplexWhy = "multiplies z, which exists in complex mode";
-constexpr const char* kComplexHint = "use 'mode complex' first";
 // Bounds that keep the figure on the screen: |z| from 1/100 to 100.
 constexpr double kMaxPart = 100.0, kMinLength = 0.01, kMaxLength = 100.0;
 
@@ -64,14 +63,14 @@ const std::vector<Verb>& complex_plane() {
   static const std::vector<Verb> rows = {
       state_verb("cturn", "DEGREES", "complex mode: z times the unit number cos D + i sin D",
                  parse_cturn, apply_cturn)
-          .only_in(kComplexMode, kComplexWhy, kComplexHint),
+          .only_in(kComplexMode, kComplexWhy),
       state_verb("cmul", "A B",
                  "complex mode: z times A + Bi (the figure scales by |A + Bi|, the angles add)",
                  parse_cmul, apply_cmul)
-          .only_in(kComplexMode, kComplexWhy, kComplexHint)
+          .only_in(kComplexMode, kComplexWhy)
           .checked(length_in_range),
       state_verb("cset", "A B", "complex mode: z = A + Bi", parse_cset, apply_cset)
-          .only_in(kComplexMode, kComplexWhy, kComplexHint)
+          .only_in(kComplexMode, kComplexWhy)
           .checked(length_in_range),
   };
   return rows;

@@ -16,7 +16,6 @@ namespace {
 
 constexpr ModeSet kThreeD = kAllModes & ~mode_bit(Mode::Complex);
 constexpr const char* kThreeDWhy = "sets the 3D orientation, which complex mode does not show";
-constexpr const char* kThreeDHint = "use 'mode euler' or 'mode quaternion' first";
 constexpr double kMaxEntry = 1e6;
 
 // set quaternion W X Y Z | set matrix R00 .. R22 (rows) | set axis X Y Z DEGREES
@@ -128,7 +127,7 @@ const std::vector<Verb>& forms() {
                  "matrix must be a rotation within 1e-3); euler mode: the stack's angles for it",
                  parse_set, apply_set)
           .moving()
-          .only_in(kThreeD, kThreeDWhy, kThreeDHint),
+          .only_in(kThreeD, kThreeDWhy),
       state_verb("vector", "X Y Z or off",
                  "show v and q v q^-1 (q: the current orientation) as arrows, with the HUD's "
                  "steps: (0, v), q v, (q v) q^-1",

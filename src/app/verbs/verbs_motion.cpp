@@ -126,8 +126,7 @@ const std::vector<Verb>& motion() {
           .moving()
           .only_in(mode_bit(Mode::Quaternion) | mode_bit(Mode::Split),
                    "negates the accumulated quaternion, which exists in quaternion mode and "
-                   "split view",
-                   "use 'mode quaternion' first"),
+                   "split view"),
       state_verb("plot", "angles|rates|speed|off|next",
                  "strip chart of the last 10 s: the stack's angles, their rates (deg/s), or the "
                  "angular speed (deg/s)",

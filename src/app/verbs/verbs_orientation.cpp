@@ -16,9 +16,8 @@ constexpr ModeSet kStackModes = mode_bit(Mode::Euler) | mode_bit(Mode::Split);
 constexpr ModeSet kAccumulatingModes =
     mode_bit(Mode::Quaternion) | mode_bit(Mode::Matrix) | mode_bit(Mode::Split);
 constexpr const char* kStackWhy = "sets the gimbal stack, which exists in euler mode";
-constexpr const char* kStackHint = "use 'mode euler' first";
 constexpr const char* kAccumulatingWhy = "accumulates in quaternion and matrix modes";
-constexpr const char* kAccumulatingHint = "use 'turn' or 'euler', or 'mode quaternion' first";
+constexpr const char* kAccumulatingInstead = "turn euler";  // what does it to a stack
 
 std::string parse_mode(const Verb::Words& a, std::string_view, Command& c) {
   if (auto e = expect_args("mode", 1, a, "mode euler|quaternion|matrix"); !e.empty()) return e;
@@ -83,13 +82,14 @@ void apply_order(DemoState& s, const Command& c) {
 }
 
 std::string parse_frame_verb(const Verb::Words& a, std::string_view, Command& c) {
-  if (auto e = expect_args("frame", 1, a, "frame global|local"); !e.empty()) return e;
+  if (auto e = expect_args("frame", 1, a, "frame global|local|world|body"); !e.empty()) return e;
   if (a[0] == "toggle") {
     c.sw = Switch::Toggle;
     return {};
   }
   const auto f = parse_frame(a[0]);
-  if (!f) return "bad frame " + quoted(a[0]) + ": expected global or local (or toggle)";
+  if (!f)
+    return "bad frame " + quoted(a[0]) + ": expected global or local, world or body (or toggle)";
   c.frame = *f;
   return {};
 }
@@ -299,28 +299,29 @@ const std::vector<Verb>& orientation() {
                  parse_order_verb, apply_order)
           .moving()
           .saying(says_order),
-      state_verb("frame", "global|local|toggle", "frame of reference for rotate and nudge",
+      state_verb("frame", "global|local|world|body|toggle",
+                 "frame of reference for rotate and nudge (world is global, body local)",
                  parse_frame_verb, apply_frame)
           .moving()
           .saying(says_frame),
       state_verb("euler", "OUTER MIDDLE INNER", "set the stack's angles, degrees", parse_euler,
                  apply_euler)
           .moving()
-          .only_in(kStackModes, kStackWhy, kStackHint),
+          .only_in(kStackModes, kStackWhy),
       state_verb("turn", "outer|middle|inner DEGREES", "add degrees to one gimbal", parse_turn,
                  apply_turn)
           .moving()
-          .only_in(kStackModes, kStackWhy, kStackHint),
+          .only_in(kStackModes, kStackWhy),
       state_verb("rotate", "x|y|z DEGREES or axis X Y Z DEGREES",
                  "accumulate a rotation in the current frame, about x, y, z or any axis "
                  "(quaternion and matrix both take it)",
                  parse_rotate, apply_rotate)
           .moving()
-          .only_in(kAccumulatingModes, kAccumulatingWhy, kAccumulatingHint),
+          .only_in(kAccumulatingModes, kAccumulatingWhy, kAccumulatingInstead),
       state_verb("repeat", "N rotate x|y|z DEGREES", "the same rotation N times (N up to 10^8)",
                  parse_repeat, apply_rotate)
           .moving()
-          .only_in(kAccumulatingModes, kAccumulatingWhy, kAccumulatingHint),
+          .only_in(kAccumulatingModes, kAccumulatingWhy, kAccumulatingInstead),
       state_verb("nudge", "x|y|z DEGREES",
                  "what a turning key does: euler turns the gimbal about that axis (the inner one "
                  "if the order names it twice); quaternion, matrix rotate in the frame; split both",
