@@ -73,6 +73,13 @@ if(X11_FOUND)
                    ${tolerance} ${max_share} ${max_mean})
   set_tests_properties(window.model_replaced PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
                        LABELS window)
+  # Scene 6 resting at its peak: the same pixels 15 s later; blank + PgDn keeps the step.
+  add_test(NAME window.rest
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_rest.sh $<TARGET_FILE:gimbal-demo>
+                   $<TARGET_FILE:compare_png> $<TARGET_FILE:grab_window>
+                   ${CMAKE_SOURCE_DIR}/assets/scenes/06-euler-rates.txt
+                   ${CMAKE_CURRENT_BINARY_DIR}/rest ${tolerance} ${max_share} ${max_mean})
+  set_tests_properties(window.rest PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 150 LABELS window)
 endif()
 add_test(NAME window.record
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_record.sh $<TARGET_FILE:gimbal-demo>
