@@ -232,8 +232,9 @@ std::vector<Rule> rules() {
                  for (int i = 0; i < 3; ++i)
                    EXPECT_NEAR(s["vector"]["v"][i], entry_value(e[i]), 1e-6) << w;
                }});
-  // Slerp's angle: "127.9° in 4 s", "= 232.1° in 4 s".
-  r.push_back({"interpolation angle", std::regex(R"(([0-9]+\.[0-9])\xc2\xb0 in [0-9]+ s)"),
+  // The interpolation's own angle, from its start (not q's angle from 1, which the HUD gives):
+  // "a 127.9° turn from the start", "a 232.1° turn (360 - 127.9)".
+  r.push_back({"interpolation angle", std::regex(R"(([0-9]+\.[0-9])\xc2\xb0 turn)"),
                [](const std::smatch& m, const json& s, const std::string& w) {
                  ASSERT_FALSE(s["last_interpolation"].is_null()) << w;
                  expect_near_written(s["last_interpolation"]["angle_deg"], m[1], w, "an angle of");
