@@ -83,7 +83,7 @@ if(X11_FOUND)
 endif()
 add_test(NAME window.record
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_record.sh $<TARGET_FILE:gimbal-demo>
-                 ${CMAKE_CURRENT_BINARY_DIR}/record)
+                 ${CMAKE_CURRENT_BINARY_DIR}/record $<TARGET_FILE:compare_png>)
 set_tests_properties(window.record PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS window)
 
 # Three minutes of random keys in the real window (GIMBAL_SOAK_SECONDS=40 for a quick local run).

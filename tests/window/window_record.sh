@@ -2,13 +2,15 @@
 # Recording the window: a script's `record start FILE` / `record stop` around a 1 s animation
 # gives an H.264 yuv420p MP4 at the window's size, 30 fps, about 1 s long; Shift+P starts and
 # stops a numbered gimbal-demo-NNNN.mp4; closing the window while recording keeps the file;
-# a frame of another size (the window resized) ends the recording and leaves no file.
+# a frame of another size (the window resized) ends the recording and leaves no file. A Shift+P
+# recording leaves out the viewer's own lines ("recording the window to ...", the status), as a
+# screenshot does: its first frame's top right is a headless render's.
 #
-#   window_record.sh DEMO WORKDIR
+#   window_record.sh DEMO WORKDIR COMPARE
 set -u
-demo=$(realpath -m "$1") work=$(realpath -m "$2")
+demo=$(realpath -m "$1") work=$(realpath -m "$2") compare=$(realpath -m "$3")
 . "$(dirname "$0")/lib.sh"
-need Xvfb xdotool ffprobe
+need Xvfb xdotool ffprobe ffmpeg
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || fail "cannot make $work"
 "$demo" --help | grep -q -- "--record" || skip "built without recording"
 
@@ -41,6 +43,15 @@ wait_for_line demo.out "wrote gimbal-demo-0001.mp4" 10 || fail "the second Shift
 read -r codec w h fmt fps duration <<<"$(probe gimbal-demo-0001.mp4)"
 awk -v d="$duration" 'BEGIN { exit !(d >= 0.5) }' || fail "gimbal-demo-0001.mp4 lasts $duration s"
 echo "ok: Shift+P twice: gimbal-demo-0001.mp4, $duration s"
+# Its first frame shows the state the script left (outer at 90) without the line "recording the
+# window to gimbal-demo-0001.mp4" that the window showed at the top right meanwhile. H.264's
+# rounding of a still frame stays well under 48 levels; the line's text is 100 and more.
+printf 'animate 1 turn outer 90\n' >state.txt
+"$demo" --headless --size 640x360 --script state.txt --out state.png || fail "headless render"
+ffmpeg -v error -i gimbal-demo-0001.mp4 -frames:v 1 first.png || fail "cannot decode the first frame"
+"$compare" first.png state.png diff-first.png --tolerance 48 --max-share 0.001 --max-mean 4 \
+  --region 320,0,639,60 >compare.out || fail "the recording shows the viewer's notices: $(cat compare.out)"
+echo "ok: the Shift+P recording's first frame has no notice at the top right: $(cat compare.out)"
 
 press shift+p
 wait_for_line demo.out "recording the window to gimbal-demo-0002.mp4" 10 || fail "Shift+P did not start again"
