@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 
@@ -209,6 +210,34 @@ TEST(Claims, NoGainOnlyWhereTheRatesCannotReachEveryTurn) {
   }
   EXPECT_GT(none, 500);
   EXPECT_GT(some, 5000);
+}
+
+// The complex product's "arg a + b = c": as written, the sum is true, or the sentence gives the
+// sum and the angle it wraps to (one full turn apart), over random products.
+TEST(Claims, ComplexAnglesAddAsWritten) {
+  std::mt19937 g(8);
+  std::uniform_real_distribution<double> arg(-179.9, 180.0);
+  int wrapped = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double a = arg(g), b = arg(g);
+    double c = std::remainder(a + b, 360.0);
+    if (c <= -180.0) c += 360.0;
+    const std::string text = angles_add_claim(a, b, c);
+    double x = 0, y = 0, z = 0, zz = 0;
+    if (std::sscanf(text.c_str(), "arg %lf + %lf = %lf, i.e. %lf", &x, &y, &z, &zz) == 4) {
+      ++wrapped;
+      EXPECT_NEAR(x + y, z, 0.11) << text;                  // the sum, as written
+      EXPECT_NEAR(std::fabs(z - zz), 360.0, 0.11) << text;  // a full turn from the angle
+      EXPECT_NEAR(zz, c, 0.05) << text;
+    } else {
+      ASSERT_EQ(std::sscanf(text.c_str(), "arg %lf + %lf = %lf", &x, &y, &z), 3) << text;
+      EXPECT_NEAR(x + y, z, 0.11) << text;
+      EXPECT_NEAR(z, c, 0.05) << text;
+    }
+  }
+  EXPECT_GT(wrapped, 1000);
+  EXPECT_EQ(angles_add_claim(90.0, 45.0, 135.0), "arg 90.0 + 45.0 = 135.0");
+  EXPECT_EQ(angles_add_claim(135.0, 90.0, -135.0), "arg 135.0 + 90.0 = 225.0, i.e. -135.0");
 }
 
 }  // namespace

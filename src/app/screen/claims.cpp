@@ -46,6 +46,20 @@ std::optional<std::string> lock_claim(const EulerOrder& order, const EulerAngles
          (compact ? "" : "; weakest turn about " + direction_text(lock.lost));
 }
 
+std::string angles_add_claim(double before_deg, double factor_deg, double after_deg) {
+  const auto deg1 = [](double v) {
+    if (std::fabs(v) < 0.05) v = 0.0;  // no "-0.0"
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f", v);
+    return std::string(buf);
+  };
+  const double sum = before_deg + factor_deg;
+  const std::string head = "arg " + deg1(before_deg) + " + " + deg1(factor_deg) + " = ";
+  // The written sum and the written angle agree to the printed tenth: one number will do.
+  if (deg1(sum) == deg1(after_deg)) return head + deg1(after_deg);
+  return head + deg1(sum) + ", i.e. " + deg1(after_deg);
+}
+
 std::optional<std::string> no_gain_claim(const EulerOrder& order, const EulerAngles& deg,
                                          bool compact) {
   if (rate_map(order, deg)) return std::nullopt;

@@ -36,6 +36,11 @@ std::optional<std::string> lock_claim(const EulerOrder& order, const EulerAngles
 std::optional<std::string> no_gain_claim(const EulerOrder& order, const EulerAngles& deg,
                                          bool compact);
 
+// The complex product's angles adding, as the HUD writes it: "arg 90.0 + 45.0 = 135.0". arg z is
+// kept in (-180, 180], so where the sum leaves that range the sentence gives the sum and then
+// the angle it is: "arg 135.0 + 90.0 = 225.0, i.e. -135.0" (never a false "= -135.0").
+std::string angles_add_claim(double before_deg, double factor_deg, double after_deg);
+
 // "(0.00, 0.00, -1.00)": how a direction is printed in these sentences.
 std::string direction_text(const glm::vec3& v);
 

@@ -219,9 +219,9 @@ void add_complex(HudBlock& b, const DemoState& s, bool compact) {
       "|z| " + fmt("%.3f", complex_length(s.z_before)) + " x " + fmt("%.3f", complex_length(w)) +
           " = " + fmt("%.3f", complex_length(s.z)),
       palette::kTrailModel);
-  add(b,
-      "arg " + fmt("%.1f", complex_angle_deg(s.z_before)) + " + " +
-          fmt("%.1f", complex_angle_deg(w)) + " = " + fmt("%.1f", complex_angle_deg(s.z)),
+  add_wrapped(
+      b,
+      angles_add_claim(complex_angle_deg(s.z_before), complex_angle_deg(w), complex_angle_deg(s.z)),
       palette::kTrailModel);
 }
 
