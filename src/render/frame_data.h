@@ -65,6 +65,9 @@ struct HudBlock {
   // Where the panel goes: left, top, right, bottom in pixels from the viewport's top left,
   // placed by the frame builder from the anchor, the offset and the font's metrics.
   glm::vec4 rect{0.0f};
+  // The layout panel the block belongs to ("hud", "caption", "plot"...): its text lines are
+  // listed under that name by `--print-layout`.
+  std::string layout_name;
 };
 
 // Text anchored to a point in the world (axis letters), drawn on top of the scene. The frame
@@ -102,6 +105,13 @@ struct NamedRect {
   glm::vec4 rect{0.0f};
 };
 
+// One drawn line of text and where it is: a HUD block's line (panel: the block's panel) or a
+// label in the 3D view (panel: "view", in split view "view euler" / "view quaternion").
+struct TextItem {
+  std::string panel, text;  // text exactly as drawn, UTF-8
+  glm::vec4 rect{0.0f};
+};
+
 struct FrameData {
   // Viewport in the bound framebuffer, GL pixels from the bottom left. A split view draws two
   // FrameData side by side; HUD and label positions are relative to the viewport.
@@ -124,6 +134,7 @@ struct FrameData {
   // Where the builder put things, for `--print-layout` and the layout test: the panels and the
   // things that teach, `placed` (gimbal, aircraft, labels, ghosts, the lost-direction arrow).
   std::vector<NamedRect> panels, placed;
+  std::vector<TextItem> texts;  // every drawn line of text (app/screen/layout.h: text_items)
 };
 
 }  // namespace gd

@@ -4,6 +4,7 @@
 
 #include <set>
 
+#include "app/screen/hud.h"
 #include "app/verbs/keymap.h"
 #include "app/verbs/verb_args.h"
 
@@ -136,13 +137,13 @@ TEST(Keymap, MouseOrbitsAndZooms) {
 
 TEST(Keymap, HelpRowsAreDerivedFromTheBindings) {
   std::set<std::string> seen;
-  size_t does = 0, what = 0;
-  for (const KeyHelp& k : key_help()) {
-    does = std::max(does, k.does.size());
-    what = std::max(what, k.what.size());
-  }
-  // The overlay's three columns fit a 4:3 screen at the default HUD size.
-  EXPECT_LE(14 + does + 2 + what, 76u);
+  size_t does = 0;
+  for (const KeyHelp& k : key_help()) does = std::max(does, k.does.size());
+  // The overlay's three columns fit a 4:3 screen at the default HUD size (a long "what for" in
+  // lines under one another).
+  EXPECT_LE(14 + does + 2, 50u);
+  for (const HudLine& l : hud_help({}, 20.0f).lines)
+    EXPECT_LE(decode_utf8(l.text).size(), 76u) << l.text;
   for (const KeyHelp& k : key_help()) {
     EXPECT_LE(k.keys.size(), 13u) << k.keys;  // the help overlay's key column
     EXPECT_TRUE(seen.insert(k.keys).second) << k.keys;

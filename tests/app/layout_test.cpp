@@ -86,6 +86,47 @@ bool own_view(const NamedRect& panel, const NamedRect& item) {
   return item.name.rfind(panel.name.substr(5) + ": ", 0) == 0;
 }
 
+// Every drawn line of text is a "text" item: each non-empty line of each panel's blocks inside its
+// panel, each shown label in its view with the rectangle of its "label" item.
+void check_texts(const ScreenLayout& l, const std::vector<FrameData>& frames,
+                 const std::string& where) {
+  ASSERT_EQ(std::count_if(l.items.begin(), l.items.end(),
+                          [](const NamedRect& i) { return i.name == "text"; }),
+            static_cast<long>(l.texts.size()))
+      << where;
+  size_t lines = 0;
+  for (const FrameData& f : frames) {
+    for (const HudBlock& b : f.hud)
+      lines += static_cast<size_t>(std::count_if(b.lines.begin(), b.lines.end(),
+                                                 [](const HudLine& x) { return !x.text.empty(); }));
+    lines += static_cast<size_t>(
+        std::count_if(f.labels.begin(), f.labels.end(), [](const Label& x) { return x.shown; }));
+  }
+  EXPECT_EQ(l.texts.size(), lines) << where << ": a drawn line is not listed";
+  for (const TextItem& t : l.texts) {
+    const Rect r = Rect::of(t.rect);
+    EXPECT_FALSE(r.empty()) << where << ": '" << t.text << "'";
+    if (t.panel.rfind("view", 0) == 0) {
+      // A label: its own "label" item (prefixed by its half in split view) has the same box (two
+      // rings of a proper Euler order carry the same letter: one of them).
+      const std::string half = t.panel == "view" ? "" : t.panel.substr(5) + ": ";
+      EXPECT_TRUE(std::any_of(l.items.begin(), l.items.end(),
+                              [&](const NamedRect& i) {
+                                return i.name == half + "label " + t.text &&
+                                       r.inside(Rect::of(i.rect).inset(-0.5f));
+                              }))
+          << where << ": '" << t.text << "' in " << t.panel << " " << rect_text(t.rect);
+      continue;
+    }
+    const auto panel = std::find_if(l.panels.begin(), l.panels.end(),
+                                    [&](const NamedRect& p) { return p.name == t.panel; });
+    ASSERT_NE(panel, l.panels.end()) << where << ": '" << t.text << "' in " << t.panel;
+    EXPECT_TRUE(r.inside(Rect::of(panel->rect).inset(-0.5f)))
+        << where << ": '" << t.text << "' " << rect_text(t.rect) << " outside " << t.panel << " "
+        << rect_text(panel->rect);
+  }
+}
+
 void check(const Case& c, int w, int h, const Overlay& overlay, int& checked) {
   const std::vector<FrameData> frames = build_frames(c.state, *hud_font(), w, h, overlay);
   const ScreenLayout l = screen_layout(frames, w, h);
@@ -104,6 +145,7 @@ void check(const Case& c, int w, int h, const Overlay& overlay, int& checked) {
     ASSERT_NE(plot, l.panels.end()) << where;
   }
   for (const NamedRect& item : l.items) {
+    if (item.name == "text") continue;  // inside its panel: check_texts
     const Rect r = Rect::of(item.rect);
     EXPECT_TRUE(r.inside(window)) << where << ": " << item.name << " " << rect_text(item.rect);
     for (const NamedRect& panel : l.panels) {
@@ -114,6 +156,7 @@ void check(const Case& c, int w, int h, const Overlay& overlay, int& checked) {
     }
     ++checked;
   }
+  check_texts(l, frames, where);
   // Every text line at least 3% of the window's height.
   const float min_line = 0.03f * static_cast<float>(h);
   for (const FrameData& f : frames) {
@@ -165,6 +208,35 @@ TEST(Layout, PrintedAsJson) {
   EXPECT_NE(json.find("{\"name\": \"hud\", \"rect\": ["), std::string::npos);
   EXPECT_NE(json.find("{\"name\": \"gimbal\", \"rect\": ["), std::string::npos);
   EXPECT_NE(json.find("{\"name\": \"label +Y\", \"rect\": ["), std::string::npos);
+  // Each drawn line, as drawn: a HUD line, a label in the view.
+  EXPECT_NE(json.find("{\"name\": \"text\", \"panel\": \"hud\", \"text\": \"" +
+                      l.texts.front().text + "\", \"rect\": ["),
+            std::string::npos)
+      << json;
+  EXPECT_NE(json.find("{\"name\": \"text\", \"panel\": \"view\", \"text\": \"+Y\", \"rect\": ["),
+            std::string::npos)
+      << json;
+}
+
+TEST(Layout, TextLinesAsDrawnInUtf8) {
+  DemoState s;
+  run_script(parse_script("mode split\neuler 30 90 0\ncaption Both \u00b1 90\u00b0\n", "split",
+                          Mode::Euler),
+             s, nullptr);
+  const ScreenLayout l = screen_layout(build_frames(s, *hud_font(), 1280, 720), 1280, 720);
+  const auto has = [&](const std::string& panel, const std::string& text) {
+    return std::any_of(l.texts.begin(), l.texts.end(),
+                       [&](const TextItem& t) { return t.panel == panel && t.text == text; });
+  };
+  EXPECT_TRUE(has("caption", "Both \u00b1 90\u00b0"));
+  EXPECT_TRUE(has("view euler", "+Y"));
+  EXPECT_TRUE(has("view quaternion", "+Y"));
+  EXPECT_TRUE(std::any_of(l.texts.begin(), l.texts.end(),
+                          [](const TextItem& t) { return t.panel == "hud euler"; }));
+  const std::string json = layout_json(l);
+  EXPECT_NE(json.find("\"panel\": \"caption\", \"text\": \"Both \u00b1 90\u00b0\""),
+            std::string::npos)
+      << json;
 }
 
 TEST(Layout, LargestFreeRectangleAvoidsEveryPanel) {

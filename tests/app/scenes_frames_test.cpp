@@ -2,6 +2,7 @@
 // its end, reaches the lecture's results, and its captions fit a 1280x720 frame on one line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "app/scenes/lecture_scenes.h"
@@ -10,6 +11,7 @@
 #include "app/screen/frame_builder.h"
 #include "app/screen/hud.h"
 #include "app/state/plot_history.h"
+#include "app/verbs/keymap.h"
 #include "core/rate_map.h"
 
 #include <limits>
@@ -61,6 +63,130 @@ TEST(Scenes, CaptionsFitOneLineAt1280x720) {
         EXPECT_LE(m.measure(l.command()->text), fit)
             << f.path << ":" << l.line << ": " << l.command()->text;
       }
+}
+
+TEST(Captions, GroupsKeepFormulasNumbersAndBracketsWhole) {
+  EXPECT_EQ(caption_groups("Local: R = Ry Rx Ry' = [0 -1 0; 1 0 0; 0 0 1], z by +90"),
+            (std::vector<std::string>{"Local:", "R = Ry", "Rx", "Ry' = [0 -1 0; 1 0 0; 0 0 1],",
+                                      "z", "by", "+90"}));
+  EXPECT_EQ(caption_groups("After: ||R^T R - I|| = 0.61, det"),
+            (std::vector<std::string>{"After:", "||R^T R - I|| = 0.61,", "det"}));
+  EXPECT_EQ(caption_groups("Slerp to (160, 50, 160): 127.9\u00b0 in 4 s"),
+            (std::vector<std::string>{"Slerp", "to", "(160, 50, 160):", "127.9\u00b0 in", "4 s"}));
+  EXPECT_EQ(
+      caption_groups("DRIFT EXAGGERATED: 8 mantissa bits (float: 24)"),
+      (std::vector<std::string>{"DRIFT", "EXAGGERATED:", "8 mantissa", "bits", "(float: 24)"}));
+  // A clause that ends on a number does not glue on the next one.
+  EXPECT_EQ(caption_groups("a = 30, b = 40"), (std::vector<std::string>{"a = 30,", "b = 40"}));
+}
+
+// Every caption of every bundled scene, at window widths from 640 to 3840: lines break only
+// between groups (each group lies whole on one line), and the panel is opaque.
+TEST(Captions, NeverBrokenInsideAGroupAtAnySize) {
+  const struct {
+    int w, h;
+  } sizes[] = {{640, 480}, {800, 600}, {1024, 768}, {1280, 720}, {1920, 1080}, {3840, 2160}};
+  int captions = 0;
+  for (const SceneFile& f : bundled())
+    for (const ScriptLine& l : load_script(f.path, Mode::Euler).lines) {
+      if (!l.command() || std::string_view(l.command()->name()) != "caption") continue;
+      ++captions;
+      for (float scale : {1.0f, 2.5f})
+        for (const auto& size : sizes) {
+          DemoState s;
+          s.caption = l.command()->text;
+          s.hud_scale = scale;
+          const FrameData fr = build_frame(s, *hud_font(), size.w, size.h);
+          const auto c = std::find_if(fr.hud.begin(), fr.hud.end(),
+                                      [](const HudBlock& b) { return b.layout_name == "caption"; });
+          ASSERT_NE(c, fr.hud.end());
+          EXPECT_EQ(c->panel.a, 1.0f);
+          std::string joined;
+          for (const HudLine& line : c->lines) joined += (joined.empty() ? "" : "\n") + line.text;
+          for (const std::string& g : caption_groups(s.caption))
+            EXPECT_NE(("\n" + joined + "\n").find(g), std::string::npos)
+                << f.path << ":" << l.line << " at " << size.w << "x" << size.h << " HUD " << scale
+                << ": '" << g << "' broken in\n"
+                << joined;
+        }
+    }
+  EXPECT_GT(captions, 40);
+}
+
+// A group wider than the window shrinks the caption's text (down to the legible minimum) instead
+// of being split; only where even that is too wide is it broken between its words.
+TEST(Captions, AWideGroupShrinksTheTextFirst) {
+  DemoState s;
+  s.caption = "A matrix [0.123 0.456 0.789; 0.123 0.456 0.789; 0.123 0.456 0.789] on one line";
+  const auto caption = [&](int w, int h) {
+    const FrameData fr = build_frame(s, *hud_font(), w, h);
+    for (const HudBlock& b : fr.hud)
+      if (b.layout_name == "caption") return b;
+    return HudBlock{};
+  };
+  const HudBlock wide = caption(1920, 1080), narrow = caption(800, 600);
+  const auto has_matrix = [](const HudBlock& b) {
+    return std::any_of(b.lines.begin(), b.lines.end(), [](const HudLine& l) {
+      return l.text.find("[0.123 0.456 0.789; 0.123 0.456 0.789; 0.123 0.456 0.789]") !=
+             std::string::npos;
+    });
+  };
+  EXPECT_TRUE(has_matrix(wide));
+  EXPECT_TRUE(has_matrix(narrow));
+  // Smaller than the caption's own size at 800x600 (0.036 H x 1.1), not under 3% of the height.
+  EXPECT_LT(narrow.size_px, hud_em_px(600, 1.0f) * 1.1f);
+  EXPECT_GE(hud_font()->metrics(narrow.size_px).line_height, 0.03f * 600.0f);
+  // Too wide even at the minimum: broken between words, no line wider than the window.
+  s.caption =
+      "[" + std::string(40, 'x') + " " + std::string(40, 'y') + " " + std::string(40, 'z') + "]";
+  const HudBlock split = caption(640, 480);
+  EXPECT_GT(split.lines.size(), 1u);
+  EXPECT_LE(split.rect.z - split.rect.x, 640.0f);
+}
+
+// The help names every scene by number and title, at every size from 640x480 and every HUD
+// scale, at a legible size, inside the window; its M row names every mode M reaches.
+TEST(Help, ListsEverySceneTitleAtEverySize) {
+  Overlay overlay;
+  for (const SceneFile& f : bundled()) overlay.scenes.push_back(f.title);
+  ASSERT_EQ(overlay.scenes.size(), 9u);
+  // The M row names every mode M cycles through.
+  const std::vector<KeyHelp> rows = key_help();
+  const auto m = std::find_if(rows.begin(), rows.end(),
+                              [](const KeyHelp& k) { return k.keys == "M / Shift+M"; });
+  ASSERT_NE(m, rows.end());
+  for (Mode mode : {Mode::Euler, Mode::Quaternion, Mode::Matrix, Mode::Split, Mode::Complex})
+    EXPECT_NE(m->what.find(mode_name(mode)), std::string::npos) << mode_name(mode);
+  const struct {
+    int w, h;
+  } sizes[] = {{640, 480},  {800, 600},   {1024, 768},  {1280, 1024}, {1280, 720},
+               {1366, 768}, {1920, 1080}, {2560, 1080}, {3840, 2160}};
+  for (float scale : {0.5f, 1.0f, 2.5f})
+    for (const auto& size : sizes) {
+      DemoState s;
+      s.help = true;
+      s.hud_scale = scale;
+      const FrameData f = build_frames(s, *hud_font(), size.w, size.h, overlay)[0];
+      const auto help = std::find_if(f.hud.begin(), f.hud.end(),
+                                     [](const HudBlock& b) { return b.layout_name == "help"; });
+      ASSERT_NE(help, f.hud.end());
+      std::string text;
+      for (const HudLine& l : help->lines) text += l.text + "\n";
+      const std::string where = std::to_string(size.w) + "x" + std::to_string(size.h) + " HUD " +
+                                std::to_string(scale) + ":\n" + text;
+      for (size_t i = 0; i < overlay.scenes.size(); ++i)
+        EXPECT_NE(text.find(std::to_string(i + 1) + " " + overlay.scenes[i]), std::string::npos)
+            << overlay.scenes[i] << " at " << where;
+      EXPECT_NE(text.find("complex"), std::string::npos) << where;  // the M row's last mode
+      EXPECT_NE(text.find("the four forms"), std::string::npos) << where;
+      EXPECT_NE(text.find("q v q^-1"), std::string::npos) << where;
+      EXPECT_GE(hud_font()->metrics(help->size_px).line_height, 0.03f * static_cast<float>(size.h))
+          << where;
+      EXPECT_TRUE(help->rect.x >= 0 && help->rect.y >= 0 &&
+                  help->rect.z <= static_cast<float>(size.w) &&
+                  help->rect.w <= static_cast<float>(size.h))
+          << where;
+    }
 }
 
 TEST(Scenes, Example31EndsInBothLectureResults) {
@@ -219,7 +345,10 @@ TEST(Frames, SingleViewIsOneFrameAndSplitIsFour) {
   // The help replaces the main panel while it shows; the status stays right of it.
   const auto with_help = build_frames(s, *hud_font(), 1280, 720, Overlay{{"A", "B"}, {"status"}});
   ASSERT_EQ(with_help[0].hud.size(), 2u);
-  EXPECT_EQ(with_help[0].hud[0].lines.back().text, "SCENES  1 A   2 B");
+  std::string help_text;
+  for (const HudLine& l : with_help[0].hud[0].lines) help_text += l.text + "\n";
+  EXPECT_NE(help_text.find("1 A"), std::string::npos) << help_text;
+  EXPECT_NE(help_text.find("2 B"), std::string::npos) << help_text;
   EXPECT_EQ(with_help[0].hud[0].panel.a, 1.0f);  // opaque
   EXPECT_EQ(with_help[0].hud[1].anchor, Anchor::TopRight);
   EXPECT_LE(with_help[0].hud[0].rect.z, with_help[0].hud[1].rect.x);

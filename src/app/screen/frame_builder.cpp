@@ -60,8 +60,9 @@ HudBlock main_block(const DemoState& s, Mode shown, bool compact, const FontFace
   return b;
 }
 
-void add_panel(FrameData& f, const HudBlock& b, const std::string& name) {
+void add_panel(FrameData& f, HudBlock b, const std::string& name) {
   f.panels.push_back({name, b.rect});
+  b.layout_name = name;
   f.hud.push_back(b);
 }
 
@@ -74,12 +75,26 @@ Rect free_rect(int vw, int vh, const std::vector<Rect>& panels, float margin) {
   return largest_free(area, grown);
 }
 
+// The caption at its size, smaller (down to the legible minimum) while it is taller than 30% of
+// the window or a group that must not break is wider than the window; only at the minimum is
+// such a group broken between its words.
 HudBlock caption_block(const DemoState& s, const FontFace& font, const TextSizes& t, int w, int h) {
-  return fitted(font, t.caption, t.min, static_cast<float>(w), 0.3f * static_cast<float>(h), w, h,
-                [&](float em) {
-                  const TextMetrics m = font.metrics(em);
-                  return hud_caption(s, m, caption_width(w, m));
-                });
+  const float max_h = 0.3f * static_cast<float>(h);
+  for (float size = t.caption;; size = std::max(t.min, size * 0.92f)) {
+    const TextMetrics m = font.metrics(size);
+    HudBlock b = hud_caption(s, m, caption_width(w, m));
+    place_block(b, font, w, h);
+    const Rect r = rect_of(b);
+    const bool wide = r.width() > caption_width(w, m) + 2 * m.pad;
+    if (!wide && r.height() <= max_h) return b;
+    if (size <= t.min) {
+      if (wide) {
+        b = hud_caption(s, m, caption_width(w, m), false);
+        place_block(b, font, w, h);
+      }
+      return b;
+    }
+  }
 }
 
 HudBlock help_block(const Overlay& overlay, const FontFace& font, const TextSizes& t, int w,
@@ -87,12 +102,15 @@ HudBlock help_block(const Overlay& overlay, const FontFace& font, const TextSize
   const float margin = font.metrics(t.min).margin;
   const float max_w = static_cast<float>(w) - 2 * margin,
               max_h = static_cast<float>(h) - 2 * margin;
-  HudBlock b = fitted(font, t.help, t.min, max_w, max_h, w, h,
-                      [&](float em) { return hud_help(overlay.scenes, em); });
-  // Too tall even at the legible minimum: the scenes by number only.
-  if (rect_of(b).height() > max_h)
+  // The first form that fits at a legible size: the keys above the scenes, then two columns,
+  // then two columns without the script lines; the scenes by number only as a last resort.
+  HudBlock b;
+  for (HelpForm form :
+       {HelpForm::Stacked, HelpForm::TwoColumns, HelpForm::Short, HelpForm::Numbers}) {
     b = fitted(font, t.help, t.min, max_w, max_h, w, h,
-               [&](float em) { return hud_help(overlay.scenes, em, false); });
+               [&](float em) { return hud_help(overlay.scenes, em, form); });
+    if (rect_of(b).height() <= max_h && rect_of(b).width() <= max_w) break;
+  }
   b.anchor = Anchor::TopLeft;
   place_block(b, font, w, h);
   // Taller than the room inside the margins (a small window, text at the legible minimum): it
@@ -225,7 +243,10 @@ float add_plot(FrameData& over, const DemoState& s, const FontFace& font, const 
   over.panels.push_back({"plot", p.rect});
   over.fills.insert(over.fills.end(), p.fills.begin(), p.fills.end());
   over.strokes.insert(over.strokes.end(), p.strokes.begin(), p.strokes.end());
-  over.hud.insert(over.hud.end(), p.text.begin(), p.text.end());
+  for (HudBlock b : p.text) {
+    b.layout_name = "plot";
+    over.hud.push_back(b);
+  }
   return static_cast<float>(height) - p.rect.y + margin;
 }
 
@@ -302,6 +323,7 @@ FrameData single_view(Window& w) {
   for (const NamedRect& p : w.over.panels) f.panels.push_back(p);
   f.fills = std::move(w.over.fills);  // the plot's (the view draws none of its own)
   f.strokes = std::move(w.over.strokes);
+  add_text_items(f, w.font, "view");
   return f;
 }
 
@@ -334,7 +356,9 @@ std::vector<FrameData> split_views(Window& w) {
     frames.back().panels.insert(
         frames.back().panels.begin(),
         {"view " + name, {0, 0, static_cast<float>(h.w), static_cast<float>(w.height)}});
+    add_text_items(frames.back(), w.font, "view " + name);
   }
+  add_text_items(w.over, w.font, "view");  // panels only: the window-wide ones draw no labels
   frames.push_back(std::move(w.over));
   return frames;
 }

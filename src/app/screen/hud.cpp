@@ -1,6 +1,7 @@
 #include "app/screen/hud.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -27,17 +28,12 @@ std::vector<std::string> wrap_words(const std::string& text, size_t columns,
   const auto length = [](const std::string& t) { return decode_utf8(t).size(); };
   std::vector<std::string> lines;
   std::string line;
-  size_t i = 0;
-  while (i <= text.size()) {
-    size_t j = text.find(' ', i);
-    if (j == std::string::npos) j = text.size();
-    const std::string word = text.substr(i, j - i);
+  for (const std::string& word : caption_groups(text)) {  // never inside "(float: 24)"
     if (!line.empty() && length(line) + 1 + length(word) > columns) {
       lines.push_back(line);
       line = indent;
     }
-    if (!word.empty()) line += (line.empty() || line == indent ? "" : " ") + word;
-    i = j + 1;
+    line += (line.empty() || line == indent ? "" : " ") + word;
   }
   if (!line.empty() && line != indent) lines.push_back(line);
   return lines;
@@ -63,14 +59,77 @@ std::vector<std::string> greedy(const std::vector<std::string>& words, const Tex
 
 }  // namespace
 
-std::vector<std::string> balanced_lines(const std::string& text, const TextMetrics& m,
-                                        float max_width) {
-  std::vector<std::string> words;
+namespace {
+
+// A number, as a caption writes one: "90", "-0.940,", "12,500", "1/60", "3x3", "30°/s", "(160,".
+bool number_like(const std::string& token) {
+  size_t i = 0;
+  while (i < token.size() && (token[i] == '(' || token[i] == '[')) ++i;
+  if (i < token.size() && (token[i] == '-' || token[i] == '+')) ++i;
+  if (i >= token.size() || !std::isdigit(static_cast<unsigned char>(token[i]))) return false;
+  while (i < token.size() &&
+         (std::isdigit(static_cast<unsigned char>(token[i])) || token[i] == '.' ||
+          token[i] == ',' || token[i] == '/' || token[i] == 'x'))
+    ++i;
+  const std::string rest = token.substr(i);
+  for (const char* unit : {"", "\u00b0", "\u00b0/s", "%", ")", "]", ";", ":", "),", "];"})
+    if (rest == unit) return true;
+  return false;
+}
+
+// Symbols that bind the words on both sides: "R = Ry", "R <- dR".
+bool binds_both_sides(const std::string& token) {
+  for (const char* op : {"=", "<-", "->", "\u2248", "\u2192", "\u00d7", "\u00b7", "!=", "\u2260"})
+    if (token == op) return true;
+  return false;
+}
+
+}  // namespace
+
+std::vector<std::string> caption_groups(const std::string& text) {
+  std::vector<std::string> tokens;
   for (size_t i = 0; i <= text.size();) {
     size_t j = text.find(' ', i);
     if (j == std::string::npos) j = text.size();
-    if (j > i) words.push_back(text.substr(i, j - i));
+    if (j > i) tokens.push_back(text.substr(i, j - i));
     i = j + 1;
+  }
+  std::vector<std::string> groups;
+  int depth = 0;      // open ( and [ not yet closed
+  bool norm = false;  // inside ||...||
+  bool glue = false;  // the next token joins the last group
+  for (const std::string& t : tokens) {
+    const bool op = binds_both_sides(t);
+    if (!groups.empty() && (glue || depth > 0 || norm || op)) groups.back() += " " + t;
+    else groups.push_back(t);
+    for (size_t k = 0; k < t.size(); ++k) {
+      if (t[k] == '(' || t[k] == '[') ++depth;
+      if ((t[k] == ')' || t[k] == ']') && depth > 0) --depth;
+      if (t.compare(k, 2, "||") == 0) {
+        norm = !norm;
+        ++k;
+      }
+    }
+    // A number keeps with the word after it ("8 mantissa", "0 1 0"), unless a clause ends there.
+    const char last = t.back();
+    glue = op || (number_like(t) && last != ',' && last != ';' && last != ':' && last != ')' &&
+                  last != ']');
+  }
+  return groups;
+}
+
+std::vector<std::string> balanced_lines(const std::string& text, const TextMetrics& m,
+                                        float max_width, bool keep_groups) {
+  std::vector<std::string> words;
+  if (keep_groups) {
+    words = caption_groups(text);
+  } else {
+    for (size_t i = 0; i <= text.size();) {
+      size_t j = text.find(' ', i);
+      if (j == std::string::npos) j = text.size();
+      if (j > i) words.push_back(text.substr(i, j - i));
+      i = j + 1;
+    }
   }
   if (words.empty()) return {};
   std::vector<std::string> lines = greedy(words, m, max_width);
@@ -86,11 +145,14 @@ std::vector<std::string> balanced_lines(const std::string& text, const TextMetri
   return greedy(words, m, hi);
 }
 
-HudBlock hud_caption(const DemoState& s, const TextMetrics& m, float max_width) {
+HudBlock hud_caption(const DemoState& s, const TextMetrics& m, float max_width, bool keep_groups) {
   HudBlock b;
   b.anchor = Anchor::BottomCentre;
   b.size_px = m.em;
-  for (std::string& line : balanced_lines(s.caption, m, max_width)) add(b, std::move(line));
+  // Opaque: the grid and the split view's divider must not show through the words.
+  b.panel = {0.03f, 0.035f, 0.045f, 1.0f};
+  for (std::string& line : balanced_lines(s.caption, m, max_width, keep_groups))
+    add(b, std::move(line));
   return b;
 }
 
@@ -124,7 +186,7 @@ void place_block(HudBlock& b, const FontFace& font, int frame_width, int frame_h
   b.rect = {origin, origin + size};
 }
 
-HudBlock hud_help(const std::vector<std::string>& scenes, float size_px, bool titles) {
+HudBlock hud_help(const std::vector<std::string>& scenes, float size_px, HelpForm form) {
   HudBlock b;
   b.anchor = Anchor::Centre;
   b.size_px = size_px;
@@ -132,37 +194,66 @@ HudBlock hud_help(const std::vector<std::string>& scenes, float size_px, bool ti
   b.panel = {0.03f, 0.035f, 0.045f, 1.0f};
   // At the legible minimum a window holds about 32 lines, so the overlay spends none on spacing.
   add(b, "KEYS  (H or F1 closes this; held down, " + repeating_keys() + " repeat)", palette::kLock);
-  size_t width = 0;
   const std::vector<KeyHelp> rows = key_help();
   size_t does = 0;
   for (const KeyHelp& k : rows) does = std::max(does, k.does.size());
+  // The short form leaves out the script line each key runs (`--commands` lists them). What a
+  // key is for goes in lines under one another where it is long ("euler, quaternion, ..."),
+  // so that a row of the full form fits 76 characters (a 4:3 screen at the legible minimum).
+  const bool short_form = form == HelpForm::Short;
+  const size_t what_width = short_form ? 22 : 76 - (14 + does + 2);  // short: two 36-column halves
+  std::vector<std::string> keys;
   for (const KeyHelp& k : rows) {
-    char line[200];
-    std::snprintf(line, sizeof line, "%-13s %-*s  %s", k.keys.c_str(), static_cast<int>(does),
-                  k.does.c_str(), k.what.c_str());
-    add(b, line);
-    width = std::max(width, std::string(line).size());
-  }
-  if (scenes.empty()) {
-    add(b, "LECTURE SCENES: none found", palette::kLock);
-    return b;
-  }
-  if (!titles) {
-    add(b,
-        "SCENES  1 .. " + std::to_string(scenes.size()) + "  (each shows its title as it starts)");
-    return b;
-  }
-  // As many "N title" entries to a line as fit the width of the key table, after the heading.
-  std::string line = "SCENES ";
-  for (size_t i = 0; i < scenes.size(); ++i) {
-    const std::string entry = std::to_string(i + 1) + " " + scenes[i];
-    if (!line.empty() && line.size() + 3 + entry.size() > width) {
-      add(b, line);
-      line.clear();
+    const std::vector<std::string> what = wrap_words(k.what, what_width, "");
+    for (size_t i = 0; i < what.size(); ++i) {
+      char line[200];
+      if (short_form)
+        std::snprintf(line, sizeof line, "%-13s %s", i ? "" : k.keys.c_str(), what[i].c_str());
+      else
+        std::snprintf(line, sizeof line, "%-13s %-*s  %s", i ? "" : k.keys.c_str(),
+                      static_cast<int>(does), i ? "" : k.does.c_str(), what[i].c_str());
+      keys.push_back(line);
     }
-    line += (line.empty() ? "" : i == 0 ? " " : "   ") + entry;
   }
-  if (!line.empty()) add(b, line);
+  size_t width = 0;
+  for (const std::string& k : keys) width = std::max(width, decode_utf8(k).size());
+  if (scenes.empty() || form == HelpForm::Numbers) {
+    for (std::string& k : keys) add(b, std::move(k));
+    add(b,
+        scenes.empty() ? "LECTURE SCENES: none found"
+                       : "SCENES  1 .. " + std::to_string(scenes.size()) +
+                             "  (each shows its title as it starts)",
+        scenes.empty() ? palette::kLock : palette::kText);
+    return b;
+  }
+  if (form == HelpForm::Stacked) {
+    for (std::string& k : keys) add(b, std::move(k));
+    // As many "N title" entries to a line as fit the width of the key table, after the heading.
+    std::string line = "SCENES ";
+    for (size_t i = 0; i < scenes.size(); ++i) {
+      const std::string entry = std::to_string(i + 1) + " " + scenes[i];
+      if (!line.empty() && line.size() + 3 + entry.size() > width) {
+        add(b, line);
+        line.clear();
+      }
+      line += (line.empty() ? "" : i == 0 ? " " : "   ") + entry;
+    }
+    if (!line.empty()) add(b, line);
+    return b;
+  }
+  // Two columns: the keys, and beside them the scenes one a line (continuing the keys below the
+  // scenes where the keys are the longer list).
+  std::vector<std::string> right = {"SCENES"};
+  for (size_t i = 0; i < scenes.size(); ++i)
+    right.push_back(std::to_string(i + 1) + " " + scenes[i]);
+  const size_t total = keys.size() + right.size(), tall = (total + 1) / 2;
+  std::vector<std::string> left(keys.begin(), keys.begin() + std::min(keys.size(), tall));
+  right.insert(right.begin(), keys.begin() + static_cast<long>(left.size()), keys.end());
+  for (size_t i = 0; i < std::max(left.size(), right.size()); ++i) {
+    std::string line = i < left.size() ? left[i] : "";
+    if (i < right.size()) line += std::string(width + 3 - decode_utf8(line).size(), ' ') + right[i];
+    add(b, line);
+  }
   return b;
 }
 

@@ -20,15 +20,20 @@ HudBlock hud_main(const DemoState& s, Mode shown, float size_px, bool compact);
 HudBlock hud_vector(const DemoState& s, float size_px);
 HudBlock hud_forms(const DemoState& s, float size_px);
 
-// The caption (bottom centre): its words in balanced lines no wider than max_width pixels.
-HudBlock hud_caption(const DemoState& s, const TextMetrics& m, float max_width);
+// The caption (bottom centre, opaque): its words in balanced lines no wider than max_width
+// pixels, broken only between groups (caption_groups) unless keep_groups is false.
+HudBlock hud_caption(const DemoState& s, const TextMetrics& m, float max_width,
+                     bool keep_groups = true);
 // How wide a caption's text may be across a frame of this width.
 float caption_width(int frame_width, const TextMetrics& m);
 
-// The key overlay: every row of the key table, then the lecture scenes by number. Opaque.
-// `titles` false: the scenes as one line of numbers, for a window too small for their titles
-// (each scene shows its title in the status line when it starts).
-HudBlock hud_help(const std::vector<std::string>& scenes, float size_px, bool titles = true);
+// The key overlay: every row of the key table, then the lecture scenes by number and title.
+// Opaque. Forms, from the roomiest: Stacked (the scenes after the keys, several a line),
+// TwoColumns (the scenes one a line beside the keys), Short (two columns of the keys and what
+// they do, without the script line each runs), Numbers (the scenes as one line of numbers).
+enum class HelpForm { Stacked, TwoColumns, Short, Numbers };
+HudBlock hud_help(const std::vector<std::string>& scenes, float size_px,
+                  HelpForm form = HelpForm::Stacked);
 // The viewer's own lines (top right, not part of the state): first dim, the rest in yellow, each
 // wrapped to max_width pixels.
 HudBlock hud_status(const std::vector<std::string>& lines, const TextMetrics& m, float max_width);
@@ -41,12 +46,17 @@ void place_block(HudBlock& b, const FontFace& font, int frame_width, int frame_h
 float hud_em_px(int frame_height, float scale);
 float min_text_em(const FontFace& font, int frame_height);
 
-// Text broken at spaces into lines of at most `columns` characters, later lines indented; and
+// Text broken between caption_groups into lines of at most `columns` characters (a longer group
+// has a line of its own), later lines indented; and
 // into balanced lines of at most max_width pixels (as few lines as fit, each as even as that
 // number of lines allows).
 std::vector<std::string> wrap_words(const std::string& text, size_t columns,
                                     const std::string& indent);
 std::vector<std::string> balanced_lines(const std::string& text, const TextMetrics& m,
-                                        float max_width);
+                                        float max_width, bool keep_groups = false);
+// A caption's words, joined where a line must not break: inside a bracketed group ([...],
+// (...), ||...||), after a number ("8 mantissa bits", "0 1 0") unless a clause ends there, and
+// around a symbol that binds both sides ("R = Ry", "R <- dR").
+std::vector<std::string> caption_groups(const std::string& text);
 
 }  // namespace gd

@@ -138,6 +138,34 @@ bool to_pixels(const glm::mat4& view_proj, int width, int height, const glm::vec
   return true;
 }
 
+glm::vec4 label_box(const Label& l, const FontFace& font) {
+  const TextMetrics m = font.metrics(l.size_px);
+  const float w = m.measure(l.text), base = 0.35f * m.em;
+  return {w * 0.5f, m.ascent - base, w * 0.5f + 2.0f, m.line_height - m.ascent + base + 2.0f};
+}
+
+void add_text_items(FrameData& f, const FontFace& font, const std::string& view) {
+  for (const HudBlock& b : f.hud) {
+    const TextMetrics m = font.metrics(b.size_px);
+    // As the renderer lays the block out: the first baseline `ascent` below the padding.
+    float top = b.rect.y + m.pad;
+    const float left = b.rect.x + m.pad;
+    for (const HudLine& line : b.lines) {
+      if (!line.text.empty())
+        f.texts.push_back({b.layout_name,
+                           line.text,
+                           {left, top, left + m.measure(line.text), top + m.line_height}});
+      top += m.line_height;
+    }
+  }
+  for (const Label& l : f.labels) {
+    if (!l.shown || l.text.empty()) continue;
+    const glm::vec4 box = label_box(l, font);
+    f.texts.push_back(
+        {view, l.text, {l.at.x - box.x, l.at.y - box.y, l.at.x + box.z, l.at.y + box.w}});
+  }
+}
+
 ScreenLayout screen_layout(const std::vector<FrameData>& frames, int width, int height) {
   ScreenLayout l;
   l.width = width;
@@ -150,6 +178,15 @@ ScreenLayout screen_layout(const std::vector<FrameData>& frames, int width, int 
       l.panels.push_back({p.name, p.rect + glm::vec4(dx, dy, dx, dy)});
     for (const NamedRect& i : f.placed)
       l.items.push_back({i.name, i.rect + glm::vec4(dx, dy, dx, dy)});
+  }
+  // The text lines last, in drawing order.
+  for (const FrameData& f : frames) {
+    const float dx = static_cast<float>(f.x);
+    const float dy = static_cast<float>(height - f.y - f.height);
+    for (const TextItem& t : f.texts) {
+      l.items.push_back({"text", t.rect + glm::vec4(dx, dy, dx, dy)});
+      l.texts.push_back({t.panel, t.text, t.rect + glm::vec4(dx, dy, dx, dy)});
+    }
   }
   return l;
 }
@@ -171,13 +208,20 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
-void rects(std::ostringstream& o, const std::vector<NamedRect>& list) {
+// `texts` (when given) holds the panel and text of the last items of `list`, the text lines.
+void rects(std::ostringstream& o, const std::vector<NamedRect>& list,
+           const std::vector<TextItem>* texts = nullptr) {
+  const size_t first_text = texts ? list.size() - texts->size() : list.size();
   for (size_t i = 0; i < list.size(); ++i) {
     const glm::vec4& r = list[i].rect;
+    o << (i ? ",\n  " : "\n  ") << "{\"name\": " << json_string(list[i].name);
+    if (i >= first_text) {
+      const TextItem& t = (*texts)[i - first_text];
+      o << ", \"panel\": " << json_string(t.panel) << ", \"text\": " << json_string(t.text);
+    }
     // Whole pixels, conservative: the rectangle covers every pixel the thing touches.
-    o << (i ? ",\n  " : "\n  ") << "{\"name\": " << json_string(list[i].name) << ", \"rect\": ["
-      << std::floor(r.x) << ", " << std::floor(r.y) << ", " << std::ceil(r.z) << ", "
-      << std::ceil(r.w) << "]}";
+    o << ", \"rect\": [" << std::floor(r.x) << ", " << std::floor(r.y) << ", " << std::ceil(r.z)
+      << ", " << std::ceil(r.w) << "]}";
   }
 }
 
@@ -188,7 +232,7 @@ std::string layout_json(const ScreenLayout& l) {
   o << "{\"size\": [" << l.width << ", " << l.height << "],\n \"panels\": [";
   rects(o, l.panels);
   o << "],\n \"items\": [";
-  rects(o, l.items);
+  rects(o, l.items, &l.texts);
   o << "]}\n";
   return o.str();
 }

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "render/frame_data.h"
+#include "text/font_face.h"
 
 namespace gd {
 
@@ -56,10 +57,21 @@ Rect sphere_rect(const glm::mat4& view, const glm::mat4& proj, int width, int he
 bool to_pixels(const glm::mat4& view_proj, int width, int height, const glm::vec3& p,
                glm::vec2& out);
 
-// The layout of a whole window, in window pixels, from the frames that draw it.
+// A label's text box around its anchor, as the renderer draws it (with its 1.5 px shadow):
+// pixels left of, above, right of and below `at`.
+glm::vec4 label_box(const Label& l, const FontFace& font);
+
+// Lists every line of text the frame draws in `f.texts`: each non-empty line of each HUD block
+// (under the block's panel) and each shown label (under `view`: "view" or "view euler"...), with
+// the rectangle the renderer puts its glyphs in (the advance, one line height).
+void add_text_items(FrameData& f, const FontFace& font, const std::string& view);
+
+// The layout of a whole window, in window pixels, from the frames that draw it. Items include
+// the text lines, named "text" (their panel and text in `texts`, parallel to the last ones).
 struct ScreenLayout {
   int width = 0, height = 0;
   std::vector<NamedRect> panels, items;
+  std::vector<TextItem> texts;
 };
 ScreenLayout screen_layout(const std::vector<FrameData>& frames, int width, int height);
 std::string layout_json(const ScreenLayout& l);

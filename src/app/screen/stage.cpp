@@ -23,13 +23,6 @@ glm::mat4 view_matrix(const Camera& c, double distance) {
   return glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0, 1, 0));
 }
 
-// The text box of a label around its anchor, as the renderer draws it (with its shadow).
-glm::vec4 label_box(const Label& l, const FontFace& font) {
-  const TextMetrics m = font.metrics(l.size_px);
-  const float w = m.measure(l.text), base = 0.35f * m.em;
-  return {w * 0.5f, m.ascent - base, w * 0.5f + 2.0f, m.line_height - m.ascent + base + 2.0f};
-}
-
 // What the camera must keep in the free rectangle: the stage (rings, stand, arrows and their
 // letters in any orientation: `radius` from the origin), the letters farther out (the world
 // axes'), the ghosts, and the vector's arrows.

@@ -88,8 +88,9 @@ std::vector<KeyBinding> make_table() {
   using Kind = DriverAction::Kind;
   std::vector<KeyBinding> t;
   add_turning_keys(t);
-  t.push_back(bind(Key::M, false, false, "mode next", "euler, quaternion, matrix, split"));
-  t.push_back(bind(Key::M, true, false, "mode previous", "euler, quaternion, matrix, split"));
+  t.push_back(bind(Key::M, false, false, "mode next", "euler, quaternion, matrix, split, complex"));
+  t.push_back(
+      bind(Key::M, true, false, "mode previous", "euler, quaternion, matrix, split, complex"));
   t.push_back(bind(Key::G, false, false, "frame toggle", "global / local frame"));
   t.push_back(bind(Key::O, false, false, "order next", "all 12 rotation orders"));
   t.push_back(bind(Key::O, true, false, "order previous", "all 12 rotation orders"));
@@ -99,6 +100,8 @@ std::vector<KeyBinding> make_table() {
   t.push_back(bind(Key::F, false, false, "follow toggle", "split: stack follows q"));
   t.push_back(bind(Key::T, false, false, "trail toggle", "nose trail"));
   t.push_back(bind(Key::K, false, false, "plot next", "plot: angles, rates, speed, off"));
+  t.push_back(bind(Key::I, false, false, "forms toggle", "panel: the four forms"));
+  t.push_back(bind(Key::X, false, false, "vector toggle", "v = (1, 1, 1) and q v q^-1"));
   t.push_back(bind(Key::Plus, false, true, "hud bigger", "HUD size"));
   t.push_back(bind(Key::Minus, false, true, "hud smaller", "HUD size"));
   t.push_back(bind(Key::V, false, false, "hud detail", "HUD: compact / full"));

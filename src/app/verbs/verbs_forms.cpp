@@ -87,12 +87,12 @@ void apply_set(DemoState& s, const Command& c) {
 }
 
 std::string parse_vector(const Verb::Words& a, std::string_view, Command& c) {
-  if (a.size() == 1 && a[0] == "off") {
-    c.sw = Switch::Off;
+  if (a.size() == 1 && (a[0] == "off" || a[0] == "toggle")) {
+    c.sw = a[0] == "off" ? Switch::Off : Switch::Toggle;
     return {};
   }
   if (a.size() != 3)
-    return "'vector' takes X Y Z (or off), got " + std::to_string(a.size()) + " words";
+    return "'vector' takes X Y Z (or off, or toggle), got " + std::to_string(a.size()) + " words";
   if (auto e = parse_vec3(a, 0, 100.0, "bad vector component ", "a number from -100 to 100", c.vec);
       !e.empty())
     return e;
@@ -101,8 +101,10 @@ std::string parse_vector(const Verb::Words& a, std::string_view, Command& c) {
   return {};
 }
 
+// The toggle (a key) shows example 6.1's v = (1, 1, 1), the lecture's vector.
 void apply_vector(DemoState& s, const Command& c) {
-  if (c.sw == Switch::Off) s.vector.reset();
+  if (c.sw == Switch::Off || (c.sw == Switch::Toggle && s.vector)) s.vector.reset();
+  else if (c.sw == Switch::Toggle) s.vector = glm::dvec3(1.0, 1.0, 1.0);
   else s.vector = c.vec;
 }
 
@@ -129,9 +131,9 @@ const std::vector<Verb>& forms() {
                  parse_set, apply_set)
           .moving()
           .only_in(kThreeD, kThreeDWhy, kThreeDHint),
-      state_verb("vector", "X Y Z or off",
+      state_verb("vector", "X Y Z or off or toggle",
                  "show v and q v q^-1 (q: the current orientation) as arrows, with the HUD's "
-                 "steps: (0, v), q v, (q v) q^-1",
+                 "steps: (0, v), q v, (q v) q^-1; toggle: v = (1, 1, 1) or off",
                  parse_vector, apply_vector),
       state_verb("forms", "on|off|toggle",
                  "the converter panel: the orientation as Euler angles (both solutions), axis "
