@@ -1,5 +1,6 @@
 #include "core/matrix_model.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gd {
@@ -35,6 +36,24 @@ T frobenius_error(const glm::mat<3, 3, T>& r) {
 }  // namespace
 
 float orthonormality_error(const glm::mat3& r) { return frobenius_error(r); }
+
+glm::dmat3 nearest_rotation(const glm::dmat3& r) {
+  glm::dmat3 x = r;
+  // Converges quadratically; a drifted matrix (det 1.43, skewed by 14 degrees) needs about six.
+  for (int i = 0; i < 50; ++i) {
+    const glm::dmat3 next = 0.5 * (x + glm::transpose(glm::inverse(x)));
+    double change = 0.0;
+    for (int c = 0; c < 3; ++c) change = std::max(change, glm::length(next[c] - x[c]));
+    x = next;
+    if (change < 1e-14) break;
+  }
+  return x;
+}
+
+bool is_rotation(const glm::mat3& r, double tolerance) {
+  const glm::dmat3 d(r);
+  return orthonormality_error(d) <= tolerance && std::abs(glm::determinant(d) - 1.0) <= tolerance;
+}
 double orthonormality_error(const glm::dmat3& r) { return frobenius_error(r); }
 
 glm::mat3 orthonormalise(const glm::mat3& r) {

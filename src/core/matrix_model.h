@@ -51,6 +51,13 @@ double orthonormality_error(const glm::dmat3& r);
 // Gram-Schmidt on the columns, starting from the third (the nose axis, +Z) so the direction the
 // aircraft points in is kept exactly and the others are made perpendicular to it.
 glm::mat3 orthonormalise(const glm::mat3& r);
+// The rotation nearest r (the orthogonal factor of its polar decomposition, nearest in the
+// Frobenius norm), by Newton's iteration R <- (R + R^-T) / 2. Precondition: det r > 0.
+glm::dmat3 nearest_rotation(const glm::dmat3& r);
+// Whether r is a rotation within `tolerance`: ||R^T R - I|| and |det R - 1| both at most it.
+// The HUD calls a matrix a rotation, or reads an axis and angle off it as its own, only then.
+constexpr double kRotationTolerance = 1e-3;
+bool is_rotation(const glm::mat3& r, double tolerance = kRotationTolerance);
 // Rounds a float to the given number of mantissa bits (1..24).
 float round_mantissa(float v, int bits);
 

@@ -12,6 +12,7 @@
 #include "app/screen/hud.h"
 #include "app/state/plot_history.h"
 #include "app/verbs/keymap.h"
+#include "core/matrix_model.h"
 #include "core/rate_map.h"
 
 #include <limits>
@@ -236,7 +237,21 @@ TEST(Scenes, DriftSkewsThenSnapsBack) {
   EXPECT_EQ(skewed.matrix.exaggerate_bits(), 8);
   const glm::mat3& r = skewed.matrix.r();
   const float yz = glm::degrees(std::acos(glm::dot(glm::normalize(r[1]), glm::normalize(r[2]))));
-  EXPECT_NEAR(yz, 104.0f, 0.5f);  // the caption's "y to z: 104 deg"
+  EXPECT_NEAR(yz, 104.0f, 0.5f);  // the caption's "y to z at 104 deg"
+  EXPECT_NEAR(skewed.matrix.orthonormality_error(), 0.34f, 0.005f);  // "||R^T R - I|| = 0.34"
+  EXPECT_NEAR(skewed.matrix.det(), 0.97f, 0.005f);                   // "det R = 0.97"
+  EXPECT_NE(skewed.caption.find("||R^T R - I|| = 0.34, det R = 0.97"), std::string::npos)
+      << skewed.caption;
+  // Neither drifted matrix is a rotation: the HUD reads its axis and angle as the nearest
+  // rotation's and says so.
+  for (const DemoState* d : {&drifted, &skewed}) {
+    EXPECT_FALSE(is_rotation(d->matrix.r()));
+    std::string hud;
+    const FrameData frame = build_frame(*d, *hud_font(), 1920, 1080);
+    for (const HudLine& l : frame.hud[0].lines)
+      hud += l.text + "\n";
+    EXPECT_NE(hud.find("not a rotation; nearest rotation:\n  axis "), std::string::npos) << hud;
+  }
   const DemoState end = run_scene(f->path);
   EXPECT_LT(end.matrix.orthonormality_error(), 1e-5f);
 }

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "core/matrix_model.h"
 
 namespace gd {
@@ -58,6 +60,34 @@ TEST(Matrix, RoundMantissa) {
   EXPECT_FLOAT_EQ(round_mantissa(1.0f + 1.0f / 1024, 8), 1.0f);  // below 8-bit resolution
   EXPECT_FLOAT_EQ(round_mantissa(1.0f + 1.0f / 64, 8), 1.0f + 1.0f / 64);
   EXPECT_EQ(round_mantissa(0.3f, 0), 0.3f);  // off
+}
+
+}  // namespace
+}  // namespace gd
+
+namespace gd {
+namespace {
+
+// The polar factor: a rotation stays itself; a rotation scaled by 1.13 or skewed gives back an
+// orthogonal matrix of det 1, and for the scaled one exactly the rotation it came from.
+TEST(Matrix, NearestRotationIsThePolarFactor) {
+  const glm::dmat3 r(glm::mat3_cast(
+      glm::angleAxis(glm::radians(114.0f), glm::normalize(glm::vec3(0.3f, 1.0f, -0.2f)))));
+  const glm::dmat3 same = nearest_rotation(r), scaled = nearest_rotation(1.13 * r);
+  glm::dmat3 skew(1.0);
+  skew[2][1] = 0.25;  // z's column leans towards y
+  const glm::dmat3 skewed = nearest_rotation(r * skew);
+  for (int c = 0; c < 3; ++c)
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(same[c][k], r[c][k], 1e-12);
+      EXPECT_NEAR(scaled[c][k], r[c][k], 1e-12);
+    }
+  EXPECT_LT(orthonormality_error(skewed), 1e-12);
+  EXPECT_NEAR(glm::determinant(skewed), 1.0, 1e-12);
+  EXPECT_TRUE(is_rotation(glm::mat3(r)));
+  EXPECT_FALSE(is_rotation(glm::mat3(1.13 * r)));   // det 1.44
+  EXPECT_FALSE(is_rotation(glm::mat3(r * skew)));   // det 1, but not orthogonal
+  EXPECT_TRUE(is_rotation(glm::mat3(1.0002 * r)));  // within the 1e-3 tolerance
 }
 
 }  // namespace

@@ -19,6 +19,9 @@ HudBlock hud_main(const DemoState& s, Mode shown, float size_px, bool compact);
 // (the orientation as Euler angles, both solutions, axis and angle, q and R).
 HudBlock hud_vector(const DemoState& s, float size_px);
 HudBlock hud_forms(const DemoState& s, float size_px);
+// The rotation whose axis and angle the HUD prints and the view draws: the orientation, or for a
+// matrix that is no rotation (core/matrix_model.h: is_rotation) the rotation nearest it.
+glm::quat axis_angle_rotation(const DemoState& s, Mode shown);
 
 // The caption (bottom centre, opaque): its words in balanced lines no wider than max_width
 // pixels, broken only between groups (caption_groups) unless keep_groups is false.

@@ -8,6 +8,7 @@
 #include "app/screen/palette.h"
 #include "core/axis_angle.h"
 #include "core/euler_solutions.h"
+#include "core/matrix_model.h"
 #include "core/quaternion_math.h"
 #include "core/rate_map.h"
 
@@ -122,9 +123,16 @@ void add_lock(HudBlock& b, const DemoState& s, bool compact) {
 }
 
 void add_axis_angle(HudBlock& b, const DemoState& s, Mode shown) {
-  const glm::quat q = s.orientation_quat_in(shown);
-  const AxisAngle aa = axis_angle(glm::dquat(q.w, q.x, q.y, q.z));
-  add(b, "axis " + vec(glm::vec3(aa.axis)) + " " + fmt("%.1f", aa.degrees) + "\xc2\xb0");
+  const AxisAngle aa = axis_angle(glm::dquat(axis_angle_rotation(s, shown)));
+  const std::string text =
+      "axis " + vec(glm::vec3(aa.axis)) + " " + fmt("%.1f", aa.degrees) + "\xc2\xb0";
+  // A drifted matrix is no rotation and has no axis and angle of its own: say whose they are.
+  if (shown == Mode::Matrix && !is_rotation(s.matrix.r())) {
+    add(b, "not a rotation; nearest rotation:", palette::kLock);
+    add(b, "  " + text, palette::kDim);
+    return;
+  }
+  add(b, text);
 }
 
 void add_euler(HudBlock& b, const DemoState& s, bool compact) {
@@ -241,6 +249,12 @@ void add_complex(HudBlock& b, const DemoState& s, bool compact) {
 }
 
 }  // namespace
+
+glm::quat axis_angle_rotation(const DemoState& s, Mode shown) {
+  if (shown == Mode::Matrix && !is_rotation(s.matrix.r()))
+    return glm::quat(glm::quat_cast(nearest_rotation(glm::dmat3(s.matrix.r()))));
+  return s.orientation_quat_in(shown);
+}
 
 HudBlock hud_vector(const DemoState& s, float size_px) {
   HudBlock b;

@@ -2,6 +2,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "app/screen/hud.h"
 #include "app/screen/palette.h"
 #include "app/screen/scene_geometry.h"
 #include "core/angles.h"
@@ -111,7 +112,7 @@ void add_3d_content(FrameData& f, const DemoState& s, Mode shown) {
     add_rings(f, s);
   } else {
     add_body_axes(f, orientation);
-    add_axis_angle(f, s.orientation_quat_in(shown));
+    add_axis_angle(f, axis_angle_rotation(s, shown));
   }
   add_ghosts(f, s);
   const bool euler = shown == Mode::Euler;
