@@ -248,8 +248,7 @@ TEST(Scenes, DriftSkewsThenSnapsBack) {
     EXPECT_FALSE(is_rotation(d->matrix.r()));
     std::string hud;
     const FrameData frame = build_frame(*d, *hud_font(), 1920, 1080);
-    for (const HudLine& l : frame.hud[0].lines)
-      hud += l.text + "\n";
+    for (const HudLine& l : frame.hud[0].lines) hud += l.text + "\n";
     EXPECT_NE(hud.find("not a rotation; nearest rotation:\n  axis "), std::string::npos) << hud;
   }
   const DemoState end = run_scene(f->path);
