@@ -71,8 +71,9 @@ namespace {
 // The polar factor: a rotation stays itself; a rotation scaled by 1.13 or skewed gives back an
 // orthogonal matrix of det 1, and for the scaled one exactly the rotation it came from.
 TEST(Matrix, NearestRotationIsThePolarFactor) {
-  const glm::dmat3 r(glm::mat3_cast(
-      glm::angleAxis(glm::radians(114.0f), glm::normalize(glm::vec3(0.3f, 1.0f, -0.2f)))));
+  // Built in double: a float rotation is orthogonal only to float precision.
+  const glm::dmat3 r = glm::mat3_cast(
+      glm::angleAxis(glm::radians(114.0), glm::normalize(glm::dvec3(0.3, 1.0, -0.2))));
   const glm::dmat3 same = nearest_rotation(r), scaled = nearest_rotation(1.13 * r);
   glm::dmat3 skew(1.0);
   skew[2][1] = 0.25;  // z's column leans towards y
