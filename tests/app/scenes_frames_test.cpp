@@ -179,8 +179,15 @@ TEST(Help, ListsEverySceneTitleAtEverySize) {
         EXPECT_NE(text.find(std::to_string(i + 1) + " " + overlay.scenes[i]), std::string::npos)
             << overlay.scenes[i] << " at " << where;
       EXPECT_NE(text.find("complex"), std::string::npos) << where;  // the M row's last mode
-      EXPECT_NE(text.find("the four forms"), std::string::npos) << where;
-      EXPECT_NE(text.find("q v q^-1"), std::string::npos) << where;
+      // No column starts with the rest of a key's row (a continuation line begins with spaces):
+      // in two columns, the right one (where "SCENES" is) starts with a key on the first line.
+      ASSERT_GE(help->lines.size(), 2u);
+      for (const HudLine& l : help->lines) {
+        const size_t col = l.text.find("SCENES");
+        if (col == std::string::npos || col == 0) continue;
+        ASSERT_GT(help->lines[1].text.size(), col) << where;
+        EXPECT_NE(help->lines[1].text[col], ' ') << where;
+      }
       EXPECT_GE(hud_font()->metrics(help->size_px).line_height, 0.03f * static_cast<float>(size.h))
           << where;
       EXPECT_TRUE(help->rect.x >= 0 && help->rect.y >= 0 &&

@@ -247,7 +247,10 @@ HudBlock hud_help(const std::vector<std::string>& scenes, float size_px, HelpFor
   for (size_t i = 0; i < scenes.size(); ++i)
     right.push_back(std::to_string(i + 1) + " " + scenes[i]);
   const size_t total = keys.size() + right.size(), tall = (total + 1) / 2;
-  std::vector<std::string> left(keys.begin(), keys.begin() + std::min(keys.size(), tall));
+  // A key's lines stay together: the left column ends where a key's row does.
+  size_t split = std::min(keys.size(), tall);
+  while (split < keys.size() && keys[split][0] == ' ') ++split;
+  std::vector<std::string> left(keys.begin(), keys.begin() + static_cast<long>(split));
   right.insert(right.begin(), keys.begin() + static_cast<long>(left.size()), keys.end());
   for (size_t i = 0; i < std::max(left.size(), right.size()); ++i) {
     std::string line = i < left.size() ? left[i] : "";
