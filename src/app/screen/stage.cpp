@@ -2,6 +2,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "app/screen/hud.h"
 #include "app/screen/palette.h"
 #include "app/screen/scene_geometry.h"
 #include "core/angles.h"
@@ -21,13 +22,6 @@ glm::mat4 view_matrix(const Camera& c, double distance) {
                       static_cast<float>(distance * std::sin(pitch)),
                       static_cast<float>(distance * std::cos(yaw) * std::cos(pitch)));
   return glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0, 1, 0));
-}
-
-// The text box of a label around its anchor, as the renderer draws it (with its shadow).
-glm::vec4 label_box(const Label& l, const FontFace& font) {
-  const TextMetrics m = font.metrics(l.size_px);
-  const float w = m.measure(l.text), base = 0.35f * m.em;
-  return {w * 0.5f, m.ascent - base, w * 0.5f + 2.0f, m.line_height - m.ascent + base + 2.0f};
 }
 
 // What the camera must keep in the free rectangle: the stage (rings, stand, arrows and their
@@ -118,7 +112,7 @@ void add_3d_content(FrameData& f, const DemoState& s, Mode shown) {
     add_rings(f, s);
   } else {
     add_body_axes(f, orientation);
-    add_axis_angle(f, s.orientation_quat_in(shown));
+    add_axis_angle(f, axis_angle_rotation(s, shown));
   }
   add_ghosts(f, s);
   const bool euler = shown == Mode::Euler;
