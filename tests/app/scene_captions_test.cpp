@@ -145,7 +145,7 @@ std::vector<Rule> rules() {
                  expect_near_written(s["orthonormality_error"], m[1], w, "||R^T R - I|| =");
                }});
   // "y to z: 104 deg": the angle between the body's y and z axes (R's columns).
-  r.push_back({"body axes apart", std::regex(R"(y to z: ([0-9]+) deg)"),
+  r.push_back({"body axes apart", std::regex(R"(y to z(?::| at) ([0-9]+) deg)"),
                [](const std::smatch& m, const json& s, const std::string& w) {
                  expect_near_written(angle_deg(column(s["matrix"], 1), column(s["matrix"], 2)),
                                      m[1], w, "y to z");

@@ -30,7 +30,7 @@ bool qv_is_pure(const glm::dquat& qv) { return std::fabs(qv.w) <= kPureTolerance
 
 std::string qv_note(const glm::dquat& qv) {
   if (qv_is_pure(qv))
-    return "w = 0: q v is a pure quaternion here (v is perpendicular to the axis, or q = +-1)";
+    return "w = 0: q v is a pure quaternion here: v is perpendicular to the axis, or q = +-1";
   return "w != 0: not a vector";
 }
 

@@ -18,7 +18,7 @@ namespace gd {
 constexpr double kPureTolerance = 1e-6;
 
 // The vector panel's note under q v: "w != 0: not a vector" or, when |w| <= kPureTolerance,
-// "w = 0: q v is a pure quaternion here (v is perpendicular to the axis, or q = +-1)". The real
+// "w = 0: q v is a pure quaternion here: v is perpendicular to the axis, or q = +-1". The real
 // part of q v is -(q's vector part . v): it is 0 exactly when one of those two holds.
 std::string qv_note(const glm::dquat& qv);
 bool qv_is_pure(const glm::dquat& qv);
