@@ -1,6 +1,7 @@
 # Orientation math only: no GL, no GLFW, no files.
 add_library(gimbal_core STATIC
   angles.cpp
+  arcball.cpp
   axis.cpp
   axis_angle.cpp
   complex2d.cpp
@@ -15,6 +16,7 @@ add_library(gimbal_core STATIC
   quaternion_model.cpp
   rate_map.cpp
   singular_values.cpp
+  stack_follow.cpp
   user_orientation.cpp)
 target_include_directories(gimbal_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(gimbal_core PUBLIC glm::glm PRIVATE gimbal_warnings)
