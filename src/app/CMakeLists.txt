@@ -2,6 +2,7 @@
 # the command line. No GL.
 add_library(gimbal_app STATIC
   # state/: what the demo shows, as plain data, and the motions that change it
+  state/drag.cpp
   state/motion.cpp
   state/motion_types.cpp
   state/plot_history.cpp

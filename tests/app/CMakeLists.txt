@@ -1,6 +1,6 @@
 # Command layer, scripts, command line and state dump: no GL.
 add_executable(app_tests cli_test.cpp data_paths_test.cpp script_test.cpp
-  keymap_test.cpp layout_test.cpp motion_test.cpp player_session_test.cpp scenes_frames_test.cpp
+  drag_test.cpp keymap_test.cpp layout_test.cpp motion_test.cpp player_session_test.cpp scenes_frames_test.cpp
   viewer_commands_test.cpp)
 target_link_libraries(app_tests PRIVATE gimbal_app GTest::gtest_main gimbal_warnings)
 target_compile_definitions(app_tests PRIVATE GIMBAL_SCENES_DIR="${CMAKE_SOURCE_DIR}/assets/scenes"

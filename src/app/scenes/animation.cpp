@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/state/drag.h"
 #include "app/state/motion.h"
 #include "app/state/plot_history.h"
 #include "core/angles.h"
@@ -170,6 +171,20 @@ void start_spin(DemoState& s, const glm::dvec3& axis, double degrees, double sec
   s.animation = a;
 }
 
+void start_drag(DemoState& s, const glm::dvec2& from, const glm::dvec2& to, double seconds) {
+  begin_drag(s, from);
+  if (seconds <= 0.0) {
+    drag_to(s, to);
+    end_drag(s);
+    return;
+  }
+  Animation a = begin(s, seconds);
+  a.kind = Animation::Kind::Drag;
+  a.drag_from = from;
+  a.drag_to = to;
+  s.animation = a;
+}
+
 void advance_animation(DemoState& s) {
   if (!s.animation) return;
   Animation& a = *s.animation;
@@ -186,6 +201,10 @@ void advance_animation(DemoState& s) {
       s.z_factor = unit_complex(a.degrees * f);
       break;
     case Animation::Kind::Spin: tick_spin(s, a, f); break;
+    case Animation::Kind::Drag:
+      drag_to(s, a.drag_from + f * (a.drag_to - a.drag_from));
+      if (last) end_drag(s);
+      break;
   }
   if (last) s.animation.reset();
   follow_quaternion(s);

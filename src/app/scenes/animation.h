@@ -32,6 +32,10 @@ std::string interpolation_problem(const DemoState& s, const EulerAngles& to, Way
 // stack is re-solved every tick, continuously (in split view with follow on it follows).
 void start_spin(DemoState& s, const glm::dvec3& axis, double degrees, double seconds);
 
+// A drag from `from` to `to` (app/state/drag.h), the cursor moving steadily over `seconds`
+// (0: at once).
+void start_drag(DemoState& s, const glm::dvec2& from, const glm::dvec2& to, double seconds);
+
 // One tick of the running animation (none: nothing), then follow and trail.
 void advance_animation(DemoState& s);
 // All the ticks left: the running animation ends where it would have ended.

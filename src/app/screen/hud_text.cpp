@@ -282,6 +282,24 @@ HudBlock hud_forms(const DemoState& s, float size_px) {
   return b;
 }
 
+// The drag in progress (or the last one): the ring's turn, or the arcball's dq and its angle.
+void add_drag(HudBlock& b, const DemoState& s, bool compact) {
+  const Drag& d = *s.drag;
+  const std::string head = d.active ? "drag " : "last drag ";
+  if (d.ring) {
+    const int k = static_cast<int>(*d.ring);
+    add(b, head + gimbal_word(k) + " ring " + fmt("%+.1f", d.ring_degrees) + "\xc2\xb0",
+        palette::axis(s.order.axes[k]));
+    return;
+  }
+  const AxisAngle aa = axis_angle(d.dq);
+  add(b, head + "arcball " + fmt("%.1f", aa.degrees) + "\xc2\xb0");
+  if (compact) return;
+  add_quaternion_lines(b, glm::quat(d.dq), "dq ");
+  add(b, "   about " + vec(glm::vec3(aa.axis)) +
+             (d.mode == Mode::Euler || s.frame == Frame::Global ? " world" : " body"));
+}
+
 HudBlock hud_main(const DemoState& s, Mode shown, float size_px, bool compact) {
   HudBlock b;
   b.anchor = Anchor::TopLeft;
@@ -293,6 +311,7 @@ HudBlock hud_main(const DemoState& s, Mode shown, float size_px, bool compact) {
     case Mode::Complex: add_complex(b, s, compact); break;
     case Mode::Split: break;  // two views, each built as euler or quaternion (frame_builder)
   }
+  if (s.drag && s.drag->mode == shown) add_drag(b, s, compact);
   if (!s.note.empty()) add_wrapped(b, s.note, palette::kLock);
   return b;
 }

@@ -26,6 +26,10 @@ inline const glm::vec4 kGrid{0.21f, 0.22f, 0.25f, 1.0f};
 // purple #CC79A7 and orange #E69F00, apart from the three axis colours and the lock yellow.
 inline const glm::vec4 kTrailStack{0.800f, 0.475f, 0.655f, 1.0f};
 inline const glm::vec4 kTrailModel{0.902f, 0.624f, 0.000f, 1.0f};
+// The ring under the cursor (or being dragged), and the arcball's arc: white, apart from the
+// axis colours and the lock yellow.
+inline const glm::vec4 kHover{1.0f, 1.0f, 1.0f, 0.4f};
+inline const glm::vec4 kArc{1.0f, 1.0f, 1.0f, 1.0f};
 inline const glm::vec4 kGhost{0.80f, 0.82f, 0.88f, 0.33f};  // translucent earlier orientations
 
 }  // namespace gd::palette

@@ -5,6 +5,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/screen/palette.h"
+#include "app/state/drag.h"
+#include "core/arcball.h"
+#include "core/axis_angle.h"
 
 namespace gd {
 
@@ -35,6 +38,8 @@ DrawItem ball(const glm::mat4& frame, const glm::vec3& at, float radius, const g
       color};
 }
 
+}  // namespace
+
 // Ring k lies in the plane of its own axis and the axis of the gimbal it carries; its normal in
 // its own frame is: outer a0 x a1, middle a1 x a2, inner a1 (for proper Euler orders a2 = a0,
 // so the inner ring takes the plane of a0 and the third axis). At zero angles the three rings of
@@ -46,8 +51,6 @@ glm::vec3 ring_normal(const EulerOrder& o, int k) {
   if (k == 1) return glm::normalize(glm::cross(a1, a2));
   return a1;
 }
-
-}  // namespace
 
 // Arrow from the origin along `dir` (not necessarily unit: a drifted matrix shows as a longer or
 // shorter, skewed arrow), shaft radius r.
@@ -78,6 +81,9 @@ void add_rings(FrameData& f, const DemoState& s) {
     // The locked pair (outer and inner: their axes line up) gets a yellow halo near lock.
     if (lock.near && k != 1)
       f.items.push_back({kHalo[k], frame * basis, glm::vec4(glm::vec3(palette::kLock), 0.45f)});
+    // The ring the cursor is over, or that is being dragged.
+    if (s.hover == static_cast<Gimbal>(k))
+      f.items.push_back({kHalo[k], frame * basis, palette::kHover});
     // Axle: from this ring out to the ring (or, for the outer, the stand) that holds it.
     const float inner_r = kRingRadius[k];
     const float outer_r = k == 0 ? kRingRadius[0] + 0.28f : kRingRadius[k - 1];
@@ -99,6 +105,24 @@ void add_rings(FrameData& f, const DemoState& s) {
     add_arrow(f, glm::mat4(1.0f), -lock.lost, 1.35f, 0.016f, palette::kLock);
     f.labels.push_back({lock.lost * 1.45f, "lost", palette::kLock, 0.0f});
   }
+}
+
+void add_drag_arc(FrameData& f, const Drag& d) {
+  // The arc from the grabbed point to the one under the cursor on the arcball's sphere.
+  Tube t;
+  t.radius = 0.012f;
+  t.color = palette::kArc;
+  const glm::dquat turn = arcball_turn(d.p0, d.p1);
+  const AxisAngle aa = axis_angle(turn);
+  const int n = std::max(2, static_cast<int>(aa.degrees / 3.0) + 2);
+  for (int i = 0; i < n; ++i) {
+    const double a = aa.degrees * i / (n - 1);
+    const glm::dquat q = glm::angleAxis(glm::radians(a), aa.axis);
+    t.points.push_back(glm::vec3(q * d.p0 * kArcballRadius));
+  }
+  f.tubes.push_back(t);
+  f.items.push_back(ball(glm::mat4(1.0f), glm::vec3(d.p0 * kArcballRadius), 0.03f, palette::kArc));
+  f.items.push_back(ball(glm::mat4(1.0f), glm::vec3(d.p1 * kArcballRadius), 0.04f, palette::kArc));
 }
 
 void add_body_axes(FrameData& f, const glm::mat3& orientation) {

@@ -20,10 +20,16 @@ constexpr float kWorldAxisLength = 1.7f;
 constexpr float kWorldLabelAt = 1.78f;
 
 void add_world(FrameData& f);
+// Ring k's normal in its own gimbal frame (gimbal_frame): the ring is the circle of radius
+// kRingRadius[k] about the origin in the plane normal to gimbal_frame * ring_normal. The drag
+// picks rings from this same geometry.
+glm::vec3 ring_normal(const EulerOrder& o, int k);
 // The three rings in their gimbal frames, axles, the stand, and near lock the halos and the arrow
 // of the direction lost.
 void add_rings(FrameData& f, const DemoState& s);
 void add_body_axes(FrameData& f, const glm::mat3& orientation);
+// The arcball drag's arc on its sphere, from the grabbed point to the cursor's.
+void add_drag_arc(FrameData& f, const Drag& d);
 void add_ghosts(FrameData& f, const DemoState& s);
 // A nose trail as rods between its points (at most a few hundred, evenly thinned).
 void add_trail(FrameData& f, const std::vector<glm::vec3>& pts, const glm::vec4& color,

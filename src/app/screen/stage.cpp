@@ -4,24 +4,12 @@
 
 #include "app/screen/palette.h"
 #include "app/screen/scene_geometry.h"
+#include "app/state/drag.h"
 #include "core/angles.h"
 
 namespace gd {
 
 namespace {
-
-constexpr float kFovDeg = 38.0f;
-// The stage is framed as the camera sees it from this distance; a camera nearer than that (the
-// mouse wheel, a scripted view) shows it larger, one farther away smaller.
-constexpr double kFramingDistance = 4.2;
-
-glm::mat4 view_matrix(const Camera& c, double distance) {
-  const double yaw = deg_to_rad(c.yaw_deg), pitch = deg_to_rad(c.pitch_deg);
-  const glm::vec3 eye(static_cast<float>(distance * std::sin(yaw) * std::cos(pitch)),
-                      static_cast<float>(distance * std::sin(pitch)),
-                      static_cast<float>(distance * std::cos(yaw) * std::cos(pitch)));
-  return glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0, 1, 0));
-}
 
 // The text box of a label around its anchor, as the renderer draws it (with its shadow).
 glm::vec4 label_box(const Label& l, const FontFace& font) {
@@ -43,6 +31,30 @@ std::vector<Keep> keep_list(const FrameData& f, const DemoState& s, const FontFa
   if (s.mode == Mode::Complex) return keep;
   for (const Ghost& g : s.ghosts) keep.push_back({g.at, kGhostRadius, glm::vec4(0.0f)});
   return keep;
+}
+
+// A ring's rectangle on screen: the bounds of its circle's projection, grown by the tube.
+Rect ring_rect(const FrameData& f, const DemoState& s, int k) {
+  const glm::mat3 frame = gimbal_frame(s.order, s.angles, static_cast<Gimbal>(k));
+  const glm::vec3 n = glm::normalize(frame * ring_normal(s.order, k));
+  const glm::vec3 e1 = glm::normalize(
+      glm::cross(n, std::fabs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
+  const glm::vec3 e2 = glm::cross(n, e1);
+  const glm::mat4 vp = f.proj * f.view;
+  Rect r{1e9f, 1e9f, -1e9f, -1e9f};
+  for (int i = 0; i < 256; ++i) {
+    const float a = 6.2831853f * static_cast<float>(i) / 256.0f;
+    glm::vec2 at;
+    if (!to_pixels(vp, f.width, f.height, kRingRadius[k] * (std::cos(a) * e1 + std::sin(a) * e2),
+                   at))
+      continue;
+    r = {std::min(r.l, at.x), std::min(r.t, at.y), std::max(r.r, at.x), std::max(r.b, at.y)};
+  }
+  // The tube's half width on screen, from the stage sphere's scale: a pixel or two.
+  const Rect whole =
+      sphere_rect(f.view, f.proj, f.width, f.height, glm::vec3(0.0f), kRingRadius[k]);
+  const float tube = kRingTube * whole.width() / (2.0f * kRingRadius[k]);
+  return r.inset(-tube);
 }
 
 // The labels' places on screen, and every item's rectangle.
@@ -89,6 +101,7 @@ void place_items(FrameData& f, const DemoState& s, Mode shown, const FontFace& f
   p.sphere("aircraft", glm::vec3(0.0f), kGhostRadius);
   if (shown == Mode::Euler) {
     p.sphere("gimbal", glm::vec3(0.0f), kStageRadius);
+    for (int k = 0; k < 3; ++k) p.add(ring_item_name(static_cast<Gimbal>(k)), ring_rect(f, s, k));
     const LockInfo lock = lock_info(s.order, s.angles);
     if (lock.near)
       p.add("lost arrow",
@@ -129,15 +142,24 @@ void add_3d_content(FrameData& f, const DemoState& s, Mode shown) {
     add_trail(f, euler ? s.trail_model : s.trail_stack,
               dim(euler ? palette::kTrailModel : palette::kTrailStack, 0.7f), 0.008f);
   if (s.vector) add_vector(f, *s.vector, s.orientation_quat_in(shown));
+  if (s.drag && !s.drag->ring && s.drag->mode == shown) add_drag_arc(f, *s.drag);
 }
 
 }  // namespace
+
+glm::mat4 camera_view(const Camera& c, double distance) {
+  const double yaw = deg_to_rad(c.yaw_deg), pitch = deg_to_rad(c.pitch_deg);
+  const glm::vec3 eye(static_cast<float>(distance * std::sin(yaw) * std::cos(pitch)),
+                      static_cast<float>(distance * std::sin(pitch)),
+                      static_cast<float>(distance * std::cos(yaw) * std::cos(pitch)));
+  return glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0, 1, 0));
+}
 
 void add_stage(FrameData& f, const DemoState& s, Mode shown, const FontFace& font, float label_em,
                float min_em, const Rect& free, const std::string& prefix) {
   // The complex plane is seen from the front, whatever the orbit camera does.
   const bool plane = shown == Mode::Complex;
-  const Camera camera = plane ? Camera{0.0, 0.0, kFramingDistance} : s.camera;
+  const Camera camera = plane ? Camera{0.0, 0.0, kStageFramingDistance} : s.camera;
   float radius = kStageRadius;
   if (plane) {
     add_complex_plane(f, s.z);
@@ -148,15 +170,15 @@ void add_stage(FrameData& f, const DemoState& s, Mode shown, const FontFace& fon
   }
   // Labels at their size, or at the smallest legible one where that does not fit (a long ghost
   // label at a large HUD size on a small screen).
-  const glm::mat4 framing = view_matrix(camera, kFramingDistance);
+  const glm::mat4 framing = camera_view(camera, kStageFramingDistance);
   bool fits = false;
   for (float size : {label_em, min_em}) {
     for (Label& l : f.labels) l.size_px = size;
-    f.proj = framed_projection(framing, kFovDeg, f.width, f.height, free,
+    f.proj = framed_projection(framing, kStageFovDeg, f.width, f.height, free,
                                keep_list(f, s, font, size, radius), &fits);
     if (fits) break;
   }
-  f.view = view_matrix(camera, camera.distance);
+  f.view = camera_view(camera, camera.distance);
   place_items(f, s, shown, font, prefix);
 }
 

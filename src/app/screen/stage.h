@@ -12,6 +12,16 @@
 
 namespace gd {
 
+// The vertical field of view every 3D stage is seen with.
+constexpr float kStageFovDeg = 38.0f;
+
+// The stage is framed as the camera sees it from this distance; a camera nearer than that (the
+// mouse wheel, a scripted view) shows it larger, one farther away smaller.
+constexpr double kStageFramingDistance = 4.2;
+
+// The orbit camera's view matrix at `distance` from the origin, which it looks at, +Y up.
+glm::mat4 camera_view(const Camera& c, double distance);
+
 // Text sizes for the window's height and the user's HUD scale, none under the legible minimum.
 struct TextSizes {
   float main, caption, label, status, help, min;

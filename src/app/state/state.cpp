@@ -126,6 +126,27 @@ void motion_fields(std::ostringstream& o, const DemoState& s, const EulerAngles&
   } else {
     o << "null, \"rate_gain\": null";
   }
+  o << ",\n \"drag\": ";
+  if (const auto& d = s.drag) {
+    o << "{\"target\": \""
+      << (d->ring ? (d->ring == Gimbal::Outer    ? "ring outer"
+                     : d->ring == Gimbal::Middle ? "ring middle"
+                                                 : "ring inner")
+                  : "arcball")
+      << "\", \"from\": [" << num(d->from.x) << ", " << num(d->from.y) << "], \"to\": ["
+      << num(d->to.x) << ", " << num(d->to.y)
+      << "], \"active\": " << (d->active ? "true" : "false");
+    if (d->ring) {
+      o << ", \"ring_deg\": " << num(d->ring_degrees) << "}";
+    } else {
+      o << ", \"dq\": {\"w\": " << num(d->dq.w) << ", \"x\": " << num(d->dq.x)
+        << ", \"y\": " << num(d->dq.y) << ", \"z\": " << num(d->dq.z)
+        << "}, \"angle_deg\": " << num(d->asked_deg) << ", \"refused_deg\": " << num(d->refused_deg)
+        << "}";
+    }
+  } else {
+    o << "null";
+  }
   o << ",\n \"last_interpolation\": ";
   if (const auto& l = s.last_interpolation) {
     o << "{\"method\": \"" << method_name(l->method) << "\", \"way\": ";

@@ -40,6 +40,7 @@ struct Animation {
     Interpolate,  // the stack's angles lerp to angles1; the quaternion follows plan.method
     ComplexTurn,  // z turns by `degrees` from z0 (complex mode)
     Spin,         // the body turns `degrees` about plan.axis at a steady rate
+    Drag,         // the cursor moves from drag_from to drag_to (app/state/drag.h)
   };
   Kind kind = Kind::Sweep;
   int ticks = 1;  // in all
@@ -57,6 +58,7 @@ struct Animation {
   glm::quat quat1{1.0f, 0.0f, 0.0f, 0.0f};
   // Spins and interpolation methods (app/state/motion_types.h).
   MotionPlan plan;
+  glm::dvec2 drag_from{0.5}, drag_to{0.5};
   double fraction() const { return static_cast<double>(done) / ticks; }
 };
 
@@ -77,6 +79,24 @@ struct Camera {
   double yaw_deg = 35.0;
   double pitch_deg = 20.0;
   double distance = 4.2;
+};
+
+// A drag on the 3D view by the mouse or a script's `drag` (app/state/drag.h): a ring grabbed
+// turns that gimbal alone; anywhere else the arcball turns the body.
+struct Drag {
+  std::optional<Gimbal> ring;     // none: the arcball
+  glm::dvec2 from{0.5}, to{0.5};  // 0..1 of the 3D view, x right, y down
+  bool active = false;            // the button is down
+  Mode mode = Mode::Euler;        // what the drag turns: the stack, or the quaternion and matrix
+  EulerAngles angles0{0.0};       // the state where it started
+  QuaternionModel quat0;
+  MatrixModel matrix0;
+  glm::dvec2 ring_velocity{0.0};  // ring: how the grabbed point moves, view units per radian
+  double ring_degrees = 0.0;      // ring: the turn so far
+  glm::dvec3 p0{0.0, 0.0, 1.0}, p1{0.0, 0.0, 1.0};  // arcball: sphere points (world, unit)
+  glm::dquat dq{1.0, 0.0, 0.0, 0.0};                // arcball: the turn so far, in the frame's axes
+  double asked_deg = 0.0;                           // arcball: its angle
+  double refused_deg = 0.0;  // euler arcball: how far the stack is from the asked turn
 };
 
 struct DemoState {
@@ -107,6 +127,8 @@ struct DemoState {
   std::vector<glm::vec3> trail_stack, trail_model;
   std::vector<Ghost> ghosts;
   std::optional<Animation> animation;
+  std::optional<Drag> drag;     // the drag in progress, or the last one (shown until the next)
+  std::optional<Gimbal> hover;  // the ring under the cursor (the viewer sets it)
   // Motion plots and the last interpolation (app/state/plot_history.h, app/verbs/verbs_motion.cpp).
   PlotKind plot = PlotKind::Off;
   PlotHistory history;

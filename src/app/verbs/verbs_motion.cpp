@@ -63,6 +63,28 @@ void apply_spin(DemoState& s, const Command& c) {
   start_spin(s, c.vec, c.degrees * c.seconds, c.seconds);
 }
 
+// c.values: X0 Y0 X1 Y1, each in 0..1 of the 3D view; c.seconds: 0 for at once.
+std::string parse_drag(const Verb::Words& a, std::string_view, Command& c) {
+  if (a.size() != 4 && a.size() != 5)
+    return "'drag' takes 4 or 5 arguments (drag X0 Y0 X1 Y1 [SECONDS]), got " +
+           std::to_string(a.size());
+  c.values.clear();
+  for (size_t i = 0; i < 4; ++i) {
+    const auto v = parse_number(a[i], 1.0);
+    if (!v || *v < 0.0)
+      return "bad drag point " + quoted(a[i]) +
+             ": expected a number from 0 to 1 (a fraction of the 3D view, x right, y down)";
+    c.values.push_back(*v);
+  }
+  c.seconds = 0.0;
+  if (a.size() == 5) return parse_seconds(a[4], "drag", c.seconds);
+  return {};
+}
+
+void apply_drag(DemoState& s, const Command& c) {
+  start_drag(s, {c.values[0], c.values[1]}, {c.values[2], c.values[3]}, c.seconds);
+}
+
 std::string parse_negate(const Verb::Words& a, std::string_view, Command&) {
   return expect_args("negate", 0, a, "negate");
 }
@@ -120,6 +142,15 @@ const std::vector<Verb>& motion() {
                  "re-solved every tick (continuously)",
                  parse_spin, apply_spin)
           .moving(),
+      state_verb("drag", "X0 Y0 X1 Y1 [SECONDS]",
+                 "the mouse's left drag, in 0..1 of the 3D view (x right, y down): on a ring "
+                 "turns that gimbal, elsewhere the arcball turns the body",
+                 parse_drag, apply_drag)
+          .moving()
+          .only_in(mode_bit(Mode::Euler) | mode_bit(Mode::Quaternion) | mode_bit(Mode::Matrix),
+                   "grabs the stack, the quaternion or the matrix, shown one at a time in "
+                   "euler, quaternion and matrix modes",
+                   "use 'mode euler' or 'mode quaternion' first"),
       state_verb("negate", "",
                  "replace q with -q: every component negated, the same rotation (double cover)",
                  parse_negate, apply_negate)

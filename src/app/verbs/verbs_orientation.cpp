@@ -45,6 +45,7 @@ Mode mode_of(const Command& c, Mode current) {
 void apply_mode(DemoState& s, const Command& c) {
   const Mode to = mode_of(c, s.mode);
   if (to == s.mode) return;
+  s.drag.reset();  // its arc and numbers belong to the model it turned
   // Switching keeps the aircraft where it is: the new model starts from the old orientation.
   // Split holds both a stack and a quaternion, so leaving it needs no conversion.
   if (s.mode == Mode::Euler) {
@@ -193,6 +194,7 @@ void apply_reset(DemoState& s, const Command&) {
   s.angles = EulerAngles(0.0);
   s.quat.reset();
   s.matrix.reset();
+  s.drag.reset();
   clear_trails(s);
   clear_history(s);
 }
