@@ -95,20 +95,45 @@ void InputQueue::on_key(GLFWwindow* w, int key, int /*scancode*/, int action, in
   if (c) q->queue_.push_back(*c);
 }
 
-void InputQueue::on_button(GLFWwindow* w, int button, int action, int /*mods*/) {
-  if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+void InputQueue::on_button(GLFWwindow* w, int button, int action, int mods) {
   InputQueue* q = queue_of(w);
-  q->dragging_ = action == GLFW_PRESS;
-  glfwGetCursorPos(w, &q->last_x_, &q->last_y_);
+  double x = 0.0, y = 0.0;
+  glfwGetCursorPos(w, &x, &y);
+  q->last_x_ = x;
+  q->last_y_ = y;
+  const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
+  if (action == GLFW_RELEASE) {
+    if (q->grabbing_ && (button == GLFW_MOUSE_BUTTON_LEFT))
+      q->queue_.push_back(grab_command(GrabStep::Release, glm::dvec2(0.5)));
+    if (button == GLFW_MOUSE_BUTTON_LEFT) q->grabbing_ = false;
+    q->orbiting_ = false;
+    return;
+  }
+  if (button == GLFW_MOUSE_BUTTON_RIGHT || (button == GLFW_MOUSE_BUTTON_LEFT && shift)) {
+    q->orbiting_ = true;
+    return;
+  }
+  if (button != GLFW_MOUSE_BUTTON_LEFT || !q->view_map_) return;
+  if (const auto at = q->view_map_(x, y)) {
+    q->grabbing_ = true;
+    q->queue_.push_back(grab_command(GrabStep::Press, *at));
+  }
 }
 
 void InputQueue::on_cursor(GLFWwindow* w, double x, double y) {
   InputQueue* q = queue_of(w);
-  if (!q->dragging_) return;
   const double dx = x - q->last_x_, dy = y - q->last_y_;
   q->last_x_ = x;
   q->last_y_ = y;
-  if (dx != 0.0 || dy != 0.0) q->queue_.push_back(drag_command(dx, dy));
+  if (dx == 0.0 && dy == 0.0) return;
+  if (q->orbiting_) {
+    q->queue_.push_back(drag_command(dx, dy));
+    return;
+  }
+  if (!q->view_map_) return;
+  const auto at = q->view_map_(x, y);
+  if (!at) return;
+  q->queue_.push_back(q->grabbing_ ? grab_command(GrabStep::Move, *at) : hover_command(*at));
 }
 
 void InputQueue::on_scroll(GLFWwindow* w, double /*dx*/, double dy) {

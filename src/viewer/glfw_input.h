@@ -3,6 +3,8 @@
 #pragma once
 
 #include <bitset>
+#include <functional>
+#include <optional>
 #include <vector>
 
 #include "app/verbs/keymap.h"
@@ -25,6 +27,11 @@ class InputQueue {
   InputQueue(const InputQueue&) = delete;
   InputQueue& operator=(const InputQueue&) = delete;
 
+  // Window coordinates (the cursor's) to view units of the 3D view (app/state/drag.h), or none
+  // where the frame has no single 3D view (split view, complex mode).
+  using ViewMap = std::function<std::optional<glm::dvec2>(double x, double y)>;
+  void set_view_map(ViewMap m) { view_map_ = std::move(m); }
+
   // The commands since the last call, in the order they happened.
   std::vector<Input> take();
   // Whether the window was resized or uncovered since the last call (redraw).
@@ -41,7 +48,9 @@ class InputQueue {
   GLFWwindow* window_;
   std::vector<Input> queue_;
   bool redraw_ = true;
-  bool dragging_ = false;
+  // The left button grabs (the drag verb); the right one, or the left with Shift, orbits.
+  bool grabbing_ = false, orbiting_ = false;
+  ViewMap view_map_;
   std::bitset<static_cast<size_t>(Key::Count)> down_;  // keys whose press this window saw
   double last_x_ = 0.0, last_y_ = 0.0;
 };

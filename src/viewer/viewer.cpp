@@ -10,6 +10,7 @@
 
 #include "app/screen/frame_builder.h"
 #include "app/session/session.h"
+#include "app/state/drag.h"
 #include "asset/gltf_loader.h"
 #include "platform/gl_check.h"
 #include "platform/glfw_window.h"
@@ -89,6 +90,7 @@ class Viewer {
     if (!o.script.empty())
       script_watch_ = std::make_unique<FileWatch>(o.script, [] { glfwPostEmptyEvent(); });
     script_path_ = o.script;
+    input_.set_view_map([this](double x, double y) { return view_point(x, y); });
   }
 
   void run() {
@@ -154,6 +156,20 @@ class Viewer {
     } catch (const ScriptError& e) {
       show(std::string(e.what()) + " (the scene as it was goes on)", true);
     }
+  }
+
+  // The cursor (window coordinates) in view units of the single 3D view drawn now, through that
+  // frame's own projection; none in split view and complex mode, where there is no one gimbal.
+  std::optional<glm::dvec2> view_point(double x, double y) const {
+    const DemoState& s = session_.state();
+    if (s.mode == Mode::Split || s.mode == Mode::Complex) return std::nullopt;
+    int ww = 1, wh = 1;
+    glfwGetWindowSize(window_.handle(), &ww, &wh);
+    const int fw = std::max(1, target_.width()), fh = std::max(1, target_.height());
+    const std::vector<FrameData> frames = build_frames(s, *hud_font(), fw, fh, overlay_);
+    if (frames.empty()) return std::nullopt;
+    const glm::dvec2 pixel(x * fw / std::max(1, ww), y * fh / std::max(1, wh));
+    return view_point_at(frames[0], pixel);
   }
 
   // Events -> commands -> state.

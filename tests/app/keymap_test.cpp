@@ -148,10 +148,10 @@ TEST(Keymap, HelpRowsAreDerivedFromTheBindings) {
     EXPECT_TRUE(seen.insert(k.keys).second) << k.keys;
   }
   for (const char* must :
-       {"W / S",  "A / D", "Q / E",         "M / Shift+M", "G",     "O / Shift+O",  "R",
-        "N",      "U",     "+ / -",         "V",           "P",     "drag / wheel", "C / Home",
-        "1 .. 9", "0",     "Space / Enter", "PgDn / PgUp", "B / .", "H / F1",       "Esc",
-        "Shift+P"})
+       {"W / S",       "A / D",      "Q / E",    "M / Shift+M", "G",      "O / Shift+O",
+        "R",           "N",          "U",        "+ / -",       "V",      "P",
+        "left drag",   "right drag", "C / Home", "1 .. 9",      "0",      "Space / Enter",
+        "PgDn / PgUp", "B / .",      "H / F1",   "Esc",         "Shift+P"})
     EXPECT_TRUE(seen.count(must)) << must;
   // The step sizes shown are the bindings' own: change a step and the help follows.
   const auto row = [](const std::string& keys) {

@@ -126,6 +126,14 @@ bool view_point_of(const Camera& c, const glm::dvec3& world, glm::dvec2& out) {
   return true;
 }
 
+glm::dvec2 view_point_at(const FrameData& f, const glm::dvec2& pixel) {
+  const double nx = 2.0 * pixel.x / f.width - 1.0, ny = 1.0 - 2.0 * pixel.y / f.height;
+  const glm::dvec4 v = glm::inverse(glm::dmat4(f.proj)) * glm::dvec4(nx, ny, 0.5, 1.0);
+  // The tangent of the view-space direction (x / depth, y / depth), then view units.
+  const double t = half_side();
+  return {0.5 + v.x / -v.z / (2.0 * t), 0.5 - v.y / -v.z / (2.0 * t)};
+}
+
 glm::dvec3 arcball_world_point(const Camera& c, const glm::dvec2& at) {
   // The sphere's outline is a circle about the line of sight (the camera looks at the origin)
   // of tangent radius tan(asin(R / distance)).

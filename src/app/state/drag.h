@@ -27,8 +27,12 @@
 #include <string>
 
 #include "app/state/state.h"
+#include "render/frame_data.h"
 
 namespace gd {
+
+// What a `drag` command does (Command::step): a script's whole drag, or the mouse's steps.
+enum class GrabStep { Whole = 0, Press = 1, Move = 2, Release = 3 };
 
 // The ring under a point, in euler mode (none elsewhere, or off the rings).
 std::optional<Gimbal> ring_at(const DemoState& s, const glm::dvec2& at);
@@ -44,6 +48,10 @@ glm::dvec3 arcball_world_point(const Camera& c, const glm::dvec2& at);
 
 // A world point's place in view units under the camera; false behind it.
 bool view_point_of(const Camera& c, const glm::dvec3& world, glm::dvec2& out);
+
+// A pixel of a single view's frame (origin top left of its viewport) in view units, through the
+// frame's own projection: what the viewer hands the drag for the cursor.
+glm::dvec2 view_point_at(const FrameData& f, const glm::dvec2& pixel);
 
 // "ring outer", "ring middle", "ring inner".
 std::string ring_item_name(Gimbal g);

@@ -187,6 +187,21 @@ Command drag_command(double dx, double dy) {
   return c;
 }
 
+Command grab_command(GrabStep step, const glm::dvec2& at) {
+  Command c;
+  c.verb = find_verb("drag");
+  c.step = static_cast<int>(step);
+  c.values = {at.x, at.y};
+  return c;
+}
+
+Command hover_command(const glm::dvec2& at) {
+  Command c;
+  c.verb = find_verb("hover");
+  c.values = {at.x, at.y};
+  return c;
+}
+
 Command scroll_command(double notches) {
   Command c;
   c.verb = find_verb("zoom");
@@ -216,9 +231,10 @@ std::vector<KeyHelp> key_help() {
     rows.push_back({(all_shifted ? "Shift+" : "") + alternatives(keys), does, t[i].group});
     i = j;
   }
-  rows.push_back({"drag / wheel",
-                  std::string(find_verb("orbit")->name) + " / " + find_verb("zoom")->name,
-                  "the camera"});
+  rows.push_back({"left drag", find_verb("drag")->name, "a ring, else the arcball"});
+  rows.push_back({"right drag",
+                  std::string(find_verb("orbit")->name) + "; wheel: " + find_verb("zoom")->name,
+                  "the camera (Shift+drag too)"});
   return rows;
 }
 

@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "app/state/drag.h"
 #include "app/verbs/command.h"
 
 namespace gd {
@@ -63,7 +64,14 @@ enum class KeyEvent { Press, Repeat, Release };
 // repeats into the new one) must not close at once.
 std::optional<Input> map_key(Key key, Mods mods, KeyEvent event);
 
-// Mouse drag by (dx, dy) screen pixels, x right and y down: orbit the camera.
+// The left button on the 3D view at `at` (0..1 of the view, app/state/drag.h): press, move and
+// release make `drag` commands, as a script's drag line does in one; the cursor over the view
+// with no button held makes `hover`.
+Command grab_command(GrabStep step, const glm::dvec2& at);
+Command hover_command(const glm::dvec2& at);
+
+// Right drag, or Shift + left drag, by (dx, dy) screen pixels, x right and y down: orbit the
+// camera.
 Command drag_command(double dx, double dy);
 // Wheel by `notches` (positive: away from the user): zoom in.
 Command scroll_command(double notches);

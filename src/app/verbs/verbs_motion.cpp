@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "app/scenes/animation.h"
+#include "app/state/drag.h"
 #include "app/verbs/verb_args.h"
 #include "app/verbs/verbs.h"
 #include "core/axis_angle.h"
@@ -81,8 +82,38 @@ std::string parse_drag(const Verb::Words& a, std::string_view, Command& c) {
   return {};
 }
 
+// c.step: 0 the whole drag (a script line); the mouse's press, move and release (keymap.h).
 void apply_drag(DemoState& s, const Command& c) {
-  start_drag(s, {c.values[0], c.values[1]}, {c.values[2], c.values[3]}, c.seconds);
+  const glm::dvec2 at =
+      c.values.size() >= 2 ? glm::dvec2(c.values[0], c.values[1]) : glm::dvec2(0.5);
+  switch (static_cast<GrabStep>(c.step)) {
+    case GrabStep::Whole: start_drag(s, at, {c.values[2], c.values[3]}, c.seconds); return;
+    case GrabStep::Press: begin_drag(s, at); return;
+    case GrabStep::Move: drag_to(s, at); return;
+    case GrabStep::Release: end_drag(s); return;
+  }
+}
+
+std::string parse_hover(const Verb::Words& a, std::string_view, Command& c) {
+  c.values.clear();
+  if (a.size() == 1 && a[0] == "off") return {};
+  if (a.size() != 2)
+    return "'hover' takes X Y (0 to 1 of the 3D view) or off, got " + std::to_string(a.size()) +
+           " arguments";
+  for (size_t i = 0; i < 2; ++i) {
+    const auto v = parse_number(a[i], 1.0);
+    if (!v || *v < 0.0)
+      return "bad hover point " + quoted(a[i]) +
+             ": expected a number from 0 to 1 (a fraction of the 3D view, x right, y down)";
+    c.values.push_back(*v);
+  }
+  return {};
+}
+
+void apply_hover(DemoState& s, const Command& c) {
+  if (s.drag && s.drag->active) return;  // the dragged ring stays highlighted
+  if (c.values.size() != 2) s.hover.reset();
+  else s.hover = ring_at(s, {c.values[0], c.values[1]});
 }
 
 std::string parse_negate(const Verb::Words& a, std::string_view, Command&) {
@@ -151,6 +182,9 @@ const std::vector<Verb>& motion() {
                    "grabs the stack, the quaternion or the matrix, shown one at a time in "
                    "euler, quaternion and matrix modes",
                    "use 'mode euler' or 'mode quaternion' first"),
+      state_verb("hover", "X Y|off",
+                 "highlight the ring under a point of the 3D view (the mouse's hover; euler mode)",
+                 parse_hover, apply_hover),
       state_verb("negate", "",
                  "replace q with -q: every component negated, the same rotation (double cover)",
                  parse_negate, apply_negate)
