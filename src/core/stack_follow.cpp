@@ -15,7 +15,11 @@ glm::dvec3 capped_rates(const EulerOrder& order, const EulerAngles& deg, const g
   const double along = glm::dot(w, lost);
   // The plane part: w - along lost = (w.u0) u0 + (w.u1) u1, since u0 and u1 are orthonormal.
   const glm::dvec3 plane(glm::dot(w, u[0]), glm::dot(w, u[1]), 0.0);
-  const auto map = rate_map(order, deg);
+  // Within the locked band (lock_info's kLockedDegrees) none of the lost part is done: there the
+  // rest of a turn moves the middle gimbal off lock by rounding alone, and a share growing with
+  // the reach would let that grow into a swing out of lock that depends on the rounding.
+  const bool locked = lock_reach(order, deg) <= std::sin(deg_to_rad(kLockedDegrees));
+  const auto map = locked ? std::nullopt : rate_map(order, deg);
   double t = 0.0;
   glm::dvec3 extra(0.0);
   if (map) {

@@ -23,7 +23,8 @@ constexpr double kFollowStepDegrees = 0.25;
 // the plane of the outer and middle axes (always perpendicular: done by those two gimbals at
 // rates |w| at most) and its part along their normal, the lost direction of lock_info, which
 // needs rate_map times it. Of that part the largest share t in [0, 1] is done for which no
-// gimbal rate exceeds cap |w|; at exact lock (no rate map) none of it. `share` gets t.
+// gimbal rate exceeds cap |w|; within kLockedDegrees of lock (the HUD's LOCKED) none of it.
+// `share` gets t.
 glm::dvec3 capped_rates(const EulerOrder& order, const EulerAngles& deg, const glm::dvec3& w,
                         double cap = kFollowRateCap, double* share = nullptr);
 

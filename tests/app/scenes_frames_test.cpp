@@ -33,11 +33,11 @@ const SceneFile* find(const std::vector<SceneFile>& all, const std::string& titl
 
 TEST(Scenes, TheLectureScenesRunToTheEnd) {
   const auto all = bundled();
-  ASSERT_EQ(all.size(), 9u);
+  ASSERT_EQ(all.size(), 10u);
   for (const char* title :
        {"Gimbal lock", "Example 3.1: global vs local", "Three orders, same angles", "Matrix drift",
         "Slerp vs Euler angles", "Why Euler rates explode", "q and -q",
-        "Complex numbers turn the plane", "Rotating a vector: q v q^-1"})
+        "Complex numbers turn the plane", "Rotating a vector: q v q^-1", "Turn it yourself"})
     EXPECT_TRUE(find(all, title)) << title;
   for (const SceneFile& f : all) {
     const Script sc = load_script(f.path, Mode::Euler);

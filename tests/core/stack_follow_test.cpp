@@ -96,6 +96,21 @@ TEST(StackFollow, NearLockTheRatesAreCappedAndOnlyThatShareOfTheLostPartIsDone) 
   EXPECT_LT(free.missed_deg, 1e-3);
 }
 
+TEST(StackFollow, InsideTheLockedBandALongTurnAboutTheLostDirectionStaysRefused) {
+  // Rounding moves the middle gimbal off lock by about 1e-7; the refusal must not depend on it:
+  // turns of any length about the lost direction, seen through float axes, are all refused.
+  const EulerOrder o = default_order();
+  for (double b : {90.0, 90.3, 89.7}) {
+    const EulerAngles a{0.0, b, 0.0};
+    const glm::dvec3 lost(lock_info(o, a).lost);  // float, as the app has it
+    for (double d = 10.0; d <= 90.0; d += 10.0) {
+      const StackFollow s = follow_body_turn(o, a, lost, d, Frame::Global);
+      EXPECT_NEAR(s.missed_deg, d, 0.01) << b << " " << d;
+      EXPECT_NEAR(s.angles[1], b, 0.01) << b << " " << d;
+    }
+  }
+}
+
 TEST(StackFollow, TheCapBitesWithinItsStatedDistanceOfLock) {
   // 1/cos b = 10 at b = 84.26 degrees: just outside, the lost-direction turn is done in full;
   // just inside, it is not.
