@@ -126,10 +126,14 @@ class Viewer {
     message_until_ = glfwGetTime() + kMessageSeconds;
   }
 
-  // The state drawn without the viewer's own status lines, read back, written.
+  // The state drawn without the viewer's own status lines, read back, written. The ring under a
+  // resting cursor is left out, as the cursor is: a screenshot shows the scene, not the hand
+  // (a ring being dragged stays highlighted).
   void screenshot(const DemoState& s, const std::string& path) {
+    DemoState shown = s;
+    if (!(shown.drag && shown.drag->active)) shown.hover.reset();
     try {
-      show("wrote " + target_.screenshot(s, overlay_, path, next_number_), false);
+      show("wrote " + target_.screenshot(shown, overlay_, path, next_number_), false);
     } catch (const OutputError& e) {
       show(e.what(), true);  // a full disk should not end the lecture
     }
