@@ -1,6 +1,7 @@
 # Command layer, scripts, command line and state dump: no GL.
 add_executable(app_tests cli_test.cpp data_paths_test.cpp script_test.cpp
-  claims_test.cpp scene_captions_test.cpp keymap_test.cpp layout_test.cpp motion_test.cpp player_session_test.cpp scenes_frames_test.cpp
+  claims_test.cpp drag_test.cpp scene_captions_test.cpp keymap_test.cpp layout_test.cpp motion_test.cpp
+  player_session_test.cpp scenes_frames_test.cpp
   viewer_commands_test.cpp)
 find_package(nlohmann_json 3 REQUIRED)  # scene_captions_test reads --print-state's JSON
 target_link_libraries(app_tests PRIVATE gimbal_app GTest::gtest_main nlohmann_json::nlohmann_json

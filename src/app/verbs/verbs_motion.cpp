@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "app/scenes/animation.h"
+#include "app/state/drag.h"
 #include "app/verbs/verb_args.h"
 #include "app/verbs/verbs.h"
 #include "core/axis_angle.h"
@@ -61,6 +62,58 @@ std::string parse_spin(const Verb::Words& a, std::string_view, Command& c) {
 // c.degrees is the rate in deg/s.
 void apply_spin(DemoState& s, const Command& c) {
   start_spin(s, c.vec, c.degrees * c.seconds, c.seconds);
+}
+
+// c.values: X0 Y0 X1 Y1, each in 0..1 of the 3D view; c.seconds: 0 for at once.
+std::string parse_drag(const Verb::Words& a, std::string_view, Command& c) {
+  if (a.size() != 4 && a.size() != 5)
+    return "'drag' takes 4 or 5 arguments (drag X0 Y0 X1 Y1 [SECONDS]), got " +
+           std::to_string(a.size());
+  c.values.clear();
+  for (size_t i = 0; i < 4; ++i) {
+    const auto v = parse_number(a[i], 1.0);
+    if (!v || *v < 0.0)
+      return "bad drag point " + quoted(a[i]) +
+             ": expected a number from 0 to 1 (a fraction of the 3D view, x right, y down)";
+    c.values.push_back(*v);
+  }
+  c.seconds = 0.0;
+  if (a.size() == 5) return parse_seconds(a[4], "drag", c.seconds);
+  return {};
+}
+
+// c.step: 0 the whole drag (a script line); the mouse's press, move and release (keymap.h).
+void apply_drag(DemoState& s, const Command& c) {
+  const glm::dvec2 at =
+      c.values.size() >= 2 ? glm::dvec2(c.values[0], c.values[1]) : glm::dvec2(0.5);
+  switch (static_cast<GrabStep>(c.step)) {
+    case GrabStep::Whole: start_drag(s, at, {c.values[2], c.values[3]}, c.seconds); return;
+    case GrabStep::Press: begin_drag(s, at); return;
+    case GrabStep::Move: drag_to(s, at); return;
+    case GrabStep::Release: end_drag(s); return;
+  }
+}
+
+std::string parse_hover(const Verb::Words& a, std::string_view, Command& c) {
+  c.values.clear();
+  if (a.size() == 1 && a[0] == "off") return {};
+  if (a.size() != 2)
+    return "'hover' takes X Y (0 to 1 of the 3D view) or off, got " + std::to_string(a.size()) +
+           " arguments";
+  for (size_t i = 0; i < 2; ++i) {
+    const auto v = parse_number(a[i], 1.0);
+    if (!v || *v < 0.0)
+      return "bad hover point " + quoted(a[i]) +
+             ": expected a number from 0 to 1 (a fraction of the 3D view, x right, y down)";
+    c.values.push_back(*v);
+  }
+  return {};
+}
+
+void apply_hover(DemoState& s, const Command& c) {
+  if (s.drag && s.drag->active) return;  // the dragged ring stays highlighted
+  if (c.values.size() != 2) s.hover.reset();
+  else s.hover = ring_at(s, {c.values[0], c.values[1]});
 }
 
 std::string parse_negate(const Verb::Words& a, std::string_view, Command&) {
@@ -120,6 +173,18 @@ const std::vector<Verb>& motion() {
                  "re-solved every tick (continuously)",
                  parse_spin, apply_spin)
           .moving(),
+      state_verb("drag", "X0 Y0 X1 Y1 [SECONDS]",
+                 "the mouse's left drag, in 0..1 of the 3D view (x right, y down): on a ring "
+                 "turns that gimbal, elsewhere the arcball turns the body",
+                 parse_drag, apply_drag)
+          .moving()
+          .only_in(mode_bit(Mode::Euler) | mode_bit(Mode::Quaternion) | mode_bit(Mode::Matrix),
+                   "grabs the stack, the quaternion or the matrix, shown one at a time in "
+                   "euler, quaternion and matrix modes",
+                   "use 'mode euler' or 'mode quaternion' first"),
+      state_verb("hover", "X Y|off",
+                 "highlight the ring under a point of the 3D view (the mouse's hover; euler mode)",
+                 parse_hover, apply_hover),
       state_verb("negate", "",
                  "replace q with -q: every component negated, the same rotation (double cover)",
                  parse_negate, apply_negate)
