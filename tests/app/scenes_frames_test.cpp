@@ -150,7 +150,7 @@ TEST(Captions, AWideGroupShrinksTheTextFirst) {
 TEST(Help, ListsEverySceneTitleAtEverySize) {
   Overlay overlay;
   for (const SceneFile& f : bundled()) overlay.scenes.push_back(f.title);
-  ASSERT_EQ(overlay.scenes.size(), 9u);
+  ASSERT_EQ(overlay.scenes.size(), 10u);
   // The M row names every mode M cycles through.
   const std::vector<KeyHelp> rows = key_help();
   const auto m = std::find_if(rows.begin(), rows.end(),

@@ -105,7 +105,7 @@ void set_note_for_refusal(DemoState& s, const Drag& d, const StackFollow& f) {
   char buf[220];
   std::snprintf(buf, sizeof buf,
                 "the stack cannot turn about the lost direction (%.2f, %.2f, %.2f): %.1f of the "
-                "%.1f\xc2\xb0 asked not done (gimbal rates capped at %.0fx the hand's)",
+                "%.1f\xc2\xb0 asked not done; gimbal rates capped at %.0fx the hand's",
                 static_cast<double>(lock.lost.x), static_cast<double>(lock.lost.y),
                 static_cast<double>(lock.lost.z), f.missed_deg, d.asked_deg, kFollowRateCap);
   s.note = buf;
