@@ -30,6 +30,16 @@ if(GIMBAL_SANITIZE)
   message(STATUS "Sanitizers: AddressSanitizer + UndefinedBehaviorSanitizer (GIMBAL_SANITIZE=ON)")
 endif()
 
+if(EMSCRIPTEN)
+  # The web build (bash .ci/web, emcmake): the same core, app, asset, render and text, driven by
+  # src/web/ in a WebGL 2 canvas. No context backends, recording, tests or install.
+  include(cmake/WebDeps.cmake)
+  include(cmake/Glad.cmake)
+  include(cmake/DataDir.cmake)
+  add_subdirectory(src)
+  return()
+endif()
+
 find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -1,4 +1,5 @@
-// Lit meshes (the model, rings, axles and arrows) and unlit lines (grid, world axes). C++ prepends "#version 330 core" and the
+// Lit meshes (the model, rings, axles and arrows) and unlit lines (grid, world axes). C++ prepends
+// the version line ("#version 330 core", or "#version 300 es" and precisions for WebGL 2) and the
 // variant's defines (render/mesh_programs.cpp): each attribute and varying exists only in the
 // variants that use it, because llvmpipe sets up and interpolates every varying of every triangle.
 //   FLAT_NORMALS  no normal attribute: the fragment shader takes the face's own normal

@@ -1,3 +1,10 @@
+if(EMSCRIPTEN)
+  # The web build takes these folders unchanged and its own driver, src/web/.
+  foreach(dir core text asset app render web)
+    add_subdirectory(${dir})
+  endforeach()
+  return()
+endif()
 add_subdirectory(core)
 add_subdirectory(text)
 add_subdirectory(asset)

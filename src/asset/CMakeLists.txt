@@ -4,7 +4,10 @@
 #
 # nlohmann_json is tinygltf's own JSON library (libtinygltf-dev depends on nlohmann-json3-dev), used
 # here header-only for the pre-scan.
-find_package(nlohmann_json 3 REQUIRED)
+# (The web build, cmake/WebDeps.cmake, defines the target itself.)
+if(NOT TARGET nlohmann_json::nlohmann_json)
+  find_package(nlohmann_json 3 REQUIRED)
+endif()
 
 add_library(gimbal_asset STATIC
   gltf_loader.cpp     # the pipeline and the one-line LoadError

@@ -52,8 +52,7 @@ MeshBuffer::MeshBuffer(const std::vector<const Primitive*>& parts, MeshLayout la
     : layout_(layout) {
   std::size_t vertices = 0, indices = 0;
   for (const Primitive* p : parts) {
-    ranges_.push_back(
-        {static_cast<GLsizei>(p->indices.size()), indices, static_cast<GLint>(vertices)});
+    ranges_.push_back({static_cast<GLsizei>(p->indices.size()), indices});
     vertices += p->vertices.size();
     indices += p->indices.size();
   }
@@ -68,9 +67,16 @@ MeshBuffer::MeshBuffer(const std::vector<const Primitive*>& parts, MeshLayout la
     for (const Primitive* p : parts) out = put_vertices(p->vertices, layout, out);
   });
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo_);
+  // Each part's indices are offset by the vertices before it here, once, so that a draw is a plain
+  // glDrawElements: WebGL 2 (OpenGL ES 3.0) has no glDrawElementsBaseVertex.
   fill_buffer(GL_ELEMENT_ARRAY_BUFFER, indices * sizeof(std::uint32_t), [&](void* dst) {
     auto* out = static_cast<std::uint32_t*>(dst);
-    for (const Primitive* p : parts) out = std::copy(p->indices.begin(), p->indices.end(), out);
+    std::uint32_t base = 0;
+    for (const Primitive* p : parts) {
+      out = std::transform(p->indices.begin(), p->indices.end(), out,
+                           [base](std::uint32_t i) { return i + base; });
+      base += static_cast<std::uint32_t>(p->vertices.size());
+    }
   });
   std::size_t offset = 0;
   const auto attrib = [&](GLuint loc, GLint n) {
@@ -99,9 +105,8 @@ MeshBuffer::~MeshBuffer() {
 
 void MeshBuffer::draw(std::size_t part) const {
   const Range& r = ranges_[part];
-  glDrawElementsBaseVertex(GL_TRIANGLES, r.count, GL_UNSIGNED_INT,
-                           reinterpret_cast<const void*>(r.first_index * sizeof(std::uint32_t)),
-                           r.base_vertex);
+  glDrawElements(GL_TRIANGLES, r.count, GL_UNSIGNED_INT,
+                 reinterpret_cast<const void*>(r.first_index * sizeof(std::uint32_t)));
 }
 
 }  // namespace gd

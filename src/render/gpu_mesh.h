@@ -34,7 +34,6 @@ class MeshBuffer {
   struct Range {
     GLsizei count;
     std::size_t first_index;
-    GLint base_vertex;
   };
   MeshLayout layout_;
   GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;

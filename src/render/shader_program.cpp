@@ -6,7 +6,14 @@ namespace gd {
 
 namespace {
 
+// The one line the two targets' GLSL differs in: desktop GL 3.3 core, or WebGL 2 (GLSL ES 3.00,
+// where a fragment shader has no default float precision). The web build defines
+// GIMBAL_GLSL_ES (src/web/CMakeLists.txt).
+#ifdef GIMBAL_GLSL_ES
+constexpr const char* kVersion = "#version 300 es\nprecision highp float;\nprecision highp int;\n";
+#else
 constexpr const char* kVersion = "#version 330 core\n";
+#endif
 
 std::string shader_log(GLuint shader) {
   GLint len = 0;

@@ -1,5 +1,6 @@
 #include "app/session/session.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "app/scenes/animation.h"
@@ -151,6 +152,20 @@ Session::Result Session::handle(const Command& c) {
   r.message = apply(state_, c);
   r.changed = r.message.empty();
   if (r.changed) r.note = feedback(state_, c);
+  return r;
+}
+
+void Session::show(const DemoState& s) {
+  player_ = Player();
+  scene_ = 0;
+  state_ = s;
+}
+
+Session::Result Session::open_step(int n) {
+  Result r;
+  if (player_.empty()) return r;
+  go_to_step(std::max(0, n));
+  r.changed = true;
   return r;
 }
 

@@ -51,6 +51,17 @@ class Session {
   // stops the script and comes back as the message.
   Result advance(long long ticks, const ScreenshotFn& shot);
 
+  // Shows `s` with nothing playing: a script run whole at once, as --print-state and --headless
+  // give its end (the web page's gimbal.script()).
+  void show(const DemoState& s);
+  // Straight to step `n` of the scene or script being played (0: its start; past the last: its
+  // end), as a deep link opens it; nothing when none plays.
+  Result open_step(int n);
+  // The lecture scene being played (1-based; 0: none, or the --script file) and the steps
+  // reached in it: what a web page's address shows (src/web/).
+  int scene() const { return scene_; }
+  int steps_done() const { return player_.empty() ? 0 : player_.steps_done(); }
+
   // Whether time must pass for the script to go on (animation or wait), or for a plot that
   // still scrolls: keep drawing frames.
   bool needs_time() const;

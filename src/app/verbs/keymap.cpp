@@ -38,7 +38,9 @@ std::string number(double v) {
   return buf;
 }
 
-KeyBinding bind(Key key, bool shift, bool repeats, const std::string& line, const char* group) {
+// One row of the table. (Not named bind: with libc++, the std::string argument brings std::bind
+// in by argument-dependent lookup, and it wins.)
+KeyBinding key_row(Key key, bool shift, bool repeats, const std::string& line, const char* group) {
   const ParsedLine p = parse_line(line);
   if (!p.command()) throw std::logic_error("key table: '" + line + "': " + p.error);
   return {key, shift, repeats, false, false, line, *p.command(), group};
@@ -75,8 +77,8 @@ void add_turning_keys(std::vector<KeyBinding>& t) {
       for (size_t k = pair; k < pair + 2; ++k) {
         const auto& turn = turns[k];
         KeyBinding b =
-            bind(turn.key, step == kFineStepDegrees, true,
-                 std::string("nudge ") + turn.axis + " " + number(turn.sign * step), turn.group);
+            key_row(turn.key, step == kFineStepDegrees, true,
+                    std::string("nudge ") + turn.axis + " " + number(turn.sign * step), turn.group);
         b.fine = b.shift;
         t.push_back(b);
       }
@@ -88,24 +90,24 @@ std::vector<KeyBinding> make_table() {
   using Kind = DriverAction::Kind;
   std::vector<KeyBinding> t;
   add_turning_keys(t);
-  t.push_back(bind(Key::M, false, false, "mode next", "euler, quaternion, matrix, split"));
-  t.push_back(bind(Key::M, true, false, "mode previous", "euler, quaternion, matrix, split"));
-  t.push_back(bind(Key::G, false, false, "frame toggle", "global / local frame"));
-  t.push_back(bind(Key::O, false, false, "order next", "all 12 rotation orders"));
-  t.push_back(bind(Key::O, true, false, "order previous", "all 12 rotation orders"));
-  t.push_back(bind(Key::R, false, false, "reset", "the orientation"));
-  t.push_back(bind(Key::N, false, false, "renormalise toggle", "the quaternion's length"));
-  t.push_back(bind(Key::U, false, false, "orthonormalise toggle", "the matrix"));
-  t.push_back(bind(Key::F, false, false, "follow toggle", "split: stack follows q"));
-  t.push_back(bind(Key::T, false, false, "trail toggle", "nose trail"));
-  t.push_back(bind(Key::K, false, false, "plot next", "plot: angles, rates, speed, off"));
-  t.push_back(bind(Key::Plus, false, true, "hud bigger", "HUD size"));
-  t.push_back(bind(Key::Minus, false, true, "hud smaller", "HUD size"));
-  t.push_back(bind(Key::V, false, false, "hud detail", "HUD: compact / full"));
+  t.push_back(key_row(Key::M, false, false, "mode next", "euler, quaternion, matrix, split"));
+  t.push_back(key_row(Key::M, true, false, "mode previous", "euler, quaternion, matrix, split"));
+  t.push_back(key_row(Key::G, false, false, "frame toggle", "global / local frame"));
+  t.push_back(key_row(Key::O, false, false, "order next", "all 12 rotation orders"));
+  t.push_back(key_row(Key::O, true, false, "order previous", "all 12 rotation orders"));
+  t.push_back(key_row(Key::R, false, false, "reset", "the orientation"));
+  t.push_back(key_row(Key::N, false, false, "renormalise toggle", "the quaternion's length"));
+  t.push_back(key_row(Key::U, false, false, "orthonormalise toggle", "the matrix"));
+  t.push_back(key_row(Key::F, false, false, "follow toggle", "split: stack follows q"));
+  t.push_back(key_row(Key::T, false, false, "trail toggle", "nose trail"));
+  t.push_back(key_row(Key::K, false, false, "plot next", "plot: angles, rates, speed, off"));
+  t.push_back(key_row(Key::Plus, false, true, "hud bigger", "HUD size"));
+  t.push_back(key_row(Key::Minus, false, true, "hud smaller", "HUD size"));
+  t.push_back(key_row(Key::V, false, false, "hud detail", "HUD: compact / full"));
   t.push_back(act(Key::P, false, action(Kind::Screenshot), "gimbal-demo-NNNN.png here"));
   t.push_back(act(Key::P, true, action(Kind::Record), "gimbal-demo-NNNN.mp4 here"));
-  t.push_back(bind(Key::C, false, false, "view three-quarter", "the default view"));
-  t.push_back(bind(Key::Home, false, false, "view three-quarter", "the default view"));
+  t.push_back(key_row(Key::C, false, false, "view three-quarter", "the default view"));
+  t.push_back(key_row(Key::Home, false, false, "view three-quarter", "the default view"));
   for (int n = 1; n <= 9; ++n)
     t.push_back(act(static_cast<Key>(static_cast<int>(Key::Num0) + n), false,
                     action(Kind::Scene, n), "lecture scene"));
@@ -117,10 +119,10 @@ std::vector<KeyBinding> make_table() {
   // What a presenter remote sends: PgDn / PgUp, and B or '.' to blank the screen.
   t.push_back(act(Key::PageDown, false, action(Kind::Step), "remote: next / previous step"));
   t.push_back(act(Key::PageUp, false, action(Kind::Step, 0, -1), "remote: next / previous step"));
-  t.push_back(bind(Key::B, false, false, "blank toggle", "black screen (remote)"));
-  t.push_back(bind(Key::Period, false, false, "blank toggle", "black screen (remote)"));
-  t.push_back(bind(Key::H, false, false, "help toggle", "this help"));
-  t.push_back(bind(Key::F1, false, false, "help toggle", "this help"));
+  t.push_back(key_row(Key::B, false, false, "blank toggle", "black screen (remote)"));
+  t.push_back(key_row(Key::Period, false, false, "blank toggle", "black screen (remote)"));
+  t.push_back(key_row(Key::H, false, false, "help toggle", "this help"));
+  t.push_back(key_row(Key::F1, false, false, "help toggle", "this help"));
   KeyBinding quit = act(Key::Escape, false, action(Kind::Quit), "close the window");
   quit.on_release = true;
   t.push_back(quit);

@@ -1,0 +1,315 @@
+// The web build in headless Chromium against the native program (tests/web/CMakeLists.txt):
+//   node browser_test.mjs NATIVE_PROGRAM PAGE.html SCENES_DIR OUT_DIR
+// Exit 77 (skipped) only where chromium, puppeteer-core or the page is missing.
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import path from 'node:path';
+
+const [native, pagePath, scenesDir, outDir] = process.argv.slice(2);
+const SKIP = 77;
+const skip = (why) => { console.log('SKIPPED: ' + why); process.exit(SKIP); };
+const chromium = process.env.GIMBAL_CHROMIUM || '/usr/bin/chromium';
+if (!existsSync(chromium)) skip(chromium + ' not found (apt-get install chromium)');
+if (!existsSync(pagePath)) skip(pagePath + ' not built (bash .ci/web)');
+let puppeteer;
+try {
+  // GIMBAL_NODE_TOOLS: the folder whose node_modules/ holds it (build-tools/).
+  const require = createRequire(path.resolve(process.env.GIMBAL_NODE_TOOLS || '.', 'x.js'));
+  puppeteer = require('puppeteer-core');
+} catch (e) {
+  skip('puppeteer-core not installed (bash .ci/web installs it into build-tools/)');
+}
+mkdirSync(outDir, { recursive: true });
+
+// The canvas against the native headless render of the same script, 640x360, no MSAA. SwiftShader
+// (Chromium's WebGL) and llvmpipe (the native build) rasterise and round differently at triangle
+// edges and in the text's blending: the measured worst over all scenes and steps is printed, and
+// these bounds sit above it.
+const W = 640, H = 360;
+const TOLERANCE = { level: 24, share: 0.02, mean: 1.0 };
+const EPS = 1e-5;  // state numbers: the same float code on both sides
+
+let failures = 0;
+const fail = (what) => { failures++; console.log('FAIL: ' + what); };
+const ok = (what) => console.log('ok: ' + what);
+
+function run(args, input) {
+  return execFileSync(native, args, { input, encoding: 'utf8', stdio: ['pipe', 'pipe', 'pipe'] });
+}
+const nativeState = (script) => JSON.parse(run(['--script', '-', '--print-state'], script));
+const nativeLayout = (script, w, h) =>
+  JSON.parse(run(['--print-layout', '--size', `${w}x${h}`, '--script', '-'], script));
+
+// Where `a` and `b` differ: numbers by more than EPS, anything else at all ('' when equal).
+function differ(a, b, at = '') {
+  if (typeof a === 'number' && typeof b === 'number')
+    return Math.abs(a - b) <= EPS ? '' : `${at}: ${a} vs ${b}`;
+  if (Array.isArray(a) && Array.isArray(b)) {
+    if (a.length !== b.length) return `${at}: length ${a.length} vs ${b.length}`;
+    for (let i = 0; i < a.length; i++) { const d = differ(a[i], b[i], `${at}[${i}]`); if (d) return d; }
+    return '';
+  }
+  if (a && b && typeof a === 'object' && typeof b === 'object') {
+    const keys = new Set([...Object.keys(a), ...Object.keys(b)]);
+    for (const k of keys) { const d = differ(a[k], b[k], `${at}.${k}`); if (d) return d; }
+    return '';
+  }
+  return a === b ? '' : `${at}: ${JSON.stringify(a)} vs ${JSON.stringify(b)}`;
+}
+
+// A scene's script up to its step n (the lines before its n-th `step`); n past the last: all.
+function upToStep(text, n) {
+  const lines = text.split('\n');
+  let seen = 0;
+  for (let i = 0; i < lines.length; i++) {
+    if (/^\s*step\b/.test(lines[i]) && ++seen === n) return lines.slice(0, i).join('\n') + '\n';
+  }
+  return text;
+}
+const stepsOf = (text) => text.split('\n').filter((l) => /^\s*step\b/.test(l)).length;
+
+const browser = await puppeteer.launch({
+  executablePath: chromium,
+  headless: true,
+  args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--no-sandbox',
+         '--allow-file-access-from-files'],
+});
+const page = await browser.newPage();
+const logs = [];
+page.on('console', (m) => logs.push(m.text()));
+page.on('pageerror', (e) => fail('page error: ' + e.message));
+const url = 'file://' + path.resolve(pagePath);
+
+async function open(hash = '') {
+  await page.setViewport({ width: W, height: H, deviceScaleFactor: 1 });
+  const t0 = Date.now();
+  await page.goto(url + hash);
+  await page.waitForFunction(() => window.gimbal && (window.gimbal.ready || window.gimbal.error),
+                             { timeout: 60000 });
+  const error = await page.evaluate(() => window.gimbal.error);
+  if (error) throw new Error('the page failed: ' + error);
+  return Date.now() - t0;
+}
+// Waits until a frame is drawn after whatever the page was just told.
+async function drawn() {
+  const before = await page.evaluate(() => window.gimbal.frames());
+  await page.evaluate(() => Module._gimbal_redraw());
+  await page.waitForFunction((n) => window.gimbal.frames() > n, { timeout: 20000 }, before);
+}
+const state = async () => JSON.parse(await page.evaluate(() => window.gimbal.state()));
+const layout = async () => JSON.parse(await page.evaluate(() => window.gimbal.layout()));
+
+// The canvas against a PNG file, compared in the page (its 2D canvas decodes both).
+async function compareCanvas(pngFile) {
+  const png = 'data:image/png;base64,' + readFileSync(pngFile).toString('base64');
+  return page.evaluate(async (png, level) => {
+    const img = new Image();
+    img.src = png;
+    await img.decode();
+    const c = document.getElementById('canvas');
+    const grab = (src) => {
+      const t = document.createElement('canvas');
+      t.width = c.width; t.height = c.height;
+      const g = t.getContext('2d');
+      g.drawImage(src, 0, 0);
+      return g.getImageData(0, 0, t.width, t.height).data;
+    };
+    if (img.width !== c.width || img.height !== c.height)
+      return { error: `size ${c.width}x${c.height} vs ${img.width}x${img.height}` };
+    const a = grab(c), b = grab(img);
+    let beyond = 0, sum = 0, max = 0;
+    for (let i = 0; i < a.length; i += 4) {
+      let m = 0;
+      for (let k = 0; k < 3; k++) { const d = Math.abs(a[i + k] - b[i + k]); sum += d; m = Math.max(m, d); }
+      if (m > level) beyond++;
+      max = Math.max(max, m);
+    }
+    const pixels = a.length / 4;
+    return { share: beyond / pixels, mean: sum / (pixels * 3), max };
+  }, png, TOLERANCE.level);
+}
+async function canvasPng(file) {
+  const data = await page.evaluate(() => document.getElementById('canvas').toDataURL('image/png'));
+  writeFileSync(file, Buffer.from(data.split(',')[1], 'base64'));
+}
+
+const firstFrameMs = await open();
+ok(`page opened from disk, first frame after ${firstFrameMs} ms`);
+
+// 1. Every scene at every step: the deep link's state equals --print-state of the script up to
+// that step; the canvas equals the native render of the same script.
+const scenes = readdirSync(scenesDir).filter((f) => f.endsWith('.txt')).sort();
+let worst = { share: 0, mean: 0, max: 0 };
+for (let n = 1; n <= scenes.length; n++) {
+  const text = readFileSync(path.join(scenesDir, scenes[n - 1]), 'utf8');
+  const steps = stepsOf(text);
+  for (let k = 1; k <= steps + 1; k++) {
+    const script = upToStep(text, k);
+    const name = `scene ${n} step ${k <= steps ? k : 'end'}`;
+    const m = await page.evaluate((n, k) => window.gimbal.open(n, k), n, k);
+    if (m) { fail(`${name}: ${m}`); continue; }
+    const d = differ(await state(), nativeState(script));
+    if (d) fail(`${name}: state differs at ${d}`);
+    const e = await page.evaluate((s) => window.gimbal.script(s, 'scene'), script);
+    if (e) { fail(`${name}: gimbal.script: ${e}`); continue; }
+    await drawn();
+    const ref = path.join(outDir, `native_${n}_${k}.png`);
+    run(['--headless', '--size', `${W}x${H}`, '--script', '-', '--out', ref], script);
+    const c = await compareCanvas(ref);
+    if (c.error) { fail(`${name}: canvas ${c.error}`); continue; }
+    worst = { share: Math.max(worst.share, c.share), mean: Math.max(worst.mean, c.mean),
+              max: Math.max(worst.max, c.max) };
+    if (c.share > TOLERANCE.share || c.mean > TOLERANCE.mean) {
+      const actual = path.join(outDir, `web_${n}_${k}.png`);
+      await canvasPng(actual);
+      fail(`${name}: canvas differs: ${(c.share * 100).toFixed(2)}% of pixels beyond ` +
+           `${TOLERANCE.level} levels, mean ${c.mean.toFixed(3)}; ${actual} vs ${ref}`);
+    }
+  }
+  ok(`scene ${n}: ${steps} steps and the end, state and canvas`);
+}
+console.log(`canvas vs native, worst over all steps: ${(worst.share * 100).toFixed(3)}% of pixels ` +
+            `beyond ${TOLERANCE.level} levels, mean absolute error ${worst.mean.toFixed(3)}, ` +
+            `largest channel difference ${worst.max}`);
+
+// 2. Real key events do what the desktop's key table says (--key-table), from the default state.
+const table = run(['--key-table']).split('\n').map((l) => l.split('\t'));
+const keyCode = { W: 'KeyW', S: 'KeyS', A: 'KeyA', D: 'KeyD', Q: 'KeyQ', E: 'KeyE', M: 'KeyM',
+                  H: 'KeyH', B: 'KeyB' };
+for (const [key, code] of Object.entries(keyCode)) {
+  const row = table.find((r) => r[0] === key && r[1] === '-');
+  if (!row) { fail(`key ${key}: not in --key-table`); continue; }
+  await page.evaluate(() => window.gimbal.script('', 'reset'));
+  await page.focus('#canvas');
+  await page.keyboard.press(code);
+  const line = row[2] + '\n';
+  const d = differ(await state(), nativeState(line)) ||
+            differ(await layout(), nativeLayout(line, W, H));
+  if (d) fail(`key ${key} (${row[2]}): differs from the desktop at ${d}`);
+  else ok(`key ${key}: ${row[2]}`);
+}
+// PgDn: the next step of a scene.
+{
+  const text = readFileSync(path.join(scenesDir, scenes[0]), 'utf8');
+  await page.evaluate(() => window.gimbal.open(1, 1));
+  await page.keyboard.press('PageDown');
+  const d = differ(await state(), nativeState(upToStep(text, 2)));
+  if (d) fail(`PgDn: scene 1 step 2 differs at ${d}`);
+  else ok('PgDn goes to the next step');
+}
+
+// 3. A drag orbits the camera: the picture turns, the orientation does not.
+{
+  await page.evaluate(() => window.gimbal.script('euler 30 20 10\n', 'drag'));
+  await drawn();
+  const ref = path.join(outDir, 'before_drag.png');
+  await canvasPng(ref);
+  const s0 = await state();
+  await page.mouse.move(300, 180);
+  await page.mouse.down();
+  await page.mouse.move(360, 190, { steps: 5 });
+  await page.mouse.up();
+  await drawn();
+  const c = await compareCanvas(ref);
+  const d = differ(await state(), s0);
+  if (d || c.share < 0.01) fail(`drag: state ${d || 'same'}, ${(c.share * 100).toFixed(2)}% of pixels changed`);
+  else ok(`drag orbits: ${(c.share * 100).toFixed(1)}% of pixels changed, state the same`);
+}
+
+// 4. A dropped bad model: the loader's message on the page, the old model still drawn.
+{
+  await page.evaluate(() => window.gimbal.script('euler 30 20 10\n', 'drop'));
+  await drawn();
+  const ref = path.join(outDir, 'before_drop.png');
+  await canvasPng(ref);
+  // A GLB header whose length field says 99 bytes in a file of 12.
+  const bad = [103, 108, 84, 70, 2, 0, 0, 0, 99, 0, 0, 0];
+  writeFileSync(path.join(outDir, 'bad.glb'), Buffer.from(bad));
+  await page.evaluate(async (bad) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([new Uint8Array(bad)], 'bad.glb'));
+    document.getElementById('canvas').dispatchEvent(
+      new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, bad);
+  await page.waitForFunction(() => document.getElementById('reply').textContent !== '',
+                             { timeout: 10000 });
+  const said = await page.evaluate(() => document.getElementById('reply').textContent);
+  const native = (() => {
+    try { run(['--headless', '--model', path.join(outDir, 'bad.glb'), '--out', path.join(outDir, 'x.png')]); }
+    catch (e) { return String(e.stderr); }
+    return '';
+  })();
+  await page.evaluate(() => window.gimbal.script('euler 30 20 10\n', 'drop'));  // message gone
+  await drawn();
+  const c = await compareCanvas(ref);
+  if (!said.startsWith('bad.glb: ') || c.share > TOLERANCE.share)
+    fail(`bad model: page says "${said}", ${(c.share * 100).toFixed(2)}% of pixels changed`);
+  else ok(`bad model: "${said}" (native: ${native.trim()}); the old model stays`);
+}
+
+// 5. A deep link opens its step, and the address follows the steps.
+{
+  const text = readFileSync(path.join(scenesDir, scenes[5]), 'utf8');
+  await open('#scene=6&step=3');
+  let d = differ(await state(), nativeState(upToStep(text, 3)));
+  if (d) fail(`#scene=6&step=3: differs at ${d}`);
+  await page.focus('#canvas');
+  await page.keyboard.press('PageDown');
+  await drawn();
+  const hash = await page.evaluate(() => location.hash);
+  if (hash !== '#scene=6&step=4') fail(`after PgDn the address is ${hash}, not #scene=6&step=4`);
+  if (!d && hash === '#scene=6&step=4') ok('#scene=6&step=3 opens its step; PgDn makes it step=4');
+  await open('#mode=split&order=ZXY');
+  const s = await state();
+  if (s.mode !== 'split' || s.order !== 'ZXY') fail(`#mode=split&order=ZXY gave ${s.mode} ${s.order}`);
+  else ok('#mode=split&order=ZXY');
+}
+
+// 6. A resize lays the page out again at the new size.
+{
+  await page.setViewport({ width: 900, height: 700, deviceScaleFactor: 1 });
+  await drawn();
+  const d = differ(await layout(), nativeLayout('mode split\norder ZXY\n', 900, 700));
+  if (d) fail(`resize to 900x700: layout differs at ${d}`);
+  else ok('resize: the layout is the native one at 900x700');
+  await page.setViewport({ width: W, height: H, deviceScaleFactor: 1 });
+}
+
+// 7. A lost WebGL context comes back and draws the same picture.
+{
+  await page.evaluate(() => window.gimbal.script('euler 30 20 10\n', 'lost'));
+  await drawn();
+  const ref = path.join(outDir, 'before_loss.png');
+  await canvasPng(ref);
+  const restored = await page.evaluate(async () => {
+    const c = document.getElementById('canvas');
+    const ext = c.getContext('webgl2').getExtension('WEBGL_lose_context');
+    if (!ext) return 'no WEBGL_lose_context';
+    const back = new Promise((r) => c.addEventListener('webglcontextrestored', r, { once: true }));
+    ext.loseContext();
+    await new Promise((r) => setTimeout(r, 100));
+    ext.restoreContext();
+    await back;
+    return '';
+  });
+  if (restored) fail('context loss: ' + restored);
+  await drawn();
+  const c = await compareCanvas(ref);
+  if (c.share > TOLERANCE.share) fail(`after a lost context ${(c.share * 100).toFixed(2)}% of pixels differ`);
+  else if (!restored) ok('a lost context comes back and draws the same picture');
+}
+
+// The page as a student sees it (README, "In a browser").
+await page.setViewport({ width: 1280, height: 720, deviceScaleFactor: 1 });
+await open('#scene=1&step=3');
+await page.screenshot({ path: path.join(outDir, 'web_page.png') });
+console.log('screenshot: ' + path.join(outDir, 'web_page.png'));
+
+await browser.close();
+if (failures) {
+  console.log(logs.slice(-20).join('\n'));
+  console.log(`${failures} failure(s)`);
+  process.exit(1);
+}
+console.log('all passed');
