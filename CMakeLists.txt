@@ -33,6 +33,10 @@ endif()
 if(EMSCRIPTEN)
   # The web build (bash .ci/web, emcmake): the same core, app, asset, render and text, driven by
   # src/web/ in a WebGL 2 canvas. No context backends, recording, tests or install.
+  # Errors are C++ exceptions (a bad script line, a bad model): Emscripten catches none unless
+  # asked to, at compile and link time.
+  add_compile_options(-fexceptions)
+  add_link_options(-fexceptions)
   include(cmake/WebDeps.cmake)
   include(cmake/Glad.cmake)
   include(cmake/DataDir.cmake)

@@ -7,9 +7,11 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "web/web_app.h"
 
@@ -63,6 +65,40 @@ EM_BOOL on_context_restored(int, const void*, void*) {
   return EM_TRUE;
 }
 
+// WebGL 2 cannot map a buffer, and Emscripten emulates it only with -sFULL_ES3 (which also
+// emulates client-side arrays, on every draw). render/gpu_mesh.cpp maps a buffer only to write
+// all of it once, so that is emulated here: the bytes go to memory, and to the buffer at unmap.
+struct MappedBuffer {
+  GLenum target = 0;
+  GLintptr offset = 0;
+  std::vector<unsigned char> bytes;
+};
+MappedBuffer mapped;
+
+void* GLAD_API_PTR map_buffer_range(GLenum target, GLintptr offset, GLsizeiptr length,
+                                    GLbitfield access) {
+  if (!(access & GL_MAP_WRITE_BIT) || (access & GL_MAP_READ_BIT) || mapped.target) return nullptr;
+  mapped.target = target;
+  mapped.offset = offset;
+  mapped.bytes.assign(static_cast<size_t>(length), 0);
+  return mapped.bytes.data();
+}
+
+GLboolean GLAD_API_PTR unmap_buffer(GLenum target) {
+  if (target != mapped.target) return GL_FALSE;
+  glBufferSubData(target, mapped.offset, static_cast<GLsizeiptr>(mapped.bytes.size()),
+                  mapped.bytes.data());
+  mapped = MappedBuffer();
+  return GL_TRUE;
+}
+
+GLADapiproc gl_function(const char* name) {
+  if (std::strcmp(name, "glMapBufferRange") == 0)
+    return reinterpret_cast<GLADapiproc>(map_buffer_range);
+  if (std::strcmp(name, "glUnmapBuffer") == 0) return reinterpret_cast<GLADapiproc>(unmap_buffer);
+  return reinterpret_cast<GLADapiproc>(emscripten_webgl_get_proc_address(name));
+}
+
 gd::Mods mods(int bits) {
   gd::Mods m;
   m.shift = (bits & 1) != 0;
@@ -111,6 +147,7 @@ EMSCRIPTEN_KEEPALIVE void gimbal_key(const char* code, int modbits, int event) {
 EMSCRIPTEN_KEEPALIVE void gimbal_drag(double dx, double dy) { app->drag(dx, dy); }
 EMSCRIPTEN_KEEPALIVE void gimbal_wheel(double notches) { app->wheel(notches); }
 EMSCRIPTEN_KEEPALIVE void gimbal_redraw() { app->redraw(); }
+EMSCRIPTEN_KEEPALIVE void gimbal_hold(int on) { app->hold(on != 0); }
 
 }  // extern "C"
 
@@ -130,7 +167,7 @@ int main() {
     return 1;
   }
   emscripten_webgl_make_context_current(context);
-  if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(emscripten_webgl_get_proc_address))) {
+  if (!gladLoadGL(gl_function)) {
     EM_ASM({ Module.gimbalFailed("cannot load the WebGL 2 functions"); });
     return 1;
   }

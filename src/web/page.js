@@ -64,6 +64,7 @@
     state: () => call('gimbal_state', 'string', [], []),
     layout: () => call('gimbal_layout', 'string', [], []),
     frames: () => Module._gimbal_frames(),
+    hold: (on) => Module._gimbal_hold(on ? 1 : 0),
   };
 
   // Deep links: #scene=6&step=3, #mode=split, #order=ZXY (any of them, together).

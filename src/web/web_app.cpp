@@ -22,8 +22,7 @@ constexpr double kMaxFrameGap = 0.25;    // a longer stall (a hidden tab) does n
 Session::Result run_lines(Session& session, const Script& script) {
   Session::Result all;
   for (const ScriptLine& l : script.lines) {
-    const Session::Result r = l.command() ? session.handle(*l.command())
-                                          : session.act(*l.action());
+    const Session::Result r = l.command() ? session.handle(*l.command()) : session.act(*l.action());
     all.changed = all.changed || r.changed;
     if (!r.screenshot.empty()) all.screenshot = r.screenshot;
     all.records.insert(all.records.end(), r.records.begin(), r.records.end());
@@ -61,8 +60,8 @@ void WebApp::take_result(const Session::Result& r) {
     const bool start = a.path.empty() ? !recording_ : !a.stop;
     if (start == recording_) continue;
     recording_ = start;
-    actions_.push_back({start ? PageAction::Kind::RecordStart : PageAction::Kind::RecordStop,
-                        "gimbal-demo.webm"});
+    actions_.push_back(
+        {start ? PageAction::Kind::RecordStart : PageAction::Kind::RecordStop, "gimbal-demo.webm"});
   }
   if (!r.message.empty()) show(r.message);
   else if (!r.note.empty()) {
@@ -75,7 +74,7 @@ void WebApp::take_result(const Session::Result& r) {
 bool WebApp::frame(double now, int width, int height) {
   now_ = now;
   long long ticks = 0;
-  if (session_.needs_time()) ticks = clock_.take(now);
+  if (session_.needs_time() && !held_) ticks = clock_.take(now);
   else clock_.stop();
   take_result(session_.advance(ticks, [this](const DemoState&, const std::string&) {
     screenshot_ = true;  // a script's screenshot line: the browser downloads the canvas

@@ -53,6 +53,9 @@ class WebApp {
   // The GL objects were lost with the context: made again from the kept model.
   void context_restored();
   void redraw() { dirty_ = true; }
+  // While held, no script time passes (animations and scrolling plots stand still): a test
+  // compares one frame with the native render of the same script.
+  void hold(bool on) { held_ = on; }
 
   // What the page must do after a frame: a PNG or a recording's start or stop (the page holds
   // the canvas and the browser's downloads). Taken once.
@@ -79,6 +82,7 @@ class WebApp {
   bool dirty_ = true;
   bool screenshot_ = false;  // the next frame is drawn without the status lines and saved
   bool recording_ = false;
+  bool held_ = false;
   int next_number_ = 1;
   long long frames_ = 0;
   int last_width_ = 0, last_height_ = 0;

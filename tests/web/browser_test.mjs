@@ -136,6 +136,9 @@ async function canvasPng(file) {
 
 const firstFrameMs = await open();
 ok(`page opened from disk, first frame after ${firstFrameMs} ms`);
+// No script time passes while a frame is compared: a plot would scroll on between the script and
+// the picture.
+await page.evaluate(() => window.gimbal.hold(true));
 
 // 1. Every scene at every step: the deep link's state equals --print-state of the script up to
 // that step; the canvas equals the native render of the same script.
@@ -192,8 +195,11 @@ for (const [key, code] of Object.entries(keyCode)) {
 // PgDn: the next step of a scene.
 {
   const text = readFileSync(path.join(scenesDir, scenes[0]), 'utf8');
+  await page.evaluate(() => window.gimbal.hold(false));
   await page.evaluate(() => window.gimbal.open(1, 1));
   await page.keyboard.press('PageDown');
+  // The scene plays on to its step 2 in time; the address says when it is there.
+  await page.waitForFunction(() => location.hash === '#scene=1&step=2', { timeout: 20000 });
   const d = differ(await state(), nativeState(upToStep(text, 2)));
   if (d) fail(`PgDn: scene 1 step 2 differs at ${d}`);
   else ok('PgDn goes to the next step');
@@ -256,7 +262,8 @@ for (const [key, code] of Object.entries(keyCode)) {
   if (d) fail(`#scene=6&step=3: differs at ${d}`);
   await page.focus('#canvas');
   await page.keyboard.press('PageDown');
-  await drawn();
+  await page.waitForFunction(() => location.hash === '#scene=6&step=4', { timeout: 20000 })
+    .catch(() => {});
   const hash = await page.evaluate(() => location.hash);
   if (hash !== '#scene=6&step=4') fail(`after PgDn the address is ${hash}, not #scene=6&step=4`);
   if (!d && hash === '#scene=6&step=4') ok('#scene=6&step=3 opens its step; PgDn makes it step=4');
