@@ -27,7 +27,9 @@ mkdirSync(outDir, { recursive: true });
 // edges and in the text's blending: the measured worst over all scenes and steps is printed, and
 // these bounds sit above it.
 const W = 640, H = 360;
-const TOLERANCE = { level: 24, share: 0.02, mean: 1.0 };
+// Measured (2026-12, Chromium 156, Mesa 22.3.6): at most 0.351% of pixels beyond 24 levels, mean
+// absolute error at most 0.125 (scene 6's plots, thin lines at the curve's steep rise).
+const TOLERANCE = { level: 24, share: 0.01, mean: 0.5 };
 const EPS = 1e-5;  // state numbers: the same float code on both sides
 
 let failures = 0;
@@ -83,6 +85,7 @@ const url = 'file://' + path.resolve(pagePath);
 
 async function open(hash = '') {
   await page.setViewport({ width: W, height: H, deviceScaleFactor: 1 });
+  await page.goto('about:blank');  // a new document: a changed hash alone would not reload it
   const t0 = Date.now();
   await page.goto(url + hash);
   await page.waitForFunction(() => window.gimbal && (window.gimbal.ready || window.gimbal.error),
@@ -246,7 +249,8 @@ for (const [key, code] of Object.entries(keyCode)) {
     catch (e) { return String(e.stderr); }
     return '';
   })();
-  await page.evaluate(() => window.gimbal.script('euler 30 20 10\n', 'drop'));  // message gone
+  // The loader's message shows on the canvas too, for 4 s; then the picture is the old one.
+  await new Promise((r) => setTimeout(r, 4500));
   await drawn();
   const c = await compareCanvas(ref);
   if (!said.startsWith('bad.glb: ') || c.share > TOLERANCE.share)
