@@ -15,23 +15,10 @@
 #include "core/angles.h"
 #include "core/arcball.h"
 #include "core/stack_follow.h"
+#include "script_run.h"
 
 namespace gd {
 namespace {
-
-DemoState run(const std::string& text, DemoState s = {}) {
-  run_script(parse_script(text, "t.txt", s.mode), s, nullptr);
-  return s;
-}
-
-std::string error_of(const std::string& text) {
-  try {
-    run(text);
-  } catch (const ScriptError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 double angle_between(const glm::dquat& a, const glm::dquat& b) {
   const glm::dquat d = glm::conjugate(a) * b;

@@ -20,25 +20,12 @@
 #include "app/verbs/keymap.h"
 #include "core/angles.h"
 #include "core/rate_map.h"
+#include "script_run.h"
 
 namespace gd {
 namespace {
 
 Input key_input(Key k) { return *map_key(k, Mods{}, KeyEvent::Press); }
-
-DemoState run(const std::string& text, DemoState s = {}) {
-  run_script(parse_script(text, "t.txt", s.mode), s, nullptr);
-  return s;
-}
-
-std::string error_of(const std::string& text) {
-  try {
-    run(text);
-  } catch (const ScriptError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 std::string g17(double v) {
   char buf[40];
