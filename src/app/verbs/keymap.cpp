@@ -90,7 +90,8 @@ std::vector<KeyBinding> make_table() {
   using Kind = DriverAction::Kind;
   std::vector<KeyBinding> t;
   add_turning_keys(t);
-  t.push_back(key_row(Key::M, false, false, "mode next", "euler, quaternion, matrix, split, complex"));
+  t.push_back(
+      key_row(Key::M, false, false, "mode next", "euler, quaternion, matrix, split, complex"));
   t.push_back(
       key_row(Key::M, true, false, "mode previous", "euler, quaternion, matrix, split, complex"));
   t.push_back(key_row(Key::G, false, false, "frame toggle", "global / local frame"));
