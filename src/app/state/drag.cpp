@@ -114,7 +114,7 @@ void set_note_for_refusal(DemoState& s, const Drag& d, const StackFollow& f) {
 }  // namespace
 
 std::string ring_item_name(Gimbal g) {
-  static const char* const kNames[3] = {"ring outer", "ring middle", "ring inner"};
+  static constexpr const char* kNames[3] = {"ring outer", "ring middle", "ring inner"};
   return kNames[static_cast<int>(g)];
 }
 
@@ -160,11 +160,11 @@ void begin_drag(DemoState& s, const glm::dvec2& at) {
     // The grabbed point moves by u x P per radian of its gimbal: on screen, by this.
     const int k = static_cast<int>(hit->ring);
     const glm::dvec3 u = gimbal_axes<double>(s.order, s.angles)[k];
-    constexpr double h = 1e-4;
+    constexpr double kH = 1e-4;
     glm::dvec2 a, b;
     if (view_point_of(s.camera, hit->point, a) &&
-        view_point_of(s.camera, hit->point + h * glm::cross(u, hit->point), b))
-      d.ring_velocity = (b - a) / h;
+        view_point_of(s.camera, hit->point + kH * glm::cross(u, hit->point), b))
+      d.ring_velocity = (b - a) / kH;
   } else {
     d.p0 = d.p1 = arcball_world_point(s.camera, at);
   }
