@@ -114,18 +114,24 @@ kill "$sampler" 2>/dev/null
 
 # 5. The checks.
 grep -q "GL error\|GL_DEBUG\|KHR_debug" demo.err && fail "a GL error was reported"
-# RSS moves by a few MiB from frame to frame (screenshot buffers, llvmpipe's per-frame memory), so
-# each end is the median of ten one-second samples: 30 to 40 s, and the last ten of the random
-# keys. A leak shows as a steady rise between them.
-median() { awk -v a="$1" -v b="$2" '$1 >= a && $1 < b && $2 != "" { print $2 }' rss.log |
-  sort -n | awk '{ v[NR] = $1 } END { if (NR) print v[int((NR + 1) / 2)] }'; }
-rss30=$(median 30 40)
-rss_end=$(median $((ended - 10)) "$ended")
+# RSS moves by a few MiB from frame to frame (screenshot buffers, llvmpipe's per-frame memory),
+# and by several MiB with the state shown: a mode with more text and geometry holds more while
+# it is on screen, and the random keys can rest in one for 15 s (a CI run: 121 MiB throughout,
+# 127 MiB from 160 to 179 s in complex mode with the forms panel, 122 MiB again after). So each
+# end is the floor, the lowest one-second sample, of a window: 30 s long for a soak of 90 s or
+# more, else 10 s; from 30 s on, and the last of the random keys. A leak raises the floor; a
+# state's working set raises only the samples taken while it is shown.
+window=10
+[ "$ended" -lt 90 ] || window=30
+floor() { awk -v a="$1" -v b="$2" '$1 >= a && $1 < b && $2 != "" { print $2 }' rss.log |
+  sort -n | head -n 1; }
+rss30=$(floor 30 $((30 + window)))
+rss_end=$(floor $((ended - window)) "$ended")
 rss_max=$(awk -v e="$ended" '$1 >= 30 && $1 < e && $2 > m { m = $2 } END { print m + 0 }' rss.log)
 [ -n "$rss30" ] && [ -n "$rss_end" ] || fail "no memory figures (rss.log: $(tail -n3 rss.log))"
 growth=$((rss_end - rss30))
-printf 'soak: %d keys in %d s (%d a second), %d screenshots; RSS (median of 10 s) %d KiB at 30 s, %d KiB at the end: %+d KiB (limit %d); highest after 30 s %d KiB\n' \
-  "$sent" "$ended" $((sent / ended)) "$shots" "$rss30" "$rss_end" "$growth" "$kMaxGrowthKiB" "$rss_max"
+printf 'soak: %d keys in %d s (%d a second), %d screenshots; RSS (lowest of %d s) %d KiB from 30 s, %d KiB at the end: %+d KiB (limit %d); highest after 30 s %d KiB\n' \
+  "$sent" "$ended" $((sent / ended)) "$shots" "$window" "$rss30" "$rss_end" "$growth" "$kMaxGrowthKiB" "$rss_max"
 if [ -n "${GIMBAL_SOAK_NO_MEMORY_CHECK:-}" ]; then
   echo "soak: memory growth not checked here: $GIMBAL_SOAK_NO_MEMORY_CHECK"
 else
