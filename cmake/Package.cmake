@@ -20,6 +20,14 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # gimbal-demo_0.1.0_amd64.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core, libegl-mesa0, libgl1-mesa-dri")
+# FFmpeg's libraries are opened with dlopen (src/record/av_api.h), so dpkg-shlibdeps cannot see
+# them: name Debian's runtime packages (libavcodec59 for libavcodec.so.59) from the found versions.
+if(GIMBAL_HAVE_FFMPEG)
+  foreach(lib libavformat libavcodec libswscale libavutil)
+    string(REGEX MATCH "^[0-9]+" major "${FFMPEG_${lib}_VERSION}")
+    string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", ${lib}${major}")
+  endforeach()
+endif()
 # Debian's long description; the summary above is its first line.
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
     "A lecturer drives a glTF aircraft from the keyboard; its orientation comes from an Euler

@@ -16,8 +16,10 @@ target_include_directories(gimbal_record PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(gimbal_record PUBLIC gimbal_app PRIVATE gimbal_platform Threads::Threads
                       gimbal_warnings)
 if(GIMBAL_HAVE_FFMPEG)
-  target_sources(gimbal_record PRIVATE av_sink.cpp)
-  target_link_libraries(gimbal_record PRIVATE PkgConfig::FFMPEG)
+  # Only the headers: the libraries are opened with dlopen when a video is recorded (av_api.h).
+  target_sources(gimbal_record PRIVATE av_api.cpp av_sink.cpp)
+  target_include_directories(gimbal_record PRIVATE ${FFMPEG_INCLUDE_DIRS})
+  target_link_libraries(gimbal_record PRIVATE ${CMAKE_DL_LIBS})
   target_compile_definitions(gimbal_record PRIVATE GIMBAL_HAVE_FFMPEG=1)
 else()
   target_compile_definitions(gimbal_record PRIVATE GIMBAL_HAVE_FFMPEG=0)

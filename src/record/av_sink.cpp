@@ -8,16 +8,20 @@
 #include <cstring>
 #include <mutex>
 
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-#include <libavutil/opt.h>
-#include <libswscale/swscale.h>
-}
+#include "record/av_api.h"
 
 namespace gd {
 
 namespace {
+
+// The libraries are opened by the first AvSink (check_sink opened them already, to say early
+// when they are missing); every call goes through av().
+const AvApi& av() {
+  std::string why;
+  const AvApi* api = av_api(&why);
+  if (!api) throw RecordError("FFmpeg's libraries cannot be loaded (" + why + ")");
+  return *api;
+}
 
 // FFmpeg logs through one process-wide callback. Nothing of it is printed (the program prints
 // one line per problem); the last error is kept for that line.
@@ -28,7 +32,7 @@ void log_callback(void* avcl, int level, const char* fmt, va_list vl) {
   if (level > AV_LOG_ERROR) return;
   char line[512];
   int print_prefix = 0;
-  av_log_format_line(avcl, level, fmt, vl, line, sizeof line, &print_prefix);
+  av().av_log_format_line(avcl, level, fmt, vl, line, sizeof line, &print_prefix);
   std::string text = line;
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
   const std::lock_guard<std::mutex> lock(log_mutex);
@@ -37,7 +41,7 @@ void log_callback(void* avcl, int level, const char* fmt, va_list vl) {
 
 void route_ffmpeg_log() {
   static std::once_flag once;
-  std::call_once(once, [] { av_log_set_callback(log_callback); });
+  std::call_once(once, [] { av().av_log_set_callback(log_callback); });
 }
 
 std::string take_log_error() {
@@ -49,7 +53,7 @@ std::string take_log_error() {
 
 std::string av_error_text(int e) {
   char text[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(e, text, sizeof text);
+  av().av_strerror(e, text, sizeof text);
   return text;
 }
 
@@ -72,15 +76,15 @@ Choice choice_for(SinkKind kind) {
 AVDictionary* encoder_options(SinkKind kind) {
   AVDictionary* o = nullptr;
   if (kind == SinkKind::Mp4) {
-    av_dict_set(&o, "preset", "veryfast", 0);
-    av_dict_set(&o, "crf", "20", 0);
+    av().av_dict_set(&o, "preset", "veryfast", 0);
+    av().av_dict_set(&o, "crf", "20", 0);
   } else if (kind == SinkKind::Webm) {
-    av_dict_set(&o, "crf", "32", 0);
-    av_dict_set(&o, "b", "0", 0);
+    av().av_dict_set(&o, "crf", "32", 0);
+    av().av_dict_set(&o, "b", "0", 0);
     // "good" at cpu-used 5 ran at 0.6x real time for 640x360 here; realtime 8 at 5.5x.
-    av_dict_set(&o, "deadline", "realtime", 0);
-    av_dict_set(&o, "cpu-used", "8", 0);
-    av_dict_set(&o, "row-mt", "1", 0);
+    av().av_dict_set(&o, "deadline", "realtime", 0);
+    av().av_dict_set(&o, "cpu-used", "8", 0);
+    av().av_dict_set(&o, "row-mt", "1", 0);
   }
   return o;
 }
@@ -88,6 +92,7 @@ AVDictionary* encoder_options(SinkKind kind) {
 }  // namespace
 
 AvSink::AvSink(const SinkSpec& spec, SinkKind kind) : FrameSink(spec), kind_(kind) {
+  av();  // throws, naming the missing library, before anything is opened
   route_ffmpeg_log();
   take_log_error();
   output_size(spec, width_, height_);
@@ -117,11 +122,11 @@ void AvSink::fail(const std::string& what, int av_error) const {
 
 void AvSink::open_encoder() {
   const Choice c = choice_for(kind_);
-  const AVCodec* codec = avcodec_find_encoder_by_name(c.encoder);
+  const AVCodec* codec = av().avcodec_find_encoder_by_name(c.encoder);
   if (!codec) throw RecordError(spec().path + ": this FFmpeg has no " + c.encoder + " encoder");
-  int e = avformat_alloc_output_context2(&format_, nullptr, c.muxer, temp_.c_str());
+  int e = av().avformat_alloc_output_context2(&format_, nullptr, c.muxer, temp_.c_str());
   if (e < 0) fail(std::string("cannot set up the ") + c.muxer + " muxer", e);
-  codec_ = avcodec_alloc_context3(codec);
+  codec_ = av().avcodec_alloc_context3(codec);
   if (!codec_) fail("out of memory", AVERROR(ENOMEM));
   codec_->width = width_;
   codec_->height = height_;
@@ -137,44 +142,44 @@ void AvSink::open_encoder() {
   }
   if (format_->oformat->flags & AVFMT_GLOBALHEADER) codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   AVDictionary* options = encoder_options(kind_);
-  e = avcodec_open2(codec_, codec, &options);
-  av_dict_free(&options);
+  e = av().avcodec_open2(codec_, codec, &options);
+  av().av_dict_free(&options);
   if (e < 0)
     fail(std::string("the ") + c.encoder + " encoder refuses " + std::to_string(width_) + "x" +
              std::to_string(height_) + " at " + std::to_string(spec().fps) + " frames a second",
          e);
-  frame_ = av_frame_alloc();
-  packet_ = av_packet_alloc();
+  frame_ = av().av_frame_alloc();
+  packet_ = av().av_packet_alloc();
   if (!frame_ || !packet_) fail("out of memory", AVERROR(ENOMEM));
   frame_->format = c.pixels;
   frame_->width = width_;
   frame_->height = height_;
-  if ((e = av_frame_get_buffer(frame_, 0)) < 0) fail("cannot allocate a frame", e);
+  if ((e = av().av_frame_get_buffer(frame_, 0)) < 0) fail("cannot allocate a frame", e);
   if (c.pixels == AV_PIX_FMT_YUV420P) {
-    sws_ = sws_getContext(width_, height_, AV_PIX_FMT_RGBA, width_, height_, AV_PIX_FMT_YUV420P,
-                          SWS_BILINEAR, nullptr, nullptr, nullptr);
+    sws_ = av().sws_getContext(width_, height_, AV_PIX_FMT_RGBA, width_, height_,
+                               AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
     if (!sws_) fail("libswscale cannot convert RGBA to yuv420p", AVERROR(EINVAL));
     // The rendered image is full-range sRGB; the video is BT.709 limited range, as tagged above.
-    const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
-    sws_setColorspaceDetails(sws_, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+    const int* bt709 = av().sws_getCoefficients(SWS_CS_ITU709);
+    av().sws_setColorspaceDetails(sws_, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
   }
 }
 
 void AvSink::open_file() {
-  stream_ = avformat_new_stream(format_, nullptr);
+  stream_ = av().avformat_new_stream(format_, nullptr);
   if (!stream_) fail("out of memory", AVERROR(ENOMEM));
   stream_->time_base = codec_->time_base;
   stream_->avg_frame_rate = codec_->framerate;
-  int e = avcodec_parameters_from_context(stream_->codecpar, codec_);
+  int e = av().avcodec_parameters_from_context(stream_->codecpar, codec_);
   if (e < 0) fail("cannot set up the stream", e);
-  e = avio_open(&format_->pb, temp_.c_str(), AVIO_FLAG_WRITE);
+  e = av().avio_open(&format_->pb, temp_.c_str(), AVIO_FLAG_WRITE);
   if (e < 0) throw RecordError(spec().path + ": cannot write (" + av_error_text(e) + ")");
   file_open_ = true;
   AVDictionary* options = nullptr;
   // The index goes to the front, so that a browser starts playing before the whole file is in.
-  if (kind_ == SinkKind::Mp4) av_dict_set(&options, "movflags", "+faststart", 0);
-  e = avformat_write_header(format_, &options);
-  av_dict_free(&options);
+  if (kind_ == SinkKind::Mp4) av().av_dict_set(&options, "movflags", "+faststart", 0);
+  e = av().avformat_write_header(format_, &options);
+  av().av_dict_free(&options);
   if (e < 0) fail("cannot write the header", e);
   header_written_ = true;
 }
@@ -199,7 +204,7 @@ const std::uint8_t* AvSink::padded(const std::uint8_t* rgba) {
 }
 
 void AvSink::convert(const std::uint8_t* rgba) {
-  const int e = av_frame_make_writable(frame_);
+  const int e = av().av_frame_make_writable(frame_);
   if (e < 0) fail("cannot allocate a frame", e);
   if (kind_ == SinkKind::Gif) {
     if (!palette_)
@@ -213,7 +218,7 @@ void AvSink::convert(const std::uint8_t* rgba) {
   // Bottom-up rows: start at the top row and step backwards.
   const std::uint8_t* planes[1] = {rgba + static_cast<std::size_t>(height_ - 1) * width_ * 4};
   const int strides[1] = {-width_ * 4};
-  sws_scale(sws_, planes, strides, 0, height_, frame_->data, frame_->linesize);
+  av().sws_scale(sws_, planes, strides, 0, height_, frame_->data, frame_->linesize);
 }
 
 void AvSink::encode(const std::vector<std::uint8_t>& rgba) {
@@ -223,30 +228,30 @@ void AvSink::encode(const std::vector<std::uint8_t>& rgba) {
 }
 
 void AvSink::send(const AVFrame* frame) {
-  int e = avcodec_send_frame(codec_, frame);
+  int e = av().avcodec_send_frame(codec_, frame);
   if (e < 0) fail("the encoder failed", e);
   for (;;) {
-    e = avcodec_receive_packet(codec_, packet_);
+    e = av().avcodec_receive_packet(codec_, packet_);
     if (e == AVERROR(EAGAIN) || e == AVERROR_EOF) return;
     if (e < 0) fail("the encoder failed", e);
     if (packet_->duration == 0) packet_->duration = 1;  // one frame, in the codec's time base
-    av_packet_rescale_ts(packet_, codec_->time_base, stream_->time_base);
+    av().av_packet_rescale_ts(packet_, codec_->time_base, stream_->time_base);
     packet_->stream_index = stream_->index;
-    e = av_interleaved_write_frame(format_, packet_);
+    e = av().av_interleaved_write_frame(format_, packet_);
     if (e < 0) throw RecordError(spec().path + ": cannot write (" + av_error_text(e) + ")");
   }
 }
 
 void AvSink::close_and_rename() {
   send(nullptr);
-  int e = av_write_trailer(format_);
+  int e = av().av_write_trailer(format_);
   header_written_ = false;
   if (e >= 0) {
-    avio_flush(format_->pb);
+    av().avio_flush(format_->pb);
     e = format_->pb->error;
   }
   if (e < 0) throw RecordError(spec().path + ": cannot write (" + av_error_text(e) + ")");
-  e = avio_closep(&format_->pb);
+  e = av().avio_closep(&format_->pb);
   file_open_ = false;
   if (e < 0) throw RecordError(spec().path + ": cannot write (" + av_error_text(e) + ")");
   release();
@@ -256,15 +261,15 @@ void AvSink::close_and_rename() {
 }
 
 void AvSink::release() noexcept {
-  if (file_open_ && format_) avio_closep(&format_->pb);
+  if (file_open_ && format_) av().avio_closep(&format_->pb);
   file_open_ = false;
-  avformat_free_context(format_);
+  av().avformat_free_context(format_);
   format_ = nullptr;
   stream_ = nullptr;
-  avcodec_free_context(&codec_);
-  av_frame_free(&frame_);
-  av_packet_free(&packet_);
-  sws_freeContext(sws_);
+  av().avcodec_free_context(&codec_);
+  av().av_frame_free(&frame_);
+  av().av_packet_free(&packet_);
+  av().sws_freeContext(sws_);
   sws_ = nullptr;
   palette_.reset();
 }
@@ -272,7 +277,7 @@ void AvSink::release() noexcept {
 void AvSink::discard() noexcept {
   // FFmpeg 5.1's GIF muxer holds the last packet until its trailer (it has no deinit), so an
   // aborted GIF gets a trailer too, into the file that is removed next; other muxers need none.
-  if (kind_ == SinkKind::Gif && header_written_ && file_open_) av_write_trailer(format_);
+  if (kind_ == SinkKind::Gif && header_written_ && file_open_) av().av_write_trailer(format_);
   header_written_ = false;
   release();
   if (!temp_.empty()) ::unlink(temp_.c_str());

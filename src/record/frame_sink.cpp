@@ -6,6 +6,7 @@
 
 #include "record/png_folder_sink.h"
 #if GIMBAL_HAVE_FFMPEG
+#include "record/av_api.h"
 #include "record/av_sink.h"
 #endif
 
@@ -35,6 +36,23 @@ SinkKind sink_kind(const std::string& path) {
 
 bool have_video_encoders() { return GIMBAL_HAVE_FFMPEG != 0; }
 
+namespace {
+
+// Empty where FFmpeg's libraries load; else why not (the build lacks them, or this machine).
+std::string video_encoders_missing() {
+#if GIMBAL_HAVE_FFMPEG
+  std::string why;
+  if (!av_api(&why))
+    return "recording video needs FFmpeg's libraries, which cannot be loaded (" + why + ")";
+  return "";
+#else
+  return "this build has no video encoder (it was configured without FFmpeg's libavformat, "
+         "libavcodec and libswscale)";
+#endif
+}
+
+}  // namespace
+
 SinkKind check_sink(const SinkSpec& spec) {
   const SinkKind kind = sink_kind(spec.path);
   if (spec.fps < 1)
@@ -48,11 +66,11 @@ SinkKind check_sink(const SinkSpec& spec) {
     throw RecordError(spec.path + ": H.264 in yuv420p needs an even width and height, not " + size +
                       " (try --size " + std::to_string(spec.width + spec.width % 2) + "x" +
                       std::to_string(spec.height + spec.height % 2) + ")");
-  if (kind != SinkKind::PngFolder && !have_video_encoders())
-    throw RecordError(spec.path +
-                      ": this build has no video encoder (it was configured without FFmpeg's "
-                      "libavformat, libavcodec and libswscale); --record DIR/ writes numbered "
-                      "PNGs");
+  if (kind != SinkKind::PngFolder) {
+    const std::string missing = video_encoders_missing();
+    if (!missing.empty())
+      throw RecordError(spec.path + ": " + missing + "; --record DIR/ writes numbered PNGs");
+  }
   return kind;
 }
 
