@@ -28,6 +28,10 @@ if(GIMBAL_HAVE_FFMPEG)
     string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", ${lib}${major}")
   endforeach()
 endif()
+# OSMesa, also opened with dlopen, is only the second headless backend: recommended, not needed.
+if(GIMBAL_HAVE_OSMESA)
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libosmesa6")
+endif()
 # Debian's long description; the summary above is its first line.
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
     "A lecturer drives a glTF aircraft from the keyboard; its orientation comes from an Euler

@@ -23,7 +23,10 @@ if(GIMBAL_HAVE_EGL)
   target_compile_definitions(gimbal_platform PUBLIC GIMBAL_HAVE_EGL=1)
 endif()
 if(GIMBAL_HAVE_OSMESA)
+  # Only the header: libOSMesa is opened with dlopen when asked for (osmesa_context.cpp).
   target_sources(gimbal_platform PRIVATE osmesa_context.cpp)
-  target_link_libraries(gimbal_platform PRIVATE PkgConfig::OSMESA)
-  target_compile_definitions(gimbal_platform PUBLIC GIMBAL_HAVE_OSMESA=1)
+  target_include_directories(gimbal_platform PRIVATE ${OSMESA_INCLUDE_DIRS})
+  target_link_libraries(gimbal_platform PRIVATE ${CMAKE_DL_LIBS})
+  target_compile_definitions(gimbal_platform PUBLIC GIMBAL_HAVE_OSMESA=1
+                             PRIVATE GIMBAL_OSMESA_SONAME="${GIMBAL_OSMESA_SONAME}")
 endif()

@@ -1,6 +1,12 @@
 // OSMesa headless context (Mesa < 25.1 only; built when GIMBAL_HAVE_OSMESA). OSMesa insists on a
 // colour buffer of its own to be current; ours is 1x1 and unused, since drawing goes to an FBO.
+//
+// libOSMesa is opened with dlopen when this backend is asked for, not linked: linked, it brings
+// LLVM into every start of the program, 20 ms of CPU for an empty program (perf stat, this
+// 2-core machine), paid also by the EGL default and by runs that draw nothing (--print-state,
+// --help). A machine without it (Mesa >= 25.1) still runs the EGL backend.
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 #include <array>
 #include <cstdint>
@@ -11,8 +17,39 @@
 namespace gd::detail {
 namespace {
 
+// X(function): the OSMesa functions this file calls.
+#define GD_OSMESA_FUNCTIONS(X) \
+  X(OSMesaCreateContextAttribs) X(OSMesaDestroyContext) X(OSMesaMakeCurrent) X(OSMesaGetProcAddress)
+
+struct OsmesaApi {
+#define GD_OSMESA_MEMBER(fn) decltype(&::fn) fn = nullptr;
+  GD_OSMESA_FUNCTIONS(GD_OSMESA_MEMBER)
+#undef GD_OSMESA_MEMBER
+  std::string why;  // empty: every function is there
+};
+
+// Opened once, never closed (as a linked library would be). GIMBAL_OSMESA_SONAME is the soname of
+// the library CMake found (libOSMesa.so.8 on Debian 12).
+const OsmesaApi& osmesa() {
+  static const OsmesaApi api = [] {
+    OsmesaApi a;
+    void* lib = ::dlopen(GIMBAL_OSMESA_SONAME, RTLD_NOW | RTLD_LOCAL);
+    if (!lib) {
+      a.why = ::dlerror();
+      return a;
+    }
+#define GD_OSMESA_LOAD(fn)                                     \
+  a.fn = reinterpret_cast<decltype(&::fn)>(::dlsym(lib, #fn)); \
+  if (!a.fn && a.why.empty()) a.why = GIMBAL_OSMESA_SONAME " has no " #fn;
+    GD_OSMESA_FUNCTIONS(GD_OSMESA_LOAD)
+#undef GD_OSMESA_LOAD
+    return a;
+  }();
+  return api;
+}
+
 GlProc osmesa_get_proc(const char* name) {
-  return reinterpret_cast<GlProc>(OSMesaGetProcAddress(name));
+  return reinterpret_cast<GlProc>(osmesa().OSMesaGetProcAddress(name));
 }
 
 class OsmesaContext final : public BackendContext {
@@ -20,7 +57,7 @@ class OsmesaContext final : public BackendContext {
   explicit OsmesaContext(OSMesaContext ctx) : BackendContext("osmesa", "OSMesa"), ctx_(ctx) {}
   ~OsmesaContext() override {
     release_if_current();
-    OSMesaDestroyContext(ctx_);
+    osmesa().OSMesaDestroyContext(ctx_);
   }
   OsmesaContext(const OsmesaContext&) = delete;
   OsmesaContext& operator=(const OsmesaContext&) = delete;
@@ -29,11 +66,12 @@ class OsmesaContext final : public BackendContext {
 
  protected:
   std::string bind() override {
-    if (OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE) return "";
+    if (osmesa().OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE)
+      return "";
     return "OSMesaMakeCurrent(1x1 RGBA buffer) failed";
   }
   // (Not OSMesaGetCurrentContext() == ctx_: with EGL in the same process it can be wrong.)
-  void unbind() noexcept override { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
+  void unbind() noexcept override { osmesa().OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
 
  private:
   OSMesaContext ctx_;
@@ -52,7 +90,9 @@ std::unique_ptr<BackendContext> create_osmesa_context() {
       OSMESA_CONTEXT_MINOR_VERSION, 3,
       0};
   // clang-format on
-  OSMesaContext ctx = OSMesaCreateContextAttribs(attribs, nullptr);
+  const OsmesaApi& api = osmesa();
+  if (!api.why.empty()) throw ContextError("osmesa: cannot load OSMesa (" + api.why + ")");
+  OSMesaContext ctx = api.OSMesaCreateContextAttribs(attribs, nullptr);
   // OSMesa reports no reason; in practice a null context means the version/profile was refused.
   if (ctx == nullptr) {
     throw ContextError(
