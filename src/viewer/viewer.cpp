@@ -164,16 +164,22 @@ class Viewer {
 
   // The cursor (window coordinates) in view units of the single 3D view drawn now, through that
   // frame's own projection; none in split view and complex mode, where there is no one gimbal.
+  // While a drag is on, through the frame of its press: the HUD gains the drag's lines and the
+  // stage may move aside, but the drag's points stay in one frame, as a script's `drag` has them.
   std::optional<glm::dvec2> view_point(double x, double y) const {
     const DemoState& s = session_.state();
     if (s.mode == Mode::Split || s.mode == Mode::Complex) return std::nullopt;
     int ww = 1, wh = 1;
     glfwGetWindowSize(window_.handle(), &ww, &wh);
     const int fw = std::max(1, target_.width()), fh = std::max(1, target_.height());
-    const std::vector<FrameData> frames = build_frames(s, *hud_font(), fw, fh, overlay_);
-    if (frames.empty()) return std::nullopt;
     const glm::dvec2 pixel(x * fw / std::max(1, ww), y * fh / std::max(1, wh));
-    return view_point_at(frames[0], pixel);
+    const bool dragging = s.drag && s.drag->active;
+    if (!dragging || !press_frame_ || press_frame_->width != fw || press_frame_->height != fh) {
+      const std::vector<FrameData> frames = build_frames(s, *hud_font(), fw, fh, overlay_);
+      if (frames.empty()) return std::nullopt;
+      press_frame_ = frames[0];
+    }
+    return view_point_at(*press_frame_, pixel);
   }
 
   // Events -> commands -> state.
@@ -269,6 +275,7 @@ class Viewer {
   FrameClock clock_;
   FrameReport report_;
   Overlay overlay_;
+  mutable std::optional<FrameData> press_frame_;  // view_point's frame (of the drag's press)
   std::string message_, last_status_;
   double message_until_ = 0.0;
   int next_number_ = 1;

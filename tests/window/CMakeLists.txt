@@ -80,6 +80,12 @@ if(X11_FOUND)
                    ${CMAKE_SOURCE_DIR}/assets/scenes/06-euler-rates.txt
                    ${CMAKE_CURRENT_BINARY_DIR}/rest ${tolerance} ${max_share} ${max_mean})
   set_tests_properties(window.rest PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 150 LABELS window)
+  # Real mouse drags (a ring, then the arcball) give the pictures of the same `drag` lines.
+  add_test(NAME window.mouse
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_mouse.sh $<TARGET_FILE:gimbal-demo>
+                   $<TARGET_FILE:compare_png> ${CMAKE_CURRENT_BINARY_DIR}/mouse
+                   ${tolerance} ${max_share} ${max_mean})
+  set_tests_properties(window.mouse PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 90 LABELS window)
 endif()
 add_test(NAME window.record
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_record.sh $<TARGET_FILE:gimbal-demo>

@@ -13,10 +13,6 @@ namespace gd {
 
 namespace {
 
-void add(HudBlock& b, std::string text, glm::vec4 color = palette::kText) {
-  b.lines.push_back({std::move(text), color});
-}
-
 }  // namespace
 
 float hud_em_px(int frame_height, float scale) {
@@ -152,7 +148,7 @@ HudBlock hud_caption(const DemoState& s, const TextMetrics& m, float max_width, 
   // Opaque: the grid and the split view's divider must not show through the words.
   b.panel = {0.03f, 0.035f, 0.045f, 1.0f};
   for (std::string& line : balanced_lines(s.caption, m, max_width, keep_groups))
-    add(b, std::move(line));
+    add_line(b, std::move(line));
   return b;
 }
 
@@ -193,7 +189,7 @@ HudBlock hud_help(const std::vector<std::string>& scenes, float size_px, HelpFor
   // Opaque: nothing of the scene or the HUD shows through the key rows.
   b.panel = {0.03f, 0.035f, 0.045f, 1.0f};
   // At the legible minimum a window holds about 32 lines, so the overlay spends none on spacing.
-  add(b, "KEYS  (H or F1 closes this; held down, " + repeating_keys() + " repeat)", palette::kLock);
+  add_line(b, "KEYS  (H or F1 closes this; held down, " + repeating_keys() + " repeat)", palette::kLock);
   const std::vector<KeyHelp> rows = key_help();
   size_t does = 0;
   for (const KeyHelp& k : rows) does = std::max(does, k.does.size());
@@ -218,8 +214,8 @@ HudBlock hud_help(const std::vector<std::string>& scenes, float size_px, HelpFor
   size_t width = 0;
   for (const std::string& k : keys) width = std::max(width, decode_utf8(k).size());
   if (scenes.empty() || form == HelpForm::Numbers) {
-    for (std::string& k : keys) add(b, std::move(k));
-    add(b,
+    for (std::string& k : keys) add_line(b, std::move(k));
+    add_line(b,
         scenes.empty() ? "LECTURE SCENES: none found"
                        : "SCENES  1 .. " + std::to_string(scenes.size()) +
                              "  (each shows its title as it starts)",
@@ -227,18 +223,18 @@ HudBlock hud_help(const std::vector<std::string>& scenes, float size_px, HelpFor
     return b;
   }
   if (form == HelpForm::Stacked) {
-    for (std::string& k : keys) add(b, std::move(k));
+    for (std::string& k : keys) add_line(b, std::move(k));
     // As many "N title" entries to a line as fit the width of the key table, after the heading.
     std::string line = "SCENES ";
     for (size_t i = 0; i < scenes.size(); ++i) {
       const std::string entry = std::to_string(i + 1) + " " + scenes[i];
       if (!line.empty() && line.size() + 3 + entry.size() > width) {
-        add(b, line);
+        add_line(b, line);
         line.clear();
       }
       line += (line.empty() ? "" : i == 0 ? " " : "   ") + entry;
     }
-    if (!line.empty()) add(b, line);
+    if (!line.empty()) add_line(b, line);
     return b;
   }
   // Two columns: the keys, and beside them the scenes one a line (continuing the keys below the
@@ -255,7 +251,7 @@ HudBlock hud_help(const std::vector<std::string>& scenes, float size_px, HelpFor
   for (size_t i = 0; i < std::max(left.size(), right.size()); ++i) {
     std::string line = i < left.size() ? left[i] : "";
     if (i < right.size()) line += std::string(width + 3 - decode_utf8(line).size(), ' ') + right[i];
-    add(b, line);
+    add_line(b, line);
   }
   return b;
 }
@@ -266,7 +262,7 @@ HudBlock hud_status(const std::vector<std::string>& lines, const TextMetrics& m,
   b.size_px = m.em;
   for (size_t i = 0; i < lines.size(); ++i)
     for (std::string& l : balanced_lines(lines[i], m, max_width))
-      add(b, std::move(l), i == 0 ? palette::kDim : palette::kLock);
+      add_line(b, std::move(l), i == 0 ? palette::kDim : palette::kLock);
   return b;
 }
 

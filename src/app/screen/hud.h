@@ -2,8 +2,10 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "app/screen/palette.h"
 #include "app/state/state.h"
 #include "render/frame_data.h"
 #include "text/font_face.h"
@@ -14,6 +16,10 @@ namespace gd {
 // or quaternion): full (order and reading, angles, lock, q, R, errors) or compact (the essentials).
 // Lines are at most kHudColumns characters: the panel is a narrow column.
 constexpr size_t kHudColumns = 26;
+// One line of a panel, in the text colour unless told otherwise.
+inline void add_line(HudBlock& b, std::string text, glm::vec4 color = palette::kText) {
+  b.lines.push_back({std::move(text), color});
+}
 HudBlock hud_main(const DemoState& s, Mode shown, float size_px, bool compact);
 // Side panels (top right): the sandwich product's steps for the vector shown, and the converter
 // (the orientation as Euler angles, both solutions, axis and angle, q and R).

@@ -28,14 +28,10 @@ std::string matrix_row(const glm::mat3& r, int row) {
   return fmt("%+.3f", r[0][row]) + " " + fmt("%+.3f", r[1][row]) + " " + fmt("%+.3f", r[2][row]);
 }
 
-void add(HudBlock& b, std::string text, glm::vec4 color = palette::kText) {
-  b.lines.push_back({std::move(text), color});
-}
-
 // A sentence broken at spaces into lines of at most kHudColumns characters; the lines after the
 // first are indented.
 void add_wrapped(HudBlock& b, const std::string& text, glm::vec4 color) {
-  for (const std::string& line : wrap_words(text, kHudColumns, "  ")) add(b, line, color);
+  for (const std::string& line : wrap_words(text, kHudColumns, "  ")) add_line(b, line, color);
 }
 
 const char* gimbal_word(int k) { return k == 0 ? "outer " : k == 1 ? "middle" : "inner "; }
@@ -49,26 +45,27 @@ std::string lock_bar(double measure) {
 std::string vec(const glm::vec3& v) { return direction_text(v); }
 
 void add_quaternion_lines(HudBlock& b, const glm::quat& q, const char* indent) {
-  add(b, std::string(indent) + "w=" + fmt("%.3f", q.w) + " x=" + fmt("%.3f", q.x));
-  add(b, std::string(indent[0] ? "   " : "") + "y=" + fmt("%.3f", q.y) + " z=" + fmt("%.3f", q.z));
+  add_line(b, std::string(indent) + "w=" + fmt("%.3f", q.w) + " x=" + fmt("%.3f", q.x));
+  add_line(
+      b, std::string(indent[0] ? "   " : "") + "y=" + fmt("%.3f", q.y) + " z=" + fmt("%.3f", q.z));
 }
 
 void add_orientation(HudBlock& b, const DemoState& s, Mode shown) {
   add_quaternion_lines(b, s.orientation_quat_in(shown), "q  ");
   const glm::mat3 r = s.orientation_in(shown);
-  add(b, "R  " + matrix_row(r, 0));
-  add(b, "   " + matrix_row(r, 1));
-  add(b, "   " + matrix_row(r, 2));
+  add_line(b, "R  " + matrix_row(r, 0));
+  add_line(b, "   " + matrix_row(r, 1));
+  add_line(b, "   " + matrix_row(r, 2));
 }
 
 void add_angles(HudBlock& b, const DemoState& s, bool compact) {
   const char* names = "abc";
   for (int k = 0; k < 3; ++k) {
     const Axis a = s.order.axes[k];
-    add(b,
-        (compact ? std::string() : std::string(gimbal_word(k)) + " ") + axis_letter(a) + "  " +
-            names[k] + " = " + fmt("%7.1f", s.angles[k]) + "\xc2\xb0",
-        palette::axis(a));
+    add_line(b,
+             (compact ? std::string() : std::string(gimbal_word(k)) + " ") + axis_letter(a) + "  " +
+                 names[k] + " = " + fmt("%7.1f", s.angles[k]) + "\xc2\xb0",
+             palette::axis(a));
   }
 }
 
@@ -81,8 +78,8 @@ void add_gain(HudBlock& b, const DemoState& s, bool compact, bool near) {
     return;
   }
   const double gain = rate_gain(*rate_map(s.order, s.angles));
-  add(b, "gain x " + fmt(gain < 100.0 ? "%.2f" : "%.0f", gain), colour);
-  if (!compact) add(b, "  gimbal \xc2\xb0/s per 1\xc2\xb0/s turn", palette::kDim);
+  add_line(b, "gain x " + fmt(gain < 100.0 ? "%.2f" : "%.0f", gain), colour);
+  if (!compact) add_line(b, "  gimbal \xc2\xb0/s per 1\xc2\xb0/s turn", palette::kDim);
 }
 // What an interpolation in progress does to the stack or to the quaternion: "angle lerp  t =
 // 0.50", "nlerp long  t = 0.50", "re-solved: slerp  t = 0.50".
@@ -101,8 +98,8 @@ std::string interpolation_line(const Animation& a, bool stack) {
 void add_lock(HudBlock& b, const DemoState& s, bool compact) {
   const EulerOrder& o = s.order;
   const LockInfo lock = lock_info(o, s.angles);
-  add(b, "lock " + fmt("%.3f", lock.measure) + " " + lock_bar(lock.measure),
-      lock.near ? palette::kLock : palette::kText);
+  add_line(b, "lock " + fmt("%.3f", lock.measure) + " " + lock_bar(lock.measure),
+           lock.near ? palette::kLock : palette::kText);
   if (s.plot != PlotKind::Off) add_gain(b, s, compact, lock.near);
   if (const auto claim = lock_claim(o, s.angles, compact)) add_wrapped(b, *claim, palette::kLock);
 }
@@ -113,30 +110,30 @@ void add_axis_angle(HudBlock& b, const DemoState& s, Mode shown) {
       "axis " + vec(glm::vec3(aa.axis)) + " " + fmt("%.1f", aa.degrees) + "\xc2\xb0";
   // A drifted matrix is no rotation and has no axis and angle of its own: say whose they are.
   if (shown == Mode::Matrix && !is_rotation(s.matrix.r())) {
-    add(b, "not a rotation; nearest rotation:", palette::kLock);
-    add(b, "  " + text, palette::kDim);
+    add_line(b, "not a rotation; nearest rotation:", palette::kLock);
+    add_line(b, "  " + text, palette::kDim);
     return;
   }
-  add(b, text);
+  add_line(b, text);
 }
 
 void add_euler(HudBlock& b, const DemoState& s, bool compact) {
   const EulerOrder& o = s.order;
   if (compact) {
-    add(b, "EULER  " + o.name());
+    add_line(b, "EULER  " + o.name());
     add_angles(b, s, true);
     add_lock(b, s, true);
     return;
   }
-  add(b, "EULER GIMBALS  " + o.name());
+  add_line(b, "EULER GIMBALS  " + o.name());
   const auto lower = [](Axis a) { return static_cast<char>(axis_letter(a) - 'A' + 'a'); };
-  add(b,
-      std::string(o.is_proper() ? "proper Euler" : "Tait-Bryan") + ", intrinsic:", palette::kDim);
-  add(b,
-      std::string("R = R") + lower(o.axes[0]) + "(a) R" + lower(o.axes[1]) + "(b) R" +
-          lower(o.axes[2]) + "(c)",
-      palette::kDim);
-  add(b, "outer turns first", palette::kDim);
+  add_line(b, std::string(o.is_proper() ? "proper Euler" : "Tait-Bryan") + ", intrinsic:",
+           palette::kDim);
+  add_line(b,
+           std::string("R = R") + lower(o.axes[0]) + "(a) R" + lower(o.axes[1]) + "(b) R" +
+               lower(o.axes[2]) + "(c)",
+           palette::kDim);
+  add_line(b, "outer turns first", palette::kDim);
   add_angles(b, s, false);
   add_lock(b, s, false);
   add_orientation(b, s, Mode::Euler);
@@ -144,8 +141,8 @@ void add_euler(HudBlock& b, const DemoState& s, bool compact) {
   if (s.mode == Mode::Split && s.follow)
     add_wrapped(b, "follows the quaternion: the angles it needs", palette::kDim);
   if (s.animation && s.animation->kind == Animation::Kind::Interpolate)
-    add(b, interpolation_line(*s.animation, true), palette::kTrailStack);
-  if (s.trail) add(b, "trail: path of the nose", palette::kTrailStack);
+    add_line(b, interpolation_line(*s.animation, true), palette::kTrailStack);
+  if (s.trail) add_line(b, "trail: path of the nose", palette::kTrailStack);
 }
 
 const char* frame_rule(const DemoState& s, const char* global, const char* local) {
@@ -155,42 +152,42 @@ const char* frame_rule(const DemoState& s, const char* global, const char* local
 void add_quaternion(HudBlock& b, const DemoState& s, bool compact) {
   const char* rule = frame_rule(s, "q <- dq q", "q <- q dq");
   if (compact) {
-    add(b, std::string("QUATERNION  ") + frame_name(s.frame));
+    add_line(b, std::string("QUATERNION  ") + frame_name(s.frame));
     add_quaternion_lines(b, s.orientation_quat_in(Mode::Quaternion), "");
-    add(b, "|q| = " + fmt("%.7f", s.quat.length()));
+    add_line(b, "|q| = " + fmt("%.7f", s.quat.length()));
     return;
   }
-  add(b, "ACCUMULATED QUATERNION");
-  add(b, std::string("frame ") + frame_name(s.frame) + "  " + rule, palette::kDim);
+  add_line(b, "ACCUMULATED QUATERNION");
+  add_line(b, std::string("frame ") + frame_name(s.frame) + "  " + rule, palette::kDim);
   add_orientation(b, s, Mode::Quaternion);
   add_axis_angle(b, s, Mode::Quaternion);
-  add(b, "|q| = " + fmt("%.7f", s.quat.length()));
-  add(b,
-      std::string("renormalise ") + (s.quat.renormalise_enabled() ? "on" : "off") + "  count " +
-          std::to_string(s.quat.renormalisations()),
-      s.quat.renormalise_enabled() ? palette::kText : palette::kLock);
+  add_line(b, "|q| = " + fmt("%.7f", s.quat.length()));
+  add_line(b,
+           std::string("renormalise ") + (s.quat.renormalise_enabled() ? "on" : "off") +
+               "  count " + std::to_string(s.quat.renormalisations()),
+           s.quat.renormalise_enabled() ? palette::kText : palette::kLock);
   if (s.animation && s.animation->kind == Animation::Kind::Interpolate)
-    add(b, interpolation_line(*s.animation, false), palette::kTrailModel);
-  if (s.trail) add(b, "trail: path of the nose", palette::kTrailModel);
+    add_line(b, interpolation_line(*s.animation, false), palette::kTrailModel);
+  if (s.trail) add_line(b, "trail: path of the nose", palette::kTrailModel);
 }
 
 void add_matrix(HudBlock& b, const DemoState& s, bool compact) {
   const glm::mat3 r = s.orientation_in(Mode::Matrix);
-  add(b, compact ? std::string("MATRIX  ") + frame_name(s.frame) : "ACCUMULATED MATRIX");
+  add_line(b, compact ? std::string("MATRIX  ") + frame_name(s.frame) : "ACCUMULATED MATRIX");
   if (!compact) {
-    add(b,
-        std::string("float 3x3, ") + frame_name(s.frame) + "  " +
-            frame_rule(s, "R <- dR R", "R <- R dR"),
-        palette::kDim);
+    add_line(b,
+             std::string("float 3x3, ") + frame_name(s.frame) + "  " +
+                 frame_rule(s, "R <- dR R", "R <- R dR"),
+             palette::kDim);
     add_quaternion_lines(b, s.orientation_quat_in(Mode::Matrix), "q  ");
   }
-  for (int row = 0; row < 3; ++row) add(b, (row ? "   " : "R  ") + matrix_row(r, row));
+  for (int row = 0; row < 3; ++row) add_line(b, (row ? "   " : "R  ") + matrix_row(r, row));
   if (!compact) add_axis_angle(b, s, Mode::Matrix);
   const float err = s.matrix.orthonormality_error();
   char e[32];
   std::snprintf(e, sizeof e, "%.2e", static_cast<double>(err));  // small errors are the point
-  add(b, std::string("||RtR - I|| = ") + e, err > 1e-3f ? palette::kLock : palette::kText);
-  add(b, "det R = " + fmt("%.6f", s.matrix.det()));
+  add_line(b, std::string("||RtR - I|| = ") + e, err > 1e-3f ? palette::kLock : palette::kText);
+  add_line(b, "det R = " + fmt("%.6f", s.matrix.det()));
   // The exaggeration is always labelled, compact or not: the drift shown is not float's own.
   if (s.matrix.exaggerate_bits() > 0)
     add_wrapped(b,
@@ -198,8 +195,9 @@ void add_matrix(HudBlock& b, const DemoState& s, bool compact) {
                     " mantissa bits (float: 24)",
                 palette::kLock);
   if (compact) return;
-  add(b, std::string("re-orthonormalise ") + (s.matrix.orthonormalise_enabled() ? "on" : "off"));
-  if (s.trail) add(b, "trail: path of the nose", palette::kTrailModel);
+  add_line(b,
+           std::string("re-orthonormalise ") + (s.matrix.orthonormalise_enabled() ? "on" : "off"));
+  if (s.trail) add_line(b, "trail: path of the nose", palette::kTrailModel);
 }
 
 // "0.707 + 0.707i", "2.000 - 1.000i"
@@ -209,24 +207,24 @@ std::string complex_text(const Complex& z) {
 }
 
 void add_complex(HudBlock& b, const DemoState& s, bool compact) {
-  add(b, "COMPLEX PLANE");
-  add(b, "z = " + complex_text(s.z));
-  add(b, "|z| = " + fmt("%.3f", complex_length(s.z)) + "  arg " +
-             fmt("%.1f", complex_angle_deg(s.z)) + "\xc2\xb0");
+  add_line(b, "COMPLEX PLANE");
+  add_line(b, "z = " + complex_text(s.z));
+  add_line(b, "|z| = " + fmt("%.3f", complex_length(s.z)) + "  arg " +
+                  fmt("%.1f", complex_angle_deg(s.z)) + "\xc2\xb0");
   if (!compact) {
     const glm::dmat2 m = complex_matrix(s.z);
-    add(b, "as a 2x2 matrix [a -b; b a]:", palette::kDim);
+    add_line(b, "as a 2x2 matrix [a -b; b a]:", palette::kDim);
     for (int row = 0; row < 2; ++row)
-      add(b, "  " + fmt("%+.3f", m[0][row]) + " " + fmt("%+.3f", m[1][row]));
+      add_line(b, "  " + fmt("%+.3f", m[0][row]) + " " + fmt("%+.3f", m[1][row]));
   }
   if (!s.z_factor) return;
   // The last product: magnitudes multiply, angles add.
   const Complex& w = *s.z_factor;
-  add(b, "times w = " + complex_text(w), palette::kTrailModel);
-  add(b,
-      "|z| " + fmt("%.3f", complex_length(s.z_before)) + " x " + fmt("%.3f", complex_length(w)) +
-          " = " + fmt("%.3f", complex_length(s.z)),
-      palette::kTrailModel);
+  add_line(b, "times w = " + complex_text(w), palette::kTrailModel);
+  add_line(b,
+           "|z| " + fmt("%.3f", complex_length(s.z_before)) + " x " +
+               fmt("%.3f", complex_length(w)) + " = " + fmt("%.3f", complex_length(s.z)),
+           palette::kTrailModel);
   add_wrapped(
       b,
       angles_add_claim(complex_angle_deg(s.z_before), complex_angle_deg(w), complex_angle_deg(s.z)),
@@ -249,17 +247,17 @@ HudBlock hud_vector(const DemoState& s, float size_px) {
   const glm::quat qf = s.orientation_quat();
   const SandwichSteps st = sandwich_steps(glm::dquat(qf.w, qf.x, qf.y, qf.z), *s.vector);
   const auto q_lines = [&](const std::string& head, const glm::dquat& q, glm::vec4 color) {
-    add(b, head + "w=" + fmt("%.3f", q.w) + " x=" + fmt("%.3f", q.x), color);
-    add(b, std::string(head.size(), ' ') + "y=" + fmt("%.3f", q.y) + " z=" + fmt("%.3f", q.z),
-        color);
+    add_line(b, head + "w=" + fmt("%.3f", q.w) + " x=" + fmt("%.3f", q.x), color);
+    add_line(b, std::string(head.size(), ' ') + "y=" + fmt("%.3f", q.y) + " z=" + fmt("%.3f", q.z),
+             color);
   };
-  add(b, "v' = q v q\xe2\x81\xbb\xc2\xb9");
+  add_line(b, "v' = q v q\xe2\x81\xbb\xc2\xb9");
   q_lines("q  ", st.q, palette::kText);
   q_lines("v  ", st.pure, palette::kText);
   q_lines("qv ", st.qv, palette::kDim);
   // Under the qv rows, in their column (three characters in).
   for (const std::string& line : wrap_words(qv_note(st.qv), kHudColumns - 3, "  "))
-    add(b, "   " + line, palette::kDim);
+    add_line(b, "   " + line, palette::kDim);
   q_lines("v' ", st.result, palette::kTrailModel);
   return b;
 }
@@ -270,15 +268,15 @@ HudBlock hud_forms(const DemoState& s, float size_px) {
   b.size_px = size_px;
   const glm::quat qf = s.orientation_quat();
   const glm::dquat q(qf.w, qf.x, qf.y, qf.z);
-  add(b, "FOUR FORMS  " + s.order.name());
+  add_line(b, "FOUR FORMS  " + s.order.name());
   const EulerSolutions e = euler_solutions(s.order, q);
   for (size_t i = 0; i < e.angles.size(); ++i)
-    add(b, std::string(i ? "or " : "   ") + "a " + fmt("%.1f", e.angles[i][0]) + " b " +
-               fmt("%.1f", e.angles[i][1]) + " c " + fmt("%.1f", e.angles[i][2]));
+    add_line(b, std::string(i ? "or " : "   ") + "a " + fmt("%.1f", e.angles[i][0]) + " b " +
+                    fmt("%.1f", e.angles[i][1]) + " c " + fmt("%.1f", e.angles[i][2]));
   if (e.lock) add_wrapped(b, describe_lock(s.order, *e.lock), palette::kLock);
   const AxisAngle aa = axis_angle(q);
-  add(b, "axis " + vec(glm::vec3(aa.axis)));
-  add(b, "angle " + fmt("%.1f", aa.degrees) + "\xc2\xb0");
+  add_line(b, "axis " + vec(glm::vec3(aa.axis)));
+  add_line(b, "angle " + fmt("%.1f", aa.degrees) + "\xc2\xb0");
   add_orientation(b, s, s.mode == Mode::Split ? Mode::Quaternion : s.mode);
   return b;
 }
@@ -289,16 +287,21 @@ void add_drag(HudBlock& b, const DemoState& s, bool compact) {
   const std::string head = d.active ? "drag " : "last drag ";
   if (d.ring) {
     const int k = static_cast<int>(*d.ring);
-    add(b, head + gimbal_word(k) + " ring " + fmt("%+.1f", d.ring_degrees) + "\xc2\xb0",
-        palette::axis(s.order.axes[k]));
+    add_line(b, head + gimbal_word(k) + " ring " + fmt("%+.1f", d.ring_degrees) + "\xc2\xb0",
+             palette::axis(s.order.axes[k]));
     return;
   }
+  // No line wider than the quaternion panel's own ("axis (...) angle"): the HUD keeps about its
+  // width when a drag begins, so the stage does not move far under the hand.
   const AxisAngle aa = axis_angle(d.dq);
-  add(b, head + "arcball " + fmt("%.1f", aa.degrees) + "\xc2\xb0");
-  if (compact) return;
+  const std::string turn = head + "arcball " + fmt("%.1f", aa.degrees) + "\xc2\xb0";
+  if (compact) {
+    add_line(b, turn);
+    return;
+  }
+  add_line(b, turn + (d.mode == Mode::Euler || s.frame == Frame::Global ? " world" : " body"));
   add_quaternion_lines(b, glm::quat(d.dq), "dq ");
-  add(b, "   about " + vec(glm::vec3(aa.axis)) +
-             (d.mode == Mode::Euler || s.frame == Frame::Global ? " world" : " body"));
+  add_line(b, "   about " + vec(glm::vec3(aa.axis)));
 }
 
 HudBlock hud_main(const DemoState& s, Mode shown, float size_px, bool compact) {

@@ -7,6 +7,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "app/state/drag.h"
+
 namespace gd {
 
 Rect Rect::united(const Rect& o) const {
@@ -178,6 +180,10 @@ ScreenLayout screen_layout(const std::vector<FrameData>& frames, int width, int 
       l.panels.push_back({p.name, p.rect + glm::vec4(dx, dy, dx, dy)});
     for (const NamedRect& i : f.placed)
       l.items.push_back({i.name, i.rect + glm::vec4(dx, dy, dx, dy)});
+    if (!f.items.empty()) {
+      const glm::dvec2 a = pixel_at(f, {0.0, 0.0}), b = pixel_at(f, {1.0, 1.0});
+      l.drag_squares.push_back(glm::dvec4(a.x + dx, a.y + dy, b.x + dx, b.y + dy));
+    }
   }
   // The text lines last, in drawing order.
   for (const FrameData& f : frames) {
@@ -233,6 +239,13 @@ std::string layout_json(const ScreenLayout& l) {
   rects(o, l.panels);
   o << "],\n \"items\": [";
   rects(o, l.items, &l.texts);
+  o << "],\n \"drag_squares\": [";
+  for (size_t i = 0; i < l.drag_squares.size(); ++i) {
+    const glm::dvec4& r = l.drag_squares[i];
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%s[%.6f, %.6f, %.6f, %.6f]", i ? ", " : "", r.x, r.y, r.z, r.w);
+    o << buf;
+  }
   o << "]}\n";
   return o.str();
 }

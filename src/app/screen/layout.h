@@ -72,6 +72,9 @@ struct ScreenLayout {
   int width = 0, height = 0;
   std::vector<NamedRect> panels, items;
   std::vector<TextItem> texts;
+  // Where a script's `drag` points 0..1 lie (app/state/drag.h), one square a 3D view, unrounded:
+  // a window pixel (x, y) is the point ((x - l) / (r - l), (y - t) / (b - t)).
+  std::vector<glm::dvec4> drag_squares;
 };
 ScreenLayout screen_layout(const std::vector<FrameData>& frames, int width, int height);
 std::string layout_json(const ScreenLayout& l);

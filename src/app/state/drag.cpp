@@ -134,6 +134,12 @@ glm::dvec2 view_point_at(const FrameData& f, const glm::dvec2& pixel) {
   return {0.5 + v.x / -v.z / (2.0 * t), 0.5 - v.y / -v.z / (2.0 * t)};
 }
 
+glm::dvec2 pixel_at(const FrameData& f, const glm::dvec2& at) {
+  const glm::dvec2 t = to_tangent(at);
+  const glm::dvec4 clip = glm::dmat4(f.proj) * glm::dvec4(t.x, t.y, -1.0, 1.0);
+  return {(clip.x / clip.w + 1.0) * 0.5 * f.width, (1.0 - clip.y / clip.w) * 0.5 * f.height};
+}
+
 glm::dvec3 arcball_world_point(const Camera& c, const glm::dvec2& at) {
   // The sphere's outline is a circle about the line of sight (the camera looks at the origin)
   // of tangent radius tan(asin(R / distance)).

@@ -52,6 +52,8 @@ bool view_point_of(const Camera& c, const glm::dvec3& world, glm::dvec2& out);
 // A pixel of a single view's frame (origin top left of its viewport) in view units, through the
 // frame's own projection: what the viewer hands the drag for the cursor.
 glm::dvec2 view_point_at(const FrameData& f, const glm::dvec2& pixel);
+// The other way: where a view point lies in the frame (pixels from its viewport's top left).
+glm::dvec2 pixel_at(const FrameData& f, const glm::dvec2& at);
 
 // "ring outer", "ring middle", "ring inner".
 std::string ring_item_name(Gimbal g);

@@ -1,0 +1,124 @@
+#!/usr/bin/env bash
+# Real mouse events in the window (xdotool mousedown, mousemove, mouseup): a ring dragged in
+# euler mode, then the aircraft dragged (the arcball) in quaternion mode. The window's points are
+# read off the headless layout's `drag_squares` (where a script's drag points 0..1 lie), so a
+# pixel (X, Y) is the script point ((X - l) / (r - l), (Y - t) / (b - t)). Each drag is checked
+# three ways:
+#   - the script with the same `drag` line grabs what the test meant (--print-state: its target,
+#     and in euler mode only that gimbal's angle moves);
+#   - the window's screenshot after the drag is the headless render of that script;
+#   - it is not the picture before the drag (so a drag that did nothing fails).
+# The cursor moves in several steps between press and release, which must not matter: each move
+# is computed from the drag's start.
+#
+#   window_mouse.sh DEMO COMPARE WORKDIR TOLERANCE MAX_SHARE MAX_MEAN
+set -u
+demo=$(realpath -m "$1") compare=$(realpath -m "$2") work=$(realpath -m "$3")
+tolerance=$4 max_share=$5 max_mean=$6
+. "$(dirname "$0")/lib.sh"
+need Xvfb xdotool python3
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || fail "cannot make $work"
+size=640x360
+
+# The drag square in the layout of a script: "l t r b".
+square() {
+  "$demo" --headless --size "$size" --script "$1" --print-layout >layout.json ||
+    fail "--print-layout of $1"
+  python3 -c 'import json; print(*json.load(open("layout.json"))["drag_squares"][0])' ||
+    fail "no drag square in the layout of $1"
+}
+# A window pixel as a script point: "u v", to 12 places (the cursor's point, to float precision).
+point() {  # point X Y L T R B
+  python3 -c 'import sys; x, y, l, t, r, b = map(float, sys.argv[1:])
+print("%.12f %.12f" % ((x - l) / (r - l), (y - t) / (b - t)))' "$@"
+}
+# A field of --print-state's JSON for a script (a Python expression on `s`).
+state_of() {  # state_of SCRIPT EXPR
+  "$demo" --script "$1" --print-state >state.json || fail "--print-state of $1"
+  python3 -c 'import json, sys; s = json.load(open("state.json")); print(eval(sys.argv[1]))' "$2"
+}
+render() {  # render SCRIPT OUT.png
+  "$demo" --headless --size "$size" --script "$1" --out "$2" || fail "headless render of $1"
+}
+shots=0 shot=''
+shoot() {  # P, then wait for the numbered file; sets $shot to its name
+  shots=$((shots + 1))
+  shot=$(printf 'gimbal-demo-%04d.png' "$shots")
+  press p
+  for _ in $(seq 200); do [ -e "$shot" ] && break; sleep 0.05; done
+  [ -e "$shot" ] || fail "no $shot"
+}
+same() {  # same ACTUAL EXPECTED WHAT
+  "$compare" "$1" "$2" "diff-$1" --tolerance "$tolerance" --max-share "$max_share" \
+    --max-mean "$max_mean" >/dev/null || fail "$3: $1 differs from $2 (diff-$1)"
+}
+differs() {  # differs ACTUAL OTHER WHAT
+  "$compare" "$1" "$2" "diff-not-$1" --tolerance "$tolerance" --max-share "$max_share" \
+    --max-mean "$max_mean" >/dev/null && fail "$3: $1 is still $2"
+  return 0
+}
+# drag_window X0 Y0 X1 Y1: press at (X0, Y0), four moves to (X1, Y1), release, then the cursor
+# off the stage (bottom left corner), so that no ring is highlighted under it.
+drag_window() {
+  local steps=() k
+  for k in 1 2 3 4; do
+    steps+=(mousemove --window "$wid" $(( $1 + ($3 - $1) * k / 4 )) $(( $2 + ($4 - $2) * k / 4 ))
+            sleep 0.1)
+  done
+  xdotool mousemove --window "$wid" "$1" "$2" sleep 0.2 mousedown 1 sleep 0.1 "${steps[@]}" \
+    mouseup 1 sleep 0.2 mousemove --window "$wid" 3 357 2>"$work/xdotool.err" ||
+    fail "xdotool could not drag in $wid: $(cat "$work/xdotool.err")"
+  sleep 1
+}
+
+# 1. Euler mode (the default YXZ at rest): the middle ring (X, orange, drawn flat) at the bottom
+#    of its ellipse, dragged down: the middle gimbal alone turns.
+: >start.txt
+square start.txt >square.txt || exit 1
+read -r l t r b <square.txt
+read -r ml mt mr mb <<<"$(python3 -c '
+import json
+items = json.load(open("layout.json"))["items"]
+print(*next(i["rect"] for i in items if i["name"] == "ring middle"))')"
+x0=$(( (ml + mr) / 2 )) y0=$(( mb - 2 )) x1=$(( (ml + mr) / 2 )) y1=$(( mb + 40 ))
+read -r u0 v0 <<<"$(point $x0 $y0 $l $t $r $b)"
+read -r u1 v1 <<<"$(point $x1 $y1 $l $t $r $b)"
+{ cat start.txt; printf 'drag %s %s %s %s\n' "$u0" "$v0" "$u1" "$v1"; } >ring.txt
+[ "$(state_of ring.txt 's["drag"]["target"]')" = "ring middle" ] ||
+  fail "($x0, $y0) is not on the middle ring: the script's drag grabs $(state_of ring.txt 's["drag"]["target"]')"
+read -r a bb c <<<"$(state_of ring.txt '" ".join("%.3f" % v for v in s["angles_deg"])')"
+[ "$a" = 0.000 ] && [ "$c" = 0.000 ] && [ "$bb" != 0.000 ] ||
+  fail "the ring drag's script turned a b c = $a $bb $c, not b alone"
+render start.txt before.png
+render ring.txt ring.png
+
+start_xvfb 1280x800x24
+start_demo --size "$size" --script start.txt
+sleep 1
+drag_window $x0 $y0 $x1 $y1
+shoot; same "$shot" ring.png "the middle ring dragged from ($x0, $y0) to ($x1, $y1)"
+differs "$shot" before.png "the middle ring dragged"
+echo "ok: a real drag of the middle ring turns it alone, b = $bb (the script 'drag $u0 $v0 $u1 $v1')"
+
+# 2. Quaternion mode, global frame: the arcball, from the aircraft's nose side up and right.
+press m; sleep 0.5
+{ cat ring.txt; echo "mode quaternion"; } >quat_start.txt
+square quat_start.txt >square.txt || exit 1
+read -r l t r b <square.txt
+read -r x0 y0 x1 y1 <<<"$(python3 -c 'import sys; l, t, r, b = map(float, sys.argv[1:])
+print(*(round(v) for v in (l + 0.45 * (r - l), t + 0.55 * (b - t), l + 0.7 * (r - l), t + 0.3 * (b - t))))' $l $t $r $b)"
+read -r u2 v2 <<<"$(point $x0 $y0 $l $t $r $b)"
+read -r u3 v3 <<<"$(point $x1 $y1 $l $t $r $b)"
+{ cat quat_start.txt; printf 'drag %s %s %s %s\n' "$u2" "$v2" "$u3" "$v3"; } >arcball.txt
+[ "$(state_of arcball.txt 's["drag"]["target"]')" = "arcball" ] ||
+  fail "the quaternion-mode drag's script grabs $(state_of arcball.txt 's["drag"]["target"]'), not the arcball"
+render quat_start.txt quat_before.png
+render arcball.txt arcball.png
+shoot; same "$shot" quat_before.png "quaternion mode after the ring drag"
+drag_window $x0 $y0 $x1 $y1
+shoot; same "$shot" arcball.png "the arcball dragged from ($x0, $y0) to ($x1, $y1)"
+differs "$shot" quat_before.png "the arcball dragged"
+echo "ok: a real drag in quaternion mode is the arcball of 'drag $u2 $v2 $u3 $v3'"
+
+quit_demo
+exit 0
