@@ -39,6 +39,7 @@
 
   function say(text) {
     reply.textContent = text;
+    reply.title = text;  // the whole line, where the bar cuts it short
   }
 
   const call = (name, ret, types, args) => Module.ccall(name, ret, types, args);

@@ -83,8 +83,22 @@ page.on('console', (m) => logs.push(m.text()));
 page.on('pageerror', (e) => fail('page error: ' + e.message));
 const url = 'file://' + path.resolve(pagePath);
 
+// A window whose canvas is w x h: the bar below the canvas takes the rest of the height, which
+// depends on the width (it wraps on a narrow window). Before a page is loaded: the last height.
+let barHeight = null;
+async function canvasSize(w, h) {
+  await page.setViewport({ width: w, height: h + (barHeight || 0), deviceScaleFactor: 1 });
+  if (barHeight === null) return;
+  const bar = await page.evaluate(() => window.innerHeight -
+                                        document.getElementById('canvas').clientHeight);
+  if (bar !== barHeight) {
+    barHeight = bar;
+    await page.setViewport({ width: w, height: h + bar, deviceScaleFactor: 1 });
+  }
+}
+
 async function open(hash = '') {
-  await page.setViewport({ width: W, height: H, deviceScaleFactor: 1 });
+  await canvasSize(W, H);
   await page.goto('about:blank');  // a new document: a changed hash alone would not reload it
   const t0 = Date.now();
   await page.goto(url + hash);
@@ -92,7 +106,15 @@ async function open(hash = '') {
                              { timeout: 60000 });
   const error = await page.evaluate(() => window.gimbal.error);
   if (error) throw new Error('the page failed: ' + error);
-  return Date.now() - t0;
+  const took = Date.now() - t0;
+  if (barHeight === null) barHeight = 0;
+  const [cw, ch] = await page.evaluate(() => [document.getElementById('canvas').width,
+                                             document.getElementById('canvas').height]);
+  if (cw !== W || ch !== H) {
+    await canvasSize(W, H);
+    await drawn();
+  }
+  return took;
 }
 // Waits until a frame is drawn after whatever the page was just told.
 async function drawn() {
@@ -279,12 +301,25 @@ for (const [key, code] of Object.entries(keyCode)) {
 
 // 6. A resize lays the page out again at the new size.
 {
-  await page.setViewport({ width: 900, height: 700, deviceScaleFactor: 1 });
+  await canvasSize(900, 700);
   await drawn();
+  const size = await page.evaluate(() => [document.getElementById('canvas').width,
+                                          document.getElementById('canvas').height]);
+  if (size[0] !== 900 || size[1] !== 700) fail(`resize: the canvas is ${size.join('x')}, not 900x700`);
+  // Nothing of the page lies over the picture: the bar (buttons, command box, reply) is below it.
+  const over = await page.evaluate(() => {
+    const c = document.getElementById('canvas').getBoundingClientRect();
+    return ['bar', 'reply', 'command', 'next'].filter((id) => {
+      const r = document.getElementById(id).getBoundingClientRect();
+      return r.top < c.bottom && r.bottom > c.top && r.width > 0;
+    });
+  });
+  if (over.length) fail(`over the canvas: ${over.join(', ')}`);
+  else ok('the bar lies below the canvas, none of it over the picture');
   const d = differ(await layout(), nativeLayout('mode split\norder ZXY\n', 900, 700));
   if (d) fail(`resize to 900x700: layout differs at ${d}`);
   else ok('resize: the layout is the native one at 900x700');
-  await page.setViewport({ width: W, height: H, deviceScaleFactor: 1 });
+  await canvasSize(W, H);
 }
 
 // 7. A lost WebGL context comes back and draws the same picture.
@@ -312,8 +347,9 @@ for (const [key, code] of Object.entries(keyCode)) {
 }
 
 // The page as a student sees it (README, "In a browser").
-await page.setViewport({ width: 1280, height: 720, deviceScaleFactor: 1 });
 await open('#scene=1&step=3');
+await page.setViewport({ width: 1280, height: 720, deviceScaleFactor: 1 });
+await drawn();
 await page.screenshot({ path: path.join(outDir, 'web_page.png') });
 console.log('screenshot: ' + path.join(outDir, 'web_page.png'));
 
