@@ -40,7 +40,6 @@ void read_vertices(const AccessorView& a, const std::vector<std::uint32_t>& used
   }
 }
 
-std::string str(std::size_t i) { return std::to_string(i); }
 
 bool finite3(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -59,11 +58,11 @@ struct Builder {
   // Reserves room in the output caps before anything is allocated.
   void reserve(std::size_t vertices, std::size_t indices) {
     if (vertices > kMaxTotalVertices - total_vertices) {
-      fail("the model has more than " + str(kMaxTotalVertices) +
+      fail("the model has more than " + std::to_string(kMaxTotalVertices) +
            " vertices once every node's copy is counted (the limit)");
     }
     if (indices > kMaxTotalIndices - total_indices) {
-      fail("the model has more than " + str(kMaxTotalIndices / 3) + " triangles (the limit)");
+      fail("the model has more than " + std::to_string(kMaxTotalIndices / 3) + " triangles (the limit)");
     }
     total_vertices += vertices;
     total_indices += indices;
@@ -101,9 +100,9 @@ struct Builder {
   void add_primitive(std::size_t mesh, std::size_t p, const glm::dmat4& world) {
     const tinygltf::Primitive& prim = model.meshes[mesh].primitives[p];
     if (prim.mode < kModeTriangles) return;  // points and lines: nothing to shade
-    const std::string what = "mesh " + str(mesh) + " primitive " + str(p);
+    const std::string what = "mesh " + std::to_string(mesh) + " primitive " + std::to_string(p);
     if (out.primitives.size() >= kMaxTotalPrimitives) {
-      fail("the model has more than " + str(kMaxTotalPrimitives) + " primitives (the limit)");
+      fail("the model has more than " + std::to_string(kMaxTotalPrimitives) + " primitives (the limit)");
     }
     const AccessorView pos = view_accessor(model, prim.attributes.at("POSITION"));
     const std::size_t n = pos.count;
@@ -116,8 +115,8 @@ struct Builder {
       for (std::size_t i = 0; i < iv.count; ++i) {
         const std::uint32_t k = read_index(iv, i);
         if (k >= n) {
-          fail(what + ": index " + std::to_string(k) + " (at position " + str(i) +
-               ") is >= the vertex count " + str(n));
+          fail(what + ": index " + std::to_string(k) + " (at position " + std::to_string(i) +
+               ") is >= the vertex count " + std::to_string(n));
         }
         source[i] = k;
       }
@@ -159,7 +158,7 @@ struct Builder {
       const glm::dvec4 w = world * glm::dvec4(v[0], v[1], v[2], 1.0);
       const glm::vec3 p(w);
       if (!finite3(p))
-        fail(what + ": POSITION of vertex " + str(used[j]) +
+        fail(what + ": POSITION of vertex " + std::to_string(used[j]) +
              " is not finite after the node transforms");
       outp.vertices[j].position = p;
     });
@@ -240,8 +239,8 @@ void build_scene(tinygltf::Model& model, const std::string& warnings, gd::Model&
     // validate_model() already rejected cycles and shared children; the visited set and the depth
     // cap make this walk terminate even if it had not.
     if (visited[index])
-      fail("node " + str(index) + " is reached twice (a cycle or a shared child)");
-    if (v.depth >= kMaxNodeDepth) fail("nodes nest deeper than " + str(kMaxNodeDepth) + " levels");
+      fail("node " + std::to_string(index) + " is reached twice (a cycle or a shared child)");
+    if (v.depth >= kMaxNodeDepth) fail("nodes nest deeper than " + std::to_string(kMaxNodeDepth) + " levels");
     visited[index] = true;
     const tinygltf::Node& node = model.nodes[index];
     const glm::dmat4 world = v.parent_world * local_transform(node);

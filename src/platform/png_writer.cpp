@@ -16,10 +16,6 @@ namespace {
 
 constexpr int kMaxPngSide = 16384;  // (4w + 1) * h stays far below any size_t limit
 
-[[noreturn]] void cannot_write(const std::string& path, const std::string& reason) {
-  throw OutputError(path + ": cannot write (" + reason + ")");
-}
-
 // The zlib stream's input is, per image row from the top, the filter byte 0 (none) and the row:
 // (4 * width + 1) * height bytes. It is made in the caller's buffer, which needs `height` bytes
 // of spare capacity for that (Offscreen::read_rgba leaves them). A separate image-sized buffer
@@ -138,7 +134,7 @@ void write_png(const std::string& path, int width, int height,
       rgba_bottom_up.reserve(expected + static_cast<std::size_t>(height));
     png = encode_png(width, height, rgba_bottom_up, compression_level);
   } catch (const std::bad_alloc&) {
-    cannot_write(path, "out of memory while encoding the PNG");
+    throw OutputError(path + ": cannot write (out of memory while encoding the PNG)");
   }
 
   write_file_atomic(path, png.bytes.get(), png.size);

@@ -23,3 +23,6 @@ add_library(gimbal_render STATIC
 target_include_directories(gimbal_render PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(gimbal_render PUBLIC gimbal_glad gimbal_text glm::glm PRIVATE PkgConfig::STB gimbal_warnings)
 
+# Its Impl holds types from its own anonymous namespace, which gcc's -Wsubobject-linkage rejects
+# when the file is not the main file of a unity build (CMAKE_UNITY_BUILD, .ci/sanitize).
+set_source_files_properties(renderer.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

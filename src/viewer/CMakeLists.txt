@@ -23,3 +23,8 @@ if(X11_FOUND)
   target_link_libraries(gimbal_viewer PRIVATE PkgConfig::X11)
   target_compile_definitions(gimbal_viewer PRIVATE GIMBAL_HAVE_X11=1)
 endif()
+# X11's headers define Complex, None, Success and Bool as macros: in a unity build
+# (CMAKE_UNITY_BUILD, as .ci/sanitize uses) they would reach the files compiled after them.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/platform/glfw_window.cpp
+                            ${CMAKE_SOURCE_DIR}/src/platform/x11_display_lost.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

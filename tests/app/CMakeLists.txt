@@ -9,6 +9,7 @@ target_link_libraries(app_tests PRIVATE gimbal_app GTest::gtest_main nlohmann_js
 target_compile_definitions(app_tests PRIVATE GIMBAL_SCENES_DIR="${CMAKE_SOURCE_DIR}/assets/scenes"
   GIMBAL_GOLDEN_SCENES_DIR="${CMAKE_SOURCE_DIR}/tests/golden/scenes"
   GIMBAL_DATA_FROM_BIN="${GIMBAL_DATA_FROM_BIN}")
+gimbal_test_pch(app_tests)
 gtest_discover_tests(app_tests TEST_PREFIX "app.")
 
 # The real binary: example 3.1 through --print-state, in both frames.

@@ -17,4 +17,5 @@ target_compile_definitions(asset_tests PRIVATE
 target_link_libraries(asset_tests PRIVATE
   gimbal_asset GTest::gtest_main TinyGLTF::TinyGLTF PkgConfig::STB nlohmann_json::nlohmann_json
   gimbal_warnings)
+gimbal_test_pch(asset_tests <nlohmann/json.hpp>)
 gtest_discover_tests(asset_tests TEST_PREFIX "asset." DISCOVERY_TIMEOUT 60)

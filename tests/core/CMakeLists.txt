@@ -16,4 +16,5 @@ add_executable(core_tests
   stack_follow_test.cpp
   user_orientation_test.cpp)
 target_link_libraries(core_tests PRIVATE gimbal_core GTest::gtest_main gimbal_warnings)
+gimbal_test_pch(core_tests)
 gtest_discover_tests(core_tests TEST_PREFIX "core.")

@@ -12,6 +12,7 @@ if(GIMBAL_HAVE_FFMPEG)
   target_link_libraries(record_tests PRIVATE PkgConfig::FFMPEG)
   target_compile_definitions(record_tests PRIVATE GIMBAL_HAVE_FFMPEG=1)
 endif()
+gimbal_test_pch(record_tests)
 gtest_discover_tests(record_tests TEST_PREFIX "record.")
 
 set(lock_scene ${CMAKE_SOURCE_DIR}/assets/scenes/01-gimbal-lock.txt)
