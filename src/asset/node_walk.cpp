@@ -40,7 +40,6 @@ void read_vertices(const AccessorView& a, const std::vector<std::uint32_t>& used
   }
 }
 
-
 bool finite3(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
@@ -62,7 +61,8 @@ struct Builder {
            " vertices once every node's copy is counted (the limit)");
     }
     if (indices > kMaxTotalIndices - total_indices) {
-      fail("the model has more than " + std::to_string(kMaxTotalIndices / 3) + " triangles (the limit)");
+      fail("the model has more than " + std::to_string(kMaxTotalIndices / 3) +
+           " triangles (the limit)");
     }
     total_vertices += vertices;
     total_indices += indices;
@@ -102,7 +102,8 @@ struct Builder {
     if (prim.mode < kModeTriangles) return;  // points and lines: nothing to shade
     const std::string what = "mesh " + std::to_string(mesh) + " primitive " + std::to_string(p);
     if (out.primitives.size() >= kMaxTotalPrimitives) {
-      fail("the model has more than " + std::to_string(kMaxTotalPrimitives) + " primitives (the limit)");
+      fail("the model has more than " + std::to_string(kMaxTotalPrimitives) +
+           " primitives (the limit)");
     }
     const AccessorView pos = view_accessor(model, prim.attributes.at("POSITION"));
     const std::size_t n = pos.count;
@@ -240,7 +241,8 @@ void build_scene(tinygltf::Model& model, const std::string& warnings, gd::Model&
     // cap make this walk terminate even if it had not.
     if (visited[index])
       fail("node " + std::to_string(index) + " is reached twice (a cycle or a shared child)");
-    if (v.depth >= kMaxNodeDepth) fail("nodes nest deeper than " + std::to_string(kMaxNodeDepth) + " levels");
+    if (v.depth >= kMaxNodeDepth)
+      fail("nodes nest deeper than " + std::to_string(kMaxNodeDepth) + " levels");
     visited[index] = true;
     const tinygltf::Node& node = model.nodes[index];
     const glm::dmat4 world = v.parent_world * local_transform(node);

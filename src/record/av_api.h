@@ -1,9 +1,9 @@
 // FFmpeg's libraries, opened only when a video is recorded. Linked, they put about 120 more
 // shared libraries (codecs, network, fonts) into every start of the program: 44 ms of CPU for an
 // empty program linked with them against 0.5 ms without (perf stat, this 2-core machine); a
-// one-shot screenshot or a batch never uses them. The table is filled with dlopen/dlsym from the sonames
-// of the headers the program was built with, so the types and struct layouts still come from
-// those headers.
+// one-shot screenshot or a batch never uses them. The table is filled with dlopen/dlsym from the
+// sonames of the headers the program was built with, so the types and struct layouts still come
+// from those headers.
 #pragma once
 
 #include <string>

@@ -11,9 +11,7 @@
 
 namespace gd {
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 float hud_em_px(int frame_height, float scale) {
   return 0.036f * static_cast<float>(frame_height) * scale;
@@ -189,7 +187,8 @@ HudBlock hud_help(const std::vector<std::string>& scenes, float size_px, HelpFor
   // Opaque: nothing of the scene or the HUD shows through the key rows.
   b.panel = {0.03f, 0.035f, 0.045f, 1.0f};
   // At the legible minimum a window holds about 32 lines, so the overlay spends none on spacing.
-  add_line(b, "KEYS  (H or F1 closes this; held down, " + repeating_keys() + " repeat)", palette::kLock);
+  add_line(b, "KEYS  (H or F1 closes this; held down, " + repeating_keys() + " repeat)",
+           palette::kLock);
   const std::vector<KeyHelp> rows = key_help();
   size_t does = 0;
   for (const KeyHelp& k : rows) does = std::max(does, k.does.size());
@@ -216,10 +215,10 @@ HudBlock hud_help(const std::vector<std::string>& scenes, float size_px, HelpFor
   if (scenes.empty() || form == HelpForm::Numbers) {
     for (std::string& k : keys) add_line(b, std::move(k));
     add_line(b,
-        scenes.empty() ? "LECTURE SCENES: none found"
-                       : "SCENES  1 .. " + std::to_string(scenes.size()) +
-                             "  (each shows its title as it starts)",
-        scenes.empty() ? palette::kLock : palette::kText);
+             scenes.empty() ? "LECTURE SCENES: none found"
+                            : "SCENES  1 .. " + std::to_string(scenes.size()) +
+                                  "  (each shows its title as it starts)",
+             scenes.empty() ? palette::kLock : palette::kText);
     return b;
   }
   if (form == HelpForm::Stacked) {
