@@ -88,6 +88,20 @@ TEST(Session, AKeyMidSceneTakesItToItsNextStepFirst) {
   EXPECT_EQ(session.status(), "script s.txt | end");
 }
 
+TEST(Session, AHoverRedrawsOnlyWhenTheLitRingChanges) {
+  // Every mouse move is a hover: the same ring (or none) again changes nothing to draw.
+  Session session;
+  const glm::dvec2 on_outer{0.5, 0.8}, off{0.02, 0.02};
+  Session::Result r = session.handle(hover_command(on_outer));
+  ASSERT_EQ(session.state().hover, Gimbal::Outer);
+  EXPECT_TRUE(r.changed);
+  EXPECT_FALSE(session.handle(hover_command(on_outer + glm::dvec2(0.0, 0.002))).changed);
+  r = session.handle(hover_command(off));
+  EXPECT_FALSE(session.state().hover);
+  EXPECT_TRUE(r.changed);
+  EXPECT_FALSE(session.handle(hover_command(off + glm::dvec2(0.01, 0.0))).changed);
+}
+
 TEST(Session, StepsAreAbsoluteForwardsAndBack) {
   const char* text =
       "caption one\neuler 10 0 0\nstep\ncaption two\nanimate 1 turn middle 80\nstep\n"

@@ -157,8 +157,12 @@ Session::Result Session::handle(const Command& c) {
   Result r;
   // A key in the middle of a scene: the scene first goes to its next step.
   if (playing() && c.verb->moves) go_to_step(player_.steps_done() + 1);
+  const std::optional<Gimbal> hovered = state_.hover;
   r.message = apply(state_, c);
   r.changed = r.message.empty();
+  // The viewer sends a hover for every mouse move: the picture changes only with the ring lit.
+  if (r.changed && c.verb == find_verb("hover") && state_.hover == hovered)
+    r.changed = false;
   if (r.changed) r.note = feedback(state_, c);
   return r;
 }
