@@ -125,6 +125,8 @@ function(fuzz_copy new orig)
   # PUBLIC: a static library passes all its libraries on to the link anyway.
   target_link_libraries(${new} PUBLIC ${mapped})
   target_compile_options(${new} PRIVATE ${fuzz_flags})
+  # Library sources (unity-clean; the tests' are not): each copy compiles as a few unity files.
+  set_property(TARGET ${new} PROPERTY UNITY_BUILD ON)
 endfunction()
 fuzz_copy(fuzz_core gimbal_core)
 fuzz_copy(fuzz_asset gimbal_asset)
