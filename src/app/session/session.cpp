@@ -161,8 +161,7 @@ Session::Result Session::handle(const Command& c) {
   r.message = apply(state_, c);
   r.changed = r.message.empty();
   // The viewer sends a hover for every mouse move: the picture changes only with the ring lit.
-  if (r.changed && c.verb == find_verb("hover") && state_.hover == hovered)
-    r.changed = false;
+  if (r.changed && c.verb == find_verb("hover") && state_.hover == hovered) r.changed = false;
   if (r.changed) r.note = feedback(state_, c);
   return r;
 }
