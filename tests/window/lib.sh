@@ -84,3 +84,20 @@ quit_demo() {
   demo_pid=''
   [ $rc -eq 0 ] || fail "gimbal-demo exited with status $rc after Esc"
 }
+
+# shoot: the screenshot key (P), then wait for its numbered file; sets $shot to the file's name.
+shots=0 shot=''
+shoot() {
+  shots=$((shots + 1))
+  shot=$(printf 'gimbal-demo-%04d.png' "$shots")
+  press p
+  for _ in $(seq 200); do [ -e "$shot" ] && break; sleep 0.05; done
+  [ -e "$shot" ] || fail "no $shot"
+}
+
+# same ACTUAL EXPECTED WHAT: compare_png within the suite's thresholds (the caller sets compare,
+# tolerance, max_share and max_mean), else fail naming WHAT and the diff image.
+same() {
+  "$compare" "$1" "$2" "diff-$1" --tolerance "$tolerance" --max-share "$max_share" \
+    --max-mean "$max_mean" >/dev/null || fail "$3: $1 differs from $2 (diff-$1)"
+}

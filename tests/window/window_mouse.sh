@@ -40,18 +40,6 @@ state_of() {  # state_of SCRIPT EXPR
 render() {  # render SCRIPT OUT.png
   "$demo" --headless --size "$size" --script "$1" --out "$2" || fail "headless render of $1"
 }
-shots=0 shot=''
-shoot() {  # P, then wait for the numbered file; sets $shot to its name
-  shots=$((shots + 1))
-  shot=$(printf 'gimbal-demo-%04d.png' "$shots")
-  press p
-  for _ in $(seq 200); do [ -e "$shot" ] && break; sleep 0.05; done
-  [ -e "$shot" ] || fail "no $shot"
-}
-same() {  # same ACTUAL EXPECTED WHAT
-  "$compare" "$1" "$2" "diff-$1" --tolerance "$tolerance" --max-share "$max_share" \
-    --max-mean "$max_mean" >/dev/null || fail "$3: $1 differs from $2 (diff-$1)"
-}
 differs() {  # differs ACTUAL OTHER WHAT
   "$compare" "$1" "$2" "diff-not-$1" --tolerance "$tolerance" --max-share "$max_share" \
     --max-mean "$max_mean" >/dev/null && fail "$3: $1 is still $2"

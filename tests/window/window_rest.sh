@@ -18,18 +18,6 @@ expect() {
   awk -v n="$1" '/^step$/ { if (++s == n) exit } { print }' "$scene" > "upto$1.txt"
   "$demo" --headless --size 640x360 --script "upto$1.txt" --out "$2" || fail "headless render of step $1"
 }
-shots=0 shot=''
-shoot() {  # P, then wait for the numbered file; sets $shot to its name
-  shots=$((shots + 1))
-  shot=$(printf 'gimbal-demo-%04d.png' "$shots")
-  press p
-  for _ in $(seq 200); do [ -e "$shot" ] && break; sleep 0.05; done
-  [ -e "$shot" ] || fail "no $shot"
-}
-same() {  # same ACTUAL EXPECTED WHAT
-  "$compare" "$1" "$2" "diff-$1" --tolerance "$tolerance" --max-share "$max_share" \
-    --max-mean "$max_mean" >/dev/null || fail "$3: $1 differs from $2 (diff-$1)"
-}
 
 expect 4 step4.png
 expect 5 end.png
