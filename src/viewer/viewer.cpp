@@ -175,9 +175,9 @@ class Viewer {
     const glm::dvec2 pixel(x * fw / std::max(1, ww), y * fh / std::max(1, wh));
     const bool dragging = s.drag && s.drag->active;
     if (!dragging || !press_frame_ || press_frame_->width != fw || press_frame_->height != fh) {
-      const std::vector<FrameData> frames = build_frames(s, *hud_font(), fw, fh, overlay_);
+      std::vector<FrameData> frames = build_frames(s, *hud_font(), fw, fh, overlay_);
       if (frames.empty()) return std::nullopt;
-      press_frame_ = frames[0];
+      press_frame_ = std::move(frames[0]);
     }
     return view_point_at(*press_frame_, pixel);
   }
