@@ -9,6 +9,7 @@ add_library(gimbal_app STATIC
   state/state.cpp
   # verbs/: the command layer: one table of verbs, the key table
   verbs/keymap.cpp
+  verbs/pointer_map.cpp
   verbs/verb_args.cpp
   verbs/verb_table.cpp
   verbs/verbs_camera.cpp
@@ -27,6 +28,7 @@ add_library(gimbal_app STATIC
   # screen/: state -> what a frame shows: layout, HUD, plots, 3D stage
   screen/claims.cpp
   screen/frame_builder.cpp
+  screen/grab_view.cpp
   screen/hud.cpp
   screen/hud_text.cpp
   screen/layout.cpp

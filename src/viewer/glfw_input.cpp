@@ -46,7 +46,11 @@ Mods mods_from_glfw(int m) {
   return mods;
 }
 
-InputQueue::InputQueue(GLFWwindow* window) : window_(window) {
+InputQueue::InputQueue(GLFWwindow* window)
+    : window_(window), pointer_([this](const glm::dvec2& at) -> std::optional<glm::dvec2> {
+        if (!view_map_) return std::nullopt;
+        return view_map_(at.x, at.y);
+      }) {
   glfwSetWindowUserPointer(window, this);
   glfwSetKeyCallback(window, on_key);
   glfwSetMouseButtonCallback(window, on_button);
@@ -95,45 +99,33 @@ void InputQueue::on_key(GLFWwindow* w, int key, int /*scancode*/, int action, in
   if (c) q->queue_.push_back(*c);
 }
 
+namespace {
+
+PointerMap::Button button_of(int glfw_button) {
+  switch (glfw_button) {
+    case GLFW_MOUSE_BUTTON_LEFT: return PointerMap::Button::Left;
+    case GLFW_MOUSE_BUTTON_RIGHT: return PointerMap::Button::Right;
+    default: return PointerMap::Button::Other;
+  }
+}
+
+}  // namespace
+
 void InputQueue::on_button(GLFWwindow* w, int button, int action, int mods) {
   InputQueue* q = queue_of(w);
-  double x = 0.0, y = 0.0;
-  glfwGetCursorPos(w, &x, &y);
-  q->last_x_ = x;
-  q->last_y_ = y;
-  const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
-  if (action == GLFW_RELEASE) {
-    if (q->grabbing_ && (button == GLFW_MOUSE_BUTTON_LEFT))
-      q->queue_.push_back(grab_command(GrabStep::Release, glm::dvec2(0.5)));
-    if (button == GLFW_MOUSE_BUTTON_LEFT) q->grabbing_ = false;
-    q->orbiting_ = false;
-    return;
-  }
-  if (button == GLFW_MOUSE_BUTTON_RIGHT || (button == GLFW_MOUSE_BUTTON_LEFT && shift)) {
-    q->orbiting_ = true;
-    return;
-  }
-  if (button != GLFW_MOUSE_BUTTON_LEFT || !q->view_map_) return;
-  if (const auto at = q->view_map_(x, y)) {
-    q->grabbing_ = true;
-    q->queue_.push_back(grab_command(GrabStep::Press, *at));
-  }
+  glm::dvec2 at(0.0);
+  glfwGetCursorPos(w, &at.x, &at.y);
+  std::vector<Command> out;
+  if (action == GLFW_RELEASE) q->pointer_.release(button_of(button), at, out);
+  else q->pointer_.press(button_of(button), (mods & GLFW_MOD_SHIFT) != 0, at, out);
+  q->queue_.insert(q->queue_.end(), out.begin(), out.end());
 }
 
 void InputQueue::on_cursor(GLFWwindow* w, double x, double y) {
   InputQueue* q = queue_of(w);
-  const double dx = x - q->last_x_, dy = y - q->last_y_;
-  q->last_x_ = x;
-  q->last_y_ = y;
-  if (dx == 0.0 && dy == 0.0) return;
-  if (q->orbiting_) {
-    q->queue_.push_back(drag_command(dx, dy));
-    return;
-  }
-  if (!q->view_map_) return;
-  const auto at = q->view_map_(x, y);
-  if (!at) return;
-  q->queue_.push_back(q->grabbing_ ? grab_command(GrabStep::Move, *at) : hover_command(*at));
+  std::vector<Command> out;
+  q->pointer_.move({x, y}, out);
+  q->queue_.insert(q->queue_.end(), out.begin(), out.end());
 }
 
 void InputQueue::on_scroll(GLFWwindow* w, double /*dx*/, double dy) {

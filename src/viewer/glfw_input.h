@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/verbs/keymap.h"
+#include "app/verbs/pointer_map.h"
 
 struct GLFWwindow;
 
@@ -27,8 +28,8 @@ class InputQueue {
   InputQueue(const InputQueue&) = delete;
   InputQueue& operator=(const InputQueue&) = delete;
 
-  // Window coordinates (the cursor's) to view units of the 3D view (app/state/drag.h), or none
-  // where the frame has no single 3D view (split view, complex mode).
+  // Window coordinates (the cursor's) to view units of the 3D view it grabs (GrabView), or
+  // none where nothing is grabbed.
   using ViewMap = std::function<std::optional<glm::dvec2>(double x, double y)>;
   void set_view_map(ViewMap m) { view_map_ = std::move(m); }
 
@@ -48,11 +49,9 @@ class InputQueue {
   GLFWwindow* window_;
   std::vector<Input> queue_;
   bool redraw_ = true;
-  // The left button grabs (the drag verb); the right one, or the left with Shift, orbits.
-  bool grabbing_ = false, orbiting_ = false;
   ViewMap view_map_;
+  PointerMap pointer_;  // the buttons and the cursor -> drag, hover, orbit (uses view_map_)
   std::bitset<static_cast<size_t>(Key::Count)> down_;  // keys whose press this window saw
-  double last_x_ = 0.0, last_y_ = 0.0;
 };
 
 }  // namespace gd

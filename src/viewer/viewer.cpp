@@ -9,8 +9,8 @@
 #include <memory>
 
 #include "app/screen/frame_builder.h"
+#include "app/screen/grab_view.h"
 #include "app/session/session.h"
-#include "app/state/drag.h"
 #include "asset/gltf_loader.h"
 #include "platform/gl_check.h"
 #include "platform/glfw_window.h"
@@ -162,24 +162,13 @@ class Viewer {
     }
   }
 
-  // The cursor (window coordinates) in view units of the single 3D view drawn now, through that
-  // frame's own projection; none in split view and complex mode, where there is no one gimbal.
-  // While a drag is on, through the frame of its press: the HUD gains the drag's lines and the
-  // stage may move aside, but the drag's points stay in one frame, as a script's `drag` has them.
+  // The cursor (window coordinates) in view units of the 3D view it grabs (GrabView).
   std::optional<glm::dvec2> view_point(double x, double y) const {
-    const DemoState& s = session_.state();
-    if (s.mode == Mode::Split || s.mode == Mode::Complex) return std::nullopt;
     int ww = 1, wh = 1;
     glfwGetWindowSize(window_.handle(), &ww, &wh);
     const int fw = std::max(1, target_.width()), fh = std::max(1, target_.height());
     const glm::dvec2 pixel(x * fw / std::max(1, ww), y * fh / std::max(1, wh));
-    const bool dragging = s.drag && s.drag->active;
-    if (!dragging || !press_frame_ || press_frame_->width != fw || press_frame_->height != fh) {
-      std::vector<FrameData> frames = build_frames(s, *hud_font(), fw, fh, overlay_);
-      if (frames.empty()) return std::nullopt;
-      press_frame_ = std::move(frames[0]);
-    }
-    return view_point_at(*press_frame_, pixel);
+    return grab_view_.at(session_.state(), *hud_font(), overlay_, fw, fh, pixel);
   }
 
   // Events -> commands -> state.
@@ -275,7 +264,7 @@ class Viewer {
   FrameClock clock_;
   FrameReport report_;
   Overlay overlay_;
-  mutable std::optional<FrameData> press_frame_;  // view_point's frame (of the drag's press)
+  mutable GrabView grab_view_;  // view_point's frame (of the drag's press)
   std::string message_, last_status_;
   double message_until_ = 0.0;
   int next_number_ = 1;

@@ -144,6 +144,18 @@ EMSCRIPTEN_KEEPALIVE void gimbal_key(const char* code, int modbits, int event) {
                                       : gd::KeyEvent::Release;
   app->key(code, mods(modbits), e);
 }
+// The mouse or one finger: event 0 press, 1 move, 2 release; button 0 left (a finger), 2 right
+// (MouseEvent.button); (x, y) canvas pixels from its top left.
+EMSCRIPTEN_KEEPALIVE void gimbal_pointer(int event, int button, int shift, double x, double y) {
+  const auto e = event == 0   ? gd::WebApp::PointerEvent::Press
+                 : event == 1 ? gd::WebApp::PointerEvent::Move
+                              : gd::WebApp::PointerEvent::Release;
+  const auto b = button == 0   ? gd::PointerMap::Button::Left
+                 : button == 2 ? gd::PointerMap::Button::Right
+                               : gd::PointerMap::Button::Other;
+  app->pointer(e, b, shift != 0, {x, y});
+}
+// An orbit by (dx, dy) pixels: two fingers' midpoint.
 EMSCRIPTEN_KEEPALIVE void gimbal_drag(double dx, double dy) { app->drag(dx, dy); }
 EMSCRIPTEN_KEEPALIVE void gimbal_wheel(double notches) { app->wheel(notches); }
 EMSCRIPTEN_KEEPALIVE void gimbal_redraw() { app->redraw(); }

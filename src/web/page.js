@@ -101,36 +101,88 @@
     call('gimbal_key', null, ['string', 'number', 'number'], [code, 0, 2]);
   }
 
-  // One pointer drags (orbits); two pinch (zoom), as a wheel's notches: each notch is a factor
-  // of 0.9 in distance (app/verbs/keymap.h kZoomPerNotch).
-  const pointers = new Map();
-  let pinch = 0;
-  function spread() {
-    const [a, b] = [...pointers.values()];
-    return Math.hypot(a.x - b.x, a.y - b.y);
+  // The mouse as the desktop window has it (app/verbs/pointer_map.h): the left button grabs a
+  // ring or the arcball, the right one or Shift + left orbits. Touch: one finger grabs as the
+  // left button does, once it has moved 4 pixels (its press at the point where it went down), so
+  // that a second finger arriving first makes no grab; two fingers orbit (their midpoint's move)
+  // and pinch (zoom, as a wheel's notches: each notch a factor of 0.9 in distance,
+  // app/verbs/keymap.h kZoomPerNotch). A second finger ends the first one's grab; a grab starts
+  // again only once all are lifted.
+  const SLOP = 4;
+  const fingers = new Map();
+  let pinch = 0, fingerGrab = null, pending = null, twoFingers = false;
+  function canvasPoint(e) {
+    const r = canvas.getBoundingClientRect();
+    return [(e.clientX - r.left) * canvas.width / Math.max(1, r.width),
+            (e.clientY - r.top) * canvas.height / Math.max(1, r.height)];
+  }
+  const pointer = (event, button, shift, [x, y]) =>
+    Module._gimbal_pointer(event, button, shift ? 1 : 0, x, y);
+  function midpoint() {
+    const [a, b] = [...fingers.values()];
+    return { x: (a.x + b.x) / 2, y: (a.y + b.y) / 2, spread: Math.hypot(a.x - b.x, a.y - b.y) };
+  }
+  function fingerDown(e) {
+    fingers.set(e.pointerId, { x: e.clientX, y: e.clientY });
+    if (fingers.size === 1 && !twoFingers) {
+      pending = { id: e.pointerId, x: e.clientX, y: e.clientY, at: canvasPoint(e) };
+    } else if (fingers.size === 2) {
+      if (fingerGrab !== null) pointer(2, 0, false, canvasPoint(e));
+      fingerGrab = pending = null;
+      twoFingers = true;
+      pinch = midpoint().spread;
+    }
+  }
+  function fingerMove(e) {
+    const f = fingers.get(e.pointerId);
+    if (!f) return;
+    const before = fingers.size === 2 ? midpoint() : null;
+    f.x = e.clientX;
+    f.y = e.clientY;
+    if (pending && pending.id === e.pointerId &&
+        Math.hypot(e.clientX - pending.x, e.clientY - pending.y) >= SLOP) {
+      pointer(0, 0, false, pending.at);
+      fingerGrab = e.pointerId;
+      pending = null;
+    }
+    if (e.pointerId === fingerGrab) pointer(1, 0, false, canvasPoint(e));
+    if (before) {
+      const now = midpoint();
+      if (now.x !== before.x || now.y !== before.y)
+        Module._gimbal_drag(now.x - before.x, now.y - before.y);
+      if (pinch > 0 && now.spread > 0)
+        Module._gimbal_wheel(Math.log(now.spread / pinch) / -Math.log(0.9));
+      pinch = now.spread;
+    }
+  }
+  function fingerUp(e) {
+    if (!fingers.delete(e.pointerId)) return;
+    if (e.pointerId === fingerGrab) pointer(2, 0, false, canvasPoint(e));
+    if (e.pointerId === fingerGrab) fingerGrab = null;
+    if (pending && pending.id === e.pointerId) pending = null;  // a tap: nothing grabbed
+    if (fingers.size === 0) twoFingers = false;
+    pinch = 0;
   }
   function setUpPointers() {
+    canvas.addEventListener('contextmenu', (e) => e.preventDefault());  // the right drag orbits
     canvas.addEventListener('pointerdown', (e) => {
       canvas.setPointerCapture(e.pointerId);
-      pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
-      if (pointers.size === 2) pinch = spread();
+      if (e.pointerType === 'mouse') pointer(0, e.button, e.shiftKey, canvasPoint(e));
+      else fingerDown(e);
     });
     canvas.addEventListener('pointermove', (e) => {
-      const p = pointers.get(e.pointerId);
-      if (!p) return;
-      const dx = e.clientX - p.x, dy = e.clientY - p.y;
-      p.x = e.clientX;
-      p.y = e.clientY;
-      if (pointers.size === 1 && (dx || dy)) Module._gimbal_drag(dx, dy);
-      if (pointers.size === 2) {
-        const d = spread();
-        if (pinch > 0 && d > 0) Module._gimbal_wheel(Math.log(d / pinch) / -Math.log(0.9));
-        pinch = d;
-      }
+      if (e.pointerType === 'mouse') pointer(1, -1, e.shiftKey, canvasPoint(e));
+      else fingerMove(e);
     });
-    const up = (e) => { pointers.delete(e.pointerId); pinch = 0; };
+    const up = (e) => {
+      if (e.pointerType === 'mouse') pointer(2, e.button, e.shiftKey, canvasPoint(e));
+      else fingerUp(e);
+    };
     canvas.addEventListener('pointerup', up);
-    canvas.addEventListener('pointercancel', up);
+    canvas.addEventListener('pointercancel', (e) => {
+      if (e.pointerType === 'mouse') pointer(2, 0, false, canvasPoint(e));  // ends a grab
+      else fingerUp(e);
+    });
     canvas.addEventListener('wheel', (e) => {
       e.preventDefault();
       const lines = e.deltaMode === 0 ? e.deltaY / 100 : e.deltaY;

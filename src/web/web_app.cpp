@@ -2,6 +2,7 @@
 
 #include <glad/gl.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -42,7 +43,11 @@ WebApp::WebApp(const std::string& model_path, const std::string& scenes_dir)
       model_(gd::load_model(model_path)),
       renderer_(std::make_unique<Renderer>(model_, font_)),
       session_(list_scenes(scenes_dir)),
-      clock_(kTicksPerSecond, kMaxFrameGap) {
+      clock_(kTicksPerSecond, kMaxFrameGap),
+      pointer_([this](const glm::dvec2& at) {
+        return grab_view_.at(session_.state(), *font_, overlay_, std::max(1, last_width_),
+                             std::max(1, last_height_), at);
+      }) {
   overlay_.scenes = session_.scene_titles();
 }
 
@@ -181,6 +186,16 @@ void WebApp::key(const std::string& code, Mods mods, KeyEvent event) {
   const Key k = key_from_dom(code);
   if (k == Key::Unknown) return;
   if (const auto in = map_key(k, mods, event)) take_result(session_.handle(*in));
+}
+
+void WebApp::pointer(PointerEvent e, PointerMap::Button b, bool shift, const glm::dvec2& at) {
+  std::vector<Command> out;
+  switch (e) {
+    case PointerEvent::Press: pointer_.press(b, shift, at, out); break;
+    case PointerEvent::Move: pointer_.move(at, out); break;
+    case PointerEvent::Release: pointer_.release(b, at, out); break;
+  }
+  for (const Command& c : out) take_result(session_.handle(c));
 }
 
 void WebApp::drag(double dx, double dy) { take_result(session_.handle(drag_command(dx, dy))); }

@@ -9,8 +9,10 @@
 
 #include "app/scenes/script.h"
 #include "app/screen/frame_builder.h"
+#include "app/screen/grab_view.h"
 #include "app/session/session.h"
 #include "app/verbs/keymap.h"
+#include "app/verbs/pointer_map.h"
 #include "asset/model.h"
 #include "render/renderer.h"
 #include "viewer/frame_clock.h"
@@ -39,8 +41,13 @@ class WebApp {
   // Another model from a file; on failure the message, and the old model stays.
   std::string load_model(const std::string& path);
 
-  // Key (KeyboardEvent.code), drag and wheel, as the desktop window maps them.
+  // Key (KeyboardEvent.code), pointer, orbit and wheel, as the desktop window maps them.
   void key(const std::string& code, Mods mods, KeyEvent event);
+  // The mouse or one finger (PointerMap): (x, y) in canvas pixels from the top left, of the
+  // canvas last drawn.
+  enum class PointerEvent { Press, Move, Release };
+  void pointer(PointerEvent e, PointerMap::Button b, bool shift, const glm::dvec2& at);
+  // An orbit by (dx, dy) pixels (two fingers' midpoint).
   void drag(double dx, double dy);
   void wheel(double notches);
 
@@ -87,6 +94,8 @@ class WebApp {
   long long frames_ = 0;
   int last_width_ = 0, last_height_ = 0;
   std::vector<PageAction> actions_;
+  GrabView grab_view_;
+  PointerMap pointer_;  // uses grab_view_ and the last drawn size
 };
 
 }  // namespace gd

@@ -9,6 +9,7 @@
 #include "app/scenes/animation.h"
 #include "app/scenes/script.h"
 #include "app/screen/frame_builder.h"
+#include "app/screen/grab_view.h"
 #include "app/screen/scene_geometry.h"
 #include "app/screen/stage.h"
 #include "app/state/drag.h"
@@ -193,7 +194,70 @@ TEST(Drag, BadDragLinesNameTheProblem) {
   EXPECT_NE(error_of("drag 0.5 0.5 1.2 0.5\n").find("bad drag point '1.2'"), std::string::npos);
   EXPECT_NE(error_of("drag -0.1 0.5 0.2 0.5\n").find("bad drag point '-0.1'"), std::string::npos);
   EXPECT_NE(error_of("drag 0.5 0.5 0.6 0.5 0\n").find("bad duration '0'"), std::string::npos);
-  EXPECT_NE(error_of("mode split\ndrag 0.5 0.5 0.6 0.5\n").find("drag"), std::string::npos);
+  EXPECT_NE(error_of("mode complex\ndrag 0.5 0.5 0.6 0.5\n").find("'drag'"), std::string::npos);
+  EXPECT_NE(error_of("mode split\nfollow on\ndrag 0.5 0.5 0.6 0.5\n").find("follow is on"),
+            std::string::npos);
+}
+
+TEST(Drag, InSplitViewTheStackHalfIsGrabbedAndTheQuaternionStays) {
+  DemoState s = run("mode split\neuler 30 20 -15\n");
+  ASSERT_EQ(s.mode, Mode::Split);
+  const glm::dquat q0(s.quat.q());
+  // A ring: that gimbal alone, shown in the stack half (drag mode euler).
+  glm::dvec2 at;
+  glm::dvec3 world;
+  ASSERT_TRUE(ring_view_point(s, 1, at, world));
+  DemoState t = s;
+  begin_drag(t, at);
+  ASSERT_TRUE(t.drag && t.drag->ring == Gimbal::Middle);
+  EXPECT_EQ(t.drag->mode, Mode::Euler);
+  // Along the grabbed point's motion on screen: a turn of the middle gimbal.
+  drag_to(t, at + 0.03 * glm::normalize(t.drag->ring_velocity));
+  end_drag(t);
+  EXPECT_GT(std::fabs(t.angles[1] - s.angles[1]), 1.0);
+  EXPECT_EQ(t.angles[0], s.angles[0]);
+  EXPECT_EQ(t.angles[2], s.angles[2]);
+  EXPECT_EQ(glm::dquat(t.quat.q()), q0);
+  // Off the rings, the arcball asks the stack for the turn (as in euler mode); the quaternion
+  // half stays as it was, to compare with.
+  const glm::dquat turn = arcball_turn(arcball_world_point(s.camera, {0.5, 0.5}),
+                                       arcball_world_point(s.camera, {0.6, 0.45}));
+  const glm::dquat stack0 = euler_quat<double>(s.order, s.angles);
+  t = run("drag 0.5 0.5 0.6 0.45\n", s);
+  EXPECT_LT(angle_between(euler_quat<double>(t.order, t.angles), turn * stack0), 1e-3);
+  EXPECT_EQ(glm::dquat(t.quat.q()), q0);
+  // The stack half names its rings for --print-layout ("euler: ring outer"); the quaternion half
+  // has none.
+  const std::vector<FrameData> frames = build_frames(s, *hud_font(), 1280, 720);
+  ASSERT_GE(frames.size(), 3u);
+  int rings[2] = {0, 0};
+  for (int h = 0; h < 2; ++h)
+    for (const NamedRect& r : frames[1 + h].placed)
+      rings[h] += r.name.find("ring ") != std::string::npos;
+  EXPECT_EQ(rings[0], 3);
+  EXPECT_EQ(rings[1], 0);
+}
+
+TEST(Drag, GrabViewMapsPixelsOfTheGrabbedViewOnly) {
+  for (const Mode m : {Mode::Euler, Mode::Split}) {
+    DemoState s;
+    s.mode = m;
+    GrabView g;
+    const std::vector<FrameData> frames = build_frames(s, *hud_font(), 1280, 720);
+    const FrameData& f = frames[m == Mode::Split ? 1 : 0];
+    const glm::dvec2 want{0.3, 0.6};
+    const glm::dvec2 pixel = pixel_at(f, want) + glm::dvec2(f.x, 0.0);
+    const auto got = g.at(s, *hud_font(), {}, 1280, 720, pixel);
+    ASSERT_TRUE(got) << mode_name(m);
+    EXPECT_NEAR(got->x, want.x, 1e-9);
+    EXPECT_NEAR(got->y, want.y, 1e-9);
+    // Split view's quaternion half grabs nothing.
+    EXPECT_EQ(g.at(s, *hud_font(), {}, 1280, 720, {1000.0, 360.0}).has_value(), m == Mode::Euler);
+  }
+  DemoState c;
+  c.mode = Mode::Complex;
+  GrabView g;
+  EXPECT_FALSE(g.at(c, *hud_font(), {}, 1280, 720, {640.0, 360.0}));
 }
 
 TEST(Drag, LayoutNamesTheRingsInEulerMode) {

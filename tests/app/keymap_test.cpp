@@ -6,6 +6,7 @@
 
 #include "app/screen/hud.h"
 #include "app/verbs/keymap.h"
+#include "app/verbs/pointer_map.h"
 #include "app/verbs/verb_args.h"
 
 namespace gd {
@@ -133,6 +134,56 @@ TEST(Keymap, MouseOrbitsAndZooms) {
   EXPECT_STREQ(z.name(), "zoom");
   EXPECT_DOUBLE_EQ(z.factor, kZoomPerNotch);
   EXPECT_GT(scroll_command(-2).factor, 1.0);
+}
+
+TEST(Keymap, PointerLeftGrabsRightAndShiftOrbitHoverWithNoButton) {
+  // The view map: the left half of a 200-pixel-wide window is the grabbable view.
+  PointerMap p([](const glm::dvec2& at) -> std::optional<glm::dvec2> {
+    if (at.x >= 100.0) return std::nullopt;
+    return at / 100.0;
+  });
+  using B = PointerMap::Button;
+  std::vector<Command> out;
+  p.move({50, 20}, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_STREQ(out[0].name(), "hover");
+  EXPECT_EQ(out[0].values, (std::vector<double>{0.5, 0.2}));
+  out.clear();
+  p.move({150, 20}, out);  // off the view: nothing lit
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_STREQ(out[0].name(), "hover");
+  EXPECT_TRUE(out[0].values.empty());
+  // Left: press, moves (off the view too: the drag goes on from its last point), release.
+  out.clear();
+  p.press(B::Left, false, {40, 40}, out);
+  p.move({60, 30}, out);
+  p.move({160, 30}, out);
+  p.release(B::Left, {160, 30}, out);
+  ASSERT_EQ(out.size(), 3u);
+  for (const Command& c : out) EXPECT_STREQ(c.name(), "drag");
+  EXPECT_EQ(out[0].step, static_cast<int>(GrabStep::Press));
+  EXPECT_EQ(out[0].values, (std::vector<double>{0.4, 0.4}));
+  EXPECT_EQ(out[1].step, static_cast<int>(GrabStep::Move));
+  EXPECT_EQ(out[1].values, (std::vector<double>{0.6, 0.3}));
+  EXPECT_EQ(out[2].step, static_cast<int>(GrabStep::Release));
+  // A press off the view grabs nothing, and its release ends nothing.
+  out.clear();
+  p.press(B::Left, false, {150, 40}, out);
+  p.move({155, 40}, out);
+  p.release(B::Left, {155, 40}, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_STREQ(out[0].name(), "hover");
+  // Right, and Shift + left: orbit by the cursor's move in pixels.
+  for (const bool right : {true, false}) {
+    out.clear();
+    p.press(right ? B::Right : B::Left, !right, {10, 10}, out);
+    p.move({20, 5}, out);
+    p.release(right ? B::Right : B::Left, {20, 5}, out);
+    ASSERT_EQ(out.size(), 1u) << right;
+    EXPECT_STREQ(out[0].name(), "orbit");
+    const Command want = drag_command(10, -5);
+    EXPECT_EQ(out[0].vec, want.vec);
+  }
 }
 
 TEST(Keymap, HelpRowsAreDerivedFromTheBindings) {

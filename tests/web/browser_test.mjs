@@ -87,13 +87,14 @@ const url = 'file://' + path.resolve(pagePath);
 // depends on the width (it wraps on a narrow window). Before a page is loaded: the last height.
 let barHeight = null;
 async function canvasSize(w, h) {
-  await page.setViewport({ width: w, height: h + (barHeight || 0), deviceScaleFactor: 1 });
+  await page.setViewport({ width: w, height: h + (barHeight || 0), deviceScaleFactor: 1,
+                          hasTouch: true });
   if (barHeight === null) return;
   const bar = await page.evaluate(() => window.innerHeight -
                                         document.getElementById('canvas').clientHeight);
   if (bar !== barHeight) {
     barHeight = bar;
-    await page.setViewport({ width: w, height: h + bar, deviceScaleFactor: 1 });
+    await page.setViewport({ width: w, height: h + bar, deviceScaleFactor: 1, hasTouch: true });
   }
 }
 
@@ -230,22 +231,78 @@ for (const [key, code] of Object.entries(keyCode)) {
   else ok('PgDn goes to the next step');
 }
 
-// 3. A drag orbits the camera: the picture turns, the orientation does not.
+// 3. The mouse and touch, as the desktop window maps them (app/verbs/pointer_map.h). The page's
+//    points are read off the layout's `drag_squares` (where a script's drag points 0..1 lie), so
+//    a canvas pixel (X, Y) is the script point ((X - l) / (r - l), (Y - t) / (b - t)); the state
+//    after a real drag must be --print-state's of the script with that `drag` line.
 {
-  await page.evaluate(() => window.gimbal.script('euler 30 20 10\n', 'drag'));
+  const start = 'euler 0 0 0\n';
+  const canvasAt = async () => page.evaluate(() => {
+    const r = document.getElementById('canvas').getBoundingClientRect();
+    return [r.left, r.top];
+  });
+  const [cx, cy] = await canvasAt();
+  // Press at canvas pixel a, four moves to b, release: by mouse (button) or by one finger.
+  async function dragBy(how, a, b) {
+    const at = (k) => [cx + a[0] + (b[0] - a[0]) * k / 4, cy + a[1] + (b[1] - a[1]) * k / 4];
+    if (how === 'finger') {
+      const t = await page.touchscreen.touchStart(...at(0));
+      for (let k = 1; k <= 4; k++) await t.move(...at(k));
+      await t.end();
+    } else {
+      await page.mouse.move(...at(0));
+      await page.mouse.down({ button: how });
+      for (let k = 1; k <= 4; k++) await page.mouse.move(...at(k));
+      await page.mouse.up({ button: how });
+    }
+    await drawn();
+  }
+  const scriptPoint = ([x, y], [l, t, r, b]) => [(x - l) / (r - l), (y - t) / (b - t)];
+  for (const how of ['left', 'finger']) {
+    await page.evaluate((t) => window.gimbal.script(t, 'grab'), start);
+    await drawn();
+    const l = await layout();
+    const ring = l.items.find((i) => i.name === 'ring middle').rect;
+    // The middle ring (X, drawn flat at rest) at the bottom of its ellipse, dragged down.
+    const a = [Math.round((ring[0] + ring[2]) / 2), Math.round(ring[3] - 2)];
+    const b = [a[0], a[1] + 40];
+    const [u0, v0] = scriptPoint(a, l.drag_squares[0]);
+    const [u1, v1] = scriptPoint(b, l.drag_squares[0]);
+    const line = `drag ${u0.toFixed(12)} ${v0.toFixed(12)} ${u1.toFixed(12)} ${v1.toFixed(12)}\n`;
+    const want = nativeState(start + line);
+    if (want.drag.target !== 'ring middle') fail(`${how} drag: the script ${line.trim()} grabs ${want.drag.target}`);
+    await dragBy(how, a, b);
+    const got = await state();
+    const d = differ(got, want);
+    if (d) fail(`${how} drag on the middle ring: state differs from '${line.trim()}' at ${d}`);
+    else ok(`${how} drag on the middle ring turns it alone as the script's drag does: b = ${got.angles_deg[1].toFixed(1)}`);
+  }
+  // The right button orbits: the picture turns, the orientation does not.
+  await page.evaluate(() => window.gimbal.script('euler 30 20 10\n', 'orbit'));
   await drawn();
-  const ref = path.join(outDir, 'before_drag.png');
+  const ref = path.join(outDir, 'before_orbit.png');
   await canvasPng(ref);
   const s0 = await state();
-  await page.mouse.move(300, 180);
-  await page.mouse.down();
-  await page.mouse.move(360, 190, { steps: 5 });
-  await page.mouse.up();
+  await dragBy('right', [300, 180], [360, 190]);
+  let c = await compareCanvas(ref);
+  let d = differ(await state(), s0);
+  if (d || c.share < 0.01) fail(`right drag: state ${d || 'same'}, ${(c.share * 100).toFixed(2)}% of pixels changed`);
+  else ok(`right drag orbits: ${(c.share * 100).toFixed(1)}% of pixels changed, state the same`);
+  // Two fingers apart: a pinch (zoom) and no grab; the state stays.
+  await canvasPng(ref);
+  const f1 = await page.touchscreen.touchStart(cx + 280, cy + 180);
+  const f2 = await page.touchscreen.touchStart(cx + 360, cy + 180);
+  for (let k = 1; k <= 4; k++) {
+    await f1.move(cx + 280 - 15 * k, cy + 180);
+    await f2.move(cx + 360 + 15 * k, cy + 180);
+  }
+  await f1.end();
+  await f2.end();
   await drawn();
-  const c = await compareCanvas(ref);
-  const d = differ(await state(), s0);
-  if (d || c.share < 0.01) fail(`drag: state ${d || 'same'}, ${(c.share * 100).toFixed(2)}% of pixels changed`);
-  else ok(`drag orbits: ${(c.share * 100).toFixed(1)}% of pixels changed, state the same`);
+  c = await compareCanvas(ref);
+  d = differ(await state(), s0);
+  if (d || c.share < 0.01) fail(`two-finger pinch: state ${d || 'same'}, ${(c.share * 100).toFixed(2)}% of pixels changed`);
+  else ok(`two fingers pinch: ${(c.share * 100).toFixed(1)}% of pixels changed, state the same`);
 }
 
 // 4. A dropped bad model: the loader's message on the page, the old model still drawn.

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Real mouse events in the window (xdotool mousedown, mousemove, mouseup): a ring dragged in
-# euler mode, then the aircraft dragged (the arcball) in quaternion mode. The window's points are
+# euler mode, the aircraft dragged (the arcball) in quaternion mode, then a ring of split view's
+# stack half. The window's points are
 # read off the headless layout's `drag_squares` (where a script's drag points 0..1 lie), so a
 # pixel (X, Y) is the script point ((X - l) / (r - l), (Y - t) / (b - t)). Each drag is checked
 # three ways:
@@ -81,7 +82,9 @@ render start.txt before.png
 render ring.txt ring.png
 
 start_xvfb 1280x800x24
-start_demo --size "$size" --script start.txt
+# No --script: a script would leave its status line ("script start.txt | end") on the window,
+# which in split view sits under the halves and moves them; screenshots leave it out.
+start_demo --size "$size"
 sleep 1
 drag_window $x0 $y0 $x1 $y1
 shoot; same "$shot" ring.png "the middle ring dragged from ($x0, $y0) to ($x1, $y1)"
@@ -107,6 +110,40 @@ drag_window $x0 $y0 $x1 $y1
 shoot; same "$shot" arcball.png "the arcball dragged from ($x0, $y0) to ($x1, $y1)"
 differs "$shot" quat_before.png "the arcball dragged"
 echo "ok: a real drag in quaternion mode is the arcball of 'drag $u2 $v2 $u3 $v3'"
+
+# 3. Split view (M twice more: matrix, split): the middle ring of the stack half (left), whose
+#    square is the layout's first; the quaternion half stays as it was.
+#    The note the key leaves ("mode: split", 2.5 s) sits under the halves and moves them up
+#    (the window grabs what it shows): the drag waits until it is gone, to have the layout the
+#    headless render has.
+press m; sleep 0.3; press m; sleep 2.8
+{ cat arcball.txt; echo "mode split"; } >split_start.txt
+square split_start.txt >square.txt || exit 1
+read -r l t r b <square.txt
+read -r ml mt mr mb <<<"$(python3 -c '
+import json
+items = json.load(open("layout.json"))["items"]
+print(*next(i["rect"] for i in items if i["name"] == "euler: ring middle"))')"
+# The ring is seen nearly edge-on: its front, a quarter of its half-width left of the centre,
+# where the inner ring (upright through the centre) is not near.
+read -r x0 y0 <<<"$(python3 -c 'import sys; l, t, r, b = map(float, sys.argv[1:])
+print(round((l + r) / 2 - (r - l) / 8), round((t + b) / 2 + 0.968 * (b - t) / 2))' $ml $mt $mr $mb)"
+x1=$x0 y1=$(( y0 + 30 ))
+read -r u4 v4 <<<"$(point $x0 $y0 $l $t $r $b)"
+read -r u5 v5 <<<"$(point $x1 $y1 $l $t $r $b)"
+{ cat split_start.txt; printf 'drag %s %s %s %s\n' "$u4" "$v4" "$u5" "$v5"; } >split.txt
+[ "$(state_of split.txt 's["drag"]["target"]')" = "ring middle" ] ||
+  fail "($x0, $y0) is not on the stack half's middle ring: the script grabs $(state_of split.txt 's["drag"]["target"]')"
+q_before=$(state_of split_start.txt '" ".join("%.6f" % v for v in [s["quaternion"][k] for k in "wxyz"])')
+q_after=$(state_of split.txt '" ".join("%.6f" % v for v in [s["quaternion"][k] for k in "wxyz"])')
+[ "$q_before" = "$q_after" ] || fail "the split view's ring drag moved the quaternion: $q_before -> $q_after"
+render split_start.txt split_before.png
+render split.txt split.png
+# No screenshot before this drag: its "wrote ..." line (4 s) would sit under the halves too.
+drag_window $x0 $y0 $x1 $y1
+shoot; same "$shot" split.png "the stack half's middle ring dragged from ($x0, $y0) to ($x1, $y1)"
+differs "$shot" split_before.png "the stack half's middle ring dragged"
+echo "ok: in split view a real drag turns the stack half's middle ring; q stays $q_after"
 
 quit_demo
 exit 0

@@ -18,6 +18,10 @@ namespace {
 // from the framing distance.
 double half_side() { return std::tan(std::asin(kStageRadius / kStageFramingDistance)); }
 
+// What a drag grabs: in split view the stack half (the view whose points a `drag` line gives);
+// the quaternion half is left as it was, so that the two can be compared after.
+Mode stack_mode_of(const DemoState& s) { return s.mode == Mode::Split ? Mode::Euler : s.mode; }
+
 glm::dvec2 to_tangent(const glm::dvec2& at) {
   const double t = half_side();
   return {(2.0 * at.x - 1.0) * t, (1.0 - 2.0 * at.y) * t};
@@ -46,7 +50,7 @@ struct RingHit {
 
 // The ring whose drawn tube (widened to the hover halo's) the ray through `at` meets first.
 std::optional<RingHit> pick_ring(const DemoState& s, const glm::dvec2& at) {
-  if (s.mode != Mode::Euler) return std::nullopt;
+  if (stack_mode_of(s) != Mode::Euler) return std::nullopt;
   const Eye e = eye_of(s.camera);
   const glm::dvec2 t = to_tangent(at);
   const glm::dvec3 dir = glm::normalize(e.to_world * glm::dvec3(t.x, t.y, -1.0));
@@ -157,7 +161,7 @@ void begin_drag(DemoState& s, const glm::dvec2& at) {
   Drag d;
   d.from = d.to = at;
   d.active = true;
-  d.mode = s.mode;
+  d.mode = stack_mode_of(s);
   d.angles0 = s.angles;
   d.quat0 = s.quat;
   d.matrix0 = s.matrix;

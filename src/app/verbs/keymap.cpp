@@ -201,10 +201,10 @@ Command grab_command(GrabStep step, const glm::dvec2& at) {
   return c;
 }
 
-Command hover_command(const glm::dvec2& at) {
+Command hover_command(const std::optional<glm::dvec2>& at) {
   Command c;
   c.verb = find_verb("hover");
-  c.values = {at.x, at.y};
+  if (at) c.values = {at->x, at->y};  // none: `hover off`
   return c;
 }
 

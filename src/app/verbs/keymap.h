@@ -68,7 +68,7 @@ std::optional<Input> map_key(Key key, Mods mods, KeyEvent event);
 // release make `drag` commands, as a script's drag line does in one; the cursor over the view
 // with no button held makes `hover`.
 Command grab_command(GrabStep step, const glm::dvec2& at);
-Command hover_command(const glm::dvec2& at);
+Command hover_command(const std::optional<glm::dvec2>& at);
 
 // Right drag, or Shift + left drag, by (dx, dy) screen pixels, x right and y down: orbit the
 // camera.

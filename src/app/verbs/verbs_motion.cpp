@@ -94,6 +94,15 @@ void apply_drag(DemoState& s, const Command& c) {
   }
 }
 
+// With follow on, split view's stack is solved from the quaternion after every command, so a
+// drag of the stack would be undone at once: it is refused, saying so.
+std::string check_drag(const DemoState& s, const Command&) {
+  if (s.mode == Mode::Split && s.follow)
+    return "follow is on: the stack follows the quaternion, so it cannot be dragged (F or "
+           "'follow off' first)";
+  return {};
+}
+
 std::string parse_hover(const Verb::Words& a, std::string_view, Command& c) {
   c.values.clear();
   if (a.size() == 1 && a[0] == "off") return {};
@@ -178,12 +187,15 @@ const std::vector<Verb>& motion() {
                  "turns that gimbal, elsewhere the arcball turns the body",
                  parse_drag, apply_drag)
           .moving()
-          .only_in(mode_bit(Mode::Euler) | mode_bit(Mode::Quaternion) | mode_bit(Mode::Matrix),
-                   "grabs the stack, the quaternion or the matrix, shown one at a time in "
-                   "euler, quaternion and matrix modes",
-                   "use 'mode euler' or 'mode quaternion' first"),
+          .only_in(mode_bit(Mode::Euler) | mode_bit(Mode::Quaternion) | mode_bit(Mode::Matrix) |
+                       mode_bit(Mode::Split),
+                   "grabs the stack, the quaternion or the matrix, drawn in euler, quaternion "
+                   "and matrix modes (split view: the stack half)",
+                   "use 'mode euler' or 'mode quaternion' first")
+          .checked(check_drag),
       state_verb("hover", "X Y|off",
-                 "highlight the ring under a point of the 3D view (the mouse's hover; euler mode)",
+                 "highlight the ring under a point of the 3D view (the mouse's hover; euler "
+                 "mode, split view's stack half)",
                  parse_hover, apply_hover),
       state_verb("negate", "",
                  "replace q with -q: every component negated, the same rotation (double cover)",
