@@ -27,6 +27,11 @@ if(GIMBAL_SANITIZE)
   # the Mesa-only suppressions in tests/sanitizers/).
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    # libFuzzer's coverage too, so that tests/fuzz links its fuzz_* programs to these libraries
+    # instead of compiling its own instrumented copies: one sanitizer tree serves both (CI).
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
   message(STATUS "Sanitizers: AddressSanitizer + UndefinedBehaviorSanitizer (GIMBAL_SANITIZE=ON)")
 endif()
 

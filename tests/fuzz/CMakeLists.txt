@@ -10,6 +10,8 @@
 #       crash the fuzzers ever found tested in ordinary gcc builds (and under GIMBAL_SANITIZE).
 #   fuzz_TARGET (clang only: libFuzzer): built with coverage, ASan and UBSan, together with its
 #       own instrumented copies of gimbal_core, gimbal_asset, gimbal_app, tinygltf and stb_image.
+#       In a GIMBAL_SANITIZE tree (clang) the libraries already have that instrumentation, and
+#       only gimbal_asset (for tinygltf) and tinygltf are compiled again.
 #       CTest fuzz.run.TARGET fuzzes for GIMBAL_FUZZ_SECONDS (label fuzz) and fails on a crash,
 #       printing the crash file's path; fuzz.regressions.TARGET replays regressions/TARGET/ with
 #       the fuzz binary itself (-runs=0).
@@ -128,9 +130,17 @@ function(fuzz_copy new orig)
   # Library sources (unity-clean; the tests' are not): each copy compiles as a few unity files.
   set_property(TARGET ${new} PROPERTY UNITY_BUILD ON)
 endfunction()
-fuzz_copy(fuzz_core gimbal_core)
-fuzz_copy(fuzz_asset gimbal_asset)
-fuzz_copy(fuzz_app gimbal_app)
+if(GIMBAL_SANITIZE)
+  # The libraries are already compiled with fuzz_flags (top-level CMakeLists.txt); only the glTF
+  # loader is copied, to link it to fuzz_tinygltf (instrumented) instead of libtinygltf.so.
+  set(fuzz_stand_in_gimbal_core gimbal_core)
+  fuzz_copy(fuzz_asset gimbal_asset)
+  set(fuzz_stand_in_gimbal_app gimbal_app)
+else()
+  fuzz_copy(fuzz_core gimbal_core)
+  fuzz_copy(fuzz_asset gimbal_asset)
+  fuzz_copy(fuzz_app gimbal_app)
+endif()
 
 foreach(t IN LISTS fuzz_targets)
   add_executable(fuzz_${t} ${fuzz_src_${t}})

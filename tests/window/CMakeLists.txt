@@ -111,3 +111,15 @@ add_test(NAME window.soak
                  ${tolerance} ${max_share} ${max_mean})
 set_tests_properties(window.soak PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 LABELS "window;soak"
                      ${soak_env})
+
+# COST: ctest -j starts the costliest first. A fresh tree (CI) has no timings of earlier runs,
+# and in test order the long ones would start last and run alone at the end. Seconds measured
+# here (ctest's own figures after a run replace these).
+set_tests_properties(window.soak PROPERTIES COST 180)
+if(TARGET grab_window)
+  set_tests_properties(window.rest PROPERTIES COST 60)
+  set_tests_properties(window.mouse PROPERTIES COST 25)
+  set_tests_properties(window.screenshot_full_disk PROPERTIES COST 12)
+endif()
+set_tests_properties(window.sizes PROPERTIES COST 20)
+set_tests_properties(window.e2e_scene PROPERTIES COST 10)
