@@ -1,6 +1,6 @@
 # The web build (bash .ci/web) in headless Chromium against this build's program: every bundled
-# scene at every step (state and canvas), keys, drag, a dropped bad model, deep links, resize and
-# a lost context. Skipped (exit 77) where chromium, puppeteer-core (build-tools/, installed by
+# scene at every step (state and canvas), keys, mouse and touch, a dropped bad model, deep links,
+# resize, a lost context, PNG and WebM downloads, a hidden tab, no WebGL 2. Skipped (exit 77) where chromium, puppeteer-core (build-tools/, installed by
 # .ci/web) or the web page is missing, with a line saying which.
 set(GIMBAL_WEB_BUILD ${CMAKE_SOURCE_DIR}/build-web CACHE PATH "The web build folder (bash .ci/web)")
 find_program(GIMBAL_NODE node)

@@ -2,7 +2,7 @@
 //   node browser_test.mjs NATIVE_PROGRAM PAGE.html SCENES_DIR OUT_DIR
 // Exit 77 (skipped) only where chromium, puppeteer-core or the page is missing.
 import { execFileSync } from 'node:child_process';
-import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import path from 'node:path';
 
@@ -401,6 +401,90 @@ for (const [key, code] of Object.entries(keyCode)) {
   const c = await compareCanvas(ref);
   if (c.share > TOLERANCE.share) fail(`after a lost context ${(c.share * 100).toFixed(2)}% of pixels differ`);
   else if (!restored) ok('a lost context comes back and draws the same picture');
+}
+
+// 8. P saves the canvas as a PNG download; Shift+P starts and stops a WebM download.
+{
+  const dir = path.join(outDir, 'downloads');
+  mkdirSync(dir, { recursive: true });
+  for (const f of readdirSync(dir)) rmSync(path.join(dir, f));
+  const cdp = await browser.target().createCDPSession();
+  await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: dir });
+  const fileIn = async (suffix) => {
+    for (let i = 0; i < 200; i++) {
+      const f = readdirSync(dir).find((n) => n.endsWith(suffix));
+      if (f) return path.join(dir, f);
+      await new Promise((r) => setTimeout(r, 100));
+    }
+    return null;
+  };
+  await page.evaluate(() => window.gimbal.script('euler 30 20 10\n', 'save'));
+  await drawn();
+  await page.focus('#canvas');
+  await page.keyboard.press('KeyP');
+  const png = await fileIn('.png');
+  const b = png ? readFileSync(png) : Buffer.alloc(0);
+  // The signature, then IHDR's width and height (big-endian) at bytes 16 and 20.
+  const isPng = b.length > 24 && b.subarray(1, 4).toString() === 'PNG';
+  if (!isPng || b.readUInt32BE(16) !== W || b.readUInt32BE(20) !== H)
+    fail(`P: ${png ? `${path.basename(png)} is not a ${W}x${H} PNG` : 'no PNG downloaded in 20 s'}`);
+  else ok(`P downloads ${path.basename(png)}, ${W}x${H}, ${b.length} bytes`);
+  await page.keyboard.down('Shift');
+  await page.keyboard.press('KeyP');
+  await page.keyboard.up('Shift');
+  await page.evaluate(() => window.gimbal.run('spin y 30 2'));
+  await new Promise((r) => setTimeout(r, 1500));
+  await page.keyboard.down('Shift');
+  await page.keyboard.press('KeyP');
+  await page.keyboard.up('Shift');
+  const webm = await fileIn('.webm');
+  const v = webm ? readFileSync(webm) : Buffer.alloc(0);
+  // A WebM file is EBML: it starts with 1A 45 DF A3.
+  if (v.length < 1000 || v.readUInt32BE(0) !== 0x1a45dfa3)
+    fail(`Shift+P: ${webm ? `${path.basename(webm)} is not WebM (${v.length} bytes)` : 'no WebM downloaded in 20 s'}`);
+  else ok(`Shift+P twice downloads ${path.basename(webm)}, ${v.length} bytes of WebM`);
+  await cdp.detach();
+}
+
+// 9. A hidden tab draws nothing, and draws again when shown.
+{
+  await page.evaluate(() => window.gimbal.run('spin y 20 30'));
+  await drawn();
+  const other = await browser.newPage();
+  await other.bringToFront();
+  const hidden = await page.evaluate(() => document.visibilityState);
+  const f0 = await page.evaluate(() => window.gimbal.frames());
+  await new Promise((r) => setTimeout(r, 1000));
+  const f1 = await page.evaluate(() => window.gimbal.frames());
+  await page.bringToFront();
+  await other.close();
+  await page.waitForFunction((n) => window.gimbal.frames() > n + 3, { timeout: 10000 }, f1)
+    .catch(() => {});
+  const f2 = await page.evaluate(() => window.gimbal.frames());
+  if (hidden !== 'hidden' || f1 !== f0 || f2 <= f1 + 3)
+    fail(`hidden tab: visibility ${hidden}, ${f1 - f0} frames while hidden, ${f2 - f1} after`);
+  else ok(`hidden tab: no frame in 1 s hidden, ${f2 - f1} frames once shown again`);
+  await page.evaluate(() => window.gimbal.script('', 'still'));
+}
+
+// 10. No WebGL 2 (getContext('webgl2') gives null): a plain message naming what is missing.
+{
+  const bare = await browser.newPage();
+  await bare.evaluateOnNewDocument(() => {
+    const get = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+      return type === 'webgl2' ? null : get.call(this, type, ...rest);
+    };
+  });
+  await bare.goto(url);
+  await bare.waitForFunction(() => window.gimbal && (window.gimbal.ready || window.gimbal.error),
+                             { timeout: 60000 });
+  const [error, shown] = await bare.evaluate(() => [window.gimbal.error,
+                                                    document.getElementById('failed').textContent]);
+  if (!/WebGL 2/.test(error) || !shown.includes(error))
+    fail(`no WebGL 2: error "${error}", the page shows "${shown}"`);
+  else ok(`no WebGL 2: the page says "${shown}"`);
+  await bare.close();
 }
 
 // The page as a student sees it (README, "In a browser").
