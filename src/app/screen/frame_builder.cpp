@@ -18,7 +18,7 @@ namespace {
 // The main HUD panel's widest share of its view before its text shrinks (then goes compact).
 constexpr float kHudShare = 0.45f, kSplitHudShare = 0.62f;
 constexpr float kSplitHudScale = 0.62f;
-constexpr float kSidePanelShare = 0.3f;  // the converter and vector panels' widest share
+constexpr float kSidePanelShare = 0.37f;  // the converter and vector panels' widest share
 // The smallest room, as a share of a view's shorter side, that the stage is drawn in.
 constexpr float kLeastStage = 0.25f;
 
@@ -141,15 +141,23 @@ std::vector<HudBlock> side_panels(const DemoState& s, const FontFace& font, cons
                                   int w, int h, float left, float edge, bool from_bottom,
                                   float end) {
   const float margin = font.metrics(t.min).margin;
-  // Their text grows with the HUD's only to half again the legible minimum (as the plot's): two
-  // panels of 12 and 14 lines beside a large HUD and caption would leave the stage no room.
-  const float largest = std::max(t.min, std::min(t.main * 0.8f, 1.5f * t.min));
+  // The vector panel at the HUD's own size (scene 9's caption points at its lines: no smaller
+  // than the HUD), the converter at 0.8 of it (its 14 lines beside a full HUD would leave the
+  // stage little room); both follow + and -, and are made smaller below where they do not fit.
+  const float largest = t.main;
   // At most a share of the width, so that the stage keeps room between them and the HUD.
   const float max_w =
       std::min(static_cast<float>(w) - left - 3 * margin, kSidePanelShare * static_cast<float>(w));
-  std::vector<HudBlock (*)(const DemoState&, float)> makes;
-  if (s.forms) makes.push_back(hud_forms);
-  if (s.vector) makes.push_back(hud_vector);
+  struct Make {
+    HudBlock (*make)(const DemoState&, float);
+    float share;  // of the common size
+  };
+  std::vector<Make> makes;
+  if (s.forms) makes.push_back({hud_forms, 0.8f});
+  if (s.vector) makes.push_back({hud_vector, 1.0f});
+  const auto made = [&](const Make& m, float size) {
+    return m.make(s, std::max(t.min, size * m.share));
+  };
   const auto place = [&](HudBlock b, float column_x, float at) {
     b.anchor = from_bottom ? Anchor::BottomRight : Anchor::TopRight;
     b.offset = {-column_x, from_bottom ? -(at - margin) : at};
@@ -161,8 +169,8 @@ std::vector<HudBlock> side_panels(const DemoState& s, const FontFace& font, cons
     std::vector<HudBlock> out;
     float at = edge;
     bool fits = true;
-    for (auto make : makes) {
-      HudBlock b = place(make(s, size), 0.0f, at);
+    for (const Make& m : makes) {
+      HudBlock b = place(made(m, size), 0.0f, at);
       if (b.lines.empty()) continue;
       fits &= b.rect.z - b.rect.x <= max_w;
       at += height_of(b) + margin;
@@ -173,9 +181,9 @@ std::vector<HudBlock> side_panels(const DemoState& s, const FontFace& font, cons
   }
   std::vector<HudBlock> out;
   float column_x = 0.0f;
-  for (auto make : makes) {
+  for (const Make& m : makes) {
     HudBlock b = fitted(font, largest, t.min, max_w, end - edge - margin, w, h,
-                        [&](float em) { return make(s, em); });
+                        [&](float em) { return made(m, em); });
     if (b.lines.empty()) continue;
     b = place(b, column_x, edge);
     column_x += b.rect.z - b.rect.x + margin;

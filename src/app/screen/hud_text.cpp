@@ -254,10 +254,13 @@ HudBlock hud_vector(const DemoState& s, float size_px) {
   add_line(b, "v' = q v q\xe2\x81\xbb\xc2\xb9");
   q_lines("q  ", st.q, palette::kText);
   q_lines("v  ", st.pure, palette::kText);
-  q_lines("qv ", st.qv, palette::kDim);
-  // Under the qv rows, in their column (three characters in).
-  for (const std::string& line : wrap_words(qv_note(st.qv), kHudColumns - 3, "  "))
-    add_line(b, "   " + line, palette::kDim);
+  // As bright as the rest: scene 9's caption points at these rows and their note.
+  q_lines("qv ", st.qv, palette::kText);
+  // Under the qv rows, about as wide as they are ("qv w=-0.707 x=0.707"), so that the panel
+  // keeps the HUD's size in its share of the width.
+  constexpr size_t kQvColumns = 20;
+  for (const std::string& line : wrap_words(qv_note(st.qv), kQvColumns, "  "))
+    add_line(b, line, palette::kText);
   q_lines("v' ", st.result, palette::kTrailModel);
   return b;
 }
