@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 
@@ -15,6 +16,7 @@
 #include "app/screen/frame_builder.h"
 #include "app/screen/layout.h"
 #include "app/screen/plot_panel.h"
+#include "app/screen/scene_geometry.h"
 #include "app/session/session.h"
 
 namespace gd {
@@ -198,6 +200,36 @@ TEST(Layout, TheGimbalTakesAtLeastFortyPercentOfTheHeight) {
           << size.w << "x" << size.h << " caption '" << caption << "'";
     }
   }
+}
+
+TEST(Layout, TheComplexPlanesUnitCircleIsAnItem) {
+  DemoState s;
+  s.mode = Mode::Complex;
+  const FrameData f = build_frames(s, *hud_font(), 1280, 720)[0];
+  const auto find = [&](const std::string& name) {
+    for (const NamedRect& r : f.placed)
+      if (r.name == name) return Rect{r.rect.x, r.rect.y, r.rect.z, r.rect.w};
+    ADD_FAILURE() << "no item " << name;
+    return Rect{};
+  };
+  const Rect circle = find("unit circle"), plane = find("complex plane");
+  // Seen from the front: its rectangle reaches the projections of 1, -1, i and -i, and is
+  // centred in the plane's outline.
+  const glm::mat4 vp = f.proj * f.view;
+  const auto pixel = [&](float x, float y) {
+    const glm::vec4 c = vp * glm::vec4(x, y, 0.0f, 1.0f);
+    return glm::vec2((c.x / c.w + 1.0f) * 0.5f * static_cast<float>(f.width),
+                     (1.0f - c.y / c.w) * 0.5f * static_cast<float>(f.height));
+  };
+  EXPECT_NEAR(circle.r, pixel(1, 0).x, 1.0f);
+  EXPECT_NEAR(circle.l, pixel(-1, 0).x, 1.0f);
+  EXPECT_NEAR(circle.t, pixel(0, 1).y, 1.0f);
+  EXPECT_NEAR(circle.b, pixel(0, -1).y, 1.0f);
+  EXPECT_LT(circle.width(), plane.width());
+  EXPECT_NEAR(circle.l + circle.r, plane.l + plane.r, 2.0f);
+  EXPECT_NEAR(circle.t + circle.b, plane.t + plane.b, 2.0f);
+  std::printf("[ figures  ] unit circle at 1280x720: %.0f px tall, %.0f%% of the height\n",
+              static_cast<double>(circle.height()), 100.0 * circle.height() / 720.0);
 }
 
 TEST(Layout, PrintedAsJson) {

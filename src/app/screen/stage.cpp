@@ -27,6 +27,21 @@ std::vector<Keep> keep_list(const FrameData& f, const DemoState& s, const FontFa
   return keep;
 }
 
+// The bounds on screen of the circle about the origin of radius `radius` spanned by the unit
+// vectors e1 and e2.
+Rect circle_rect(const FrameData& f, float radius, const glm::vec3& e1, const glm::vec3& e2) {
+  const glm::mat4 vp = f.proj * f.view;
+  Rect r{1e9f, 1e9f, -1e9f, -1e9f};
+  for (int i = 0; i < 256; ++i) {
+    const float a = 6.2831853f * static_cast<float>(i) / 256.0f;
+    glm::vec2 at;
+    if (!to_pixels(vp, f.width, f.height, radius * (std::cos(a) * e1 + std::sin(a) * e2), at))
+      continue;
+    r = {std::min(r.l, at.x), std::min(r.t, at.y), std::max(r.r, at.x), std::max(r.b, at.y)};
+  }
+  return r;
+}
+
 // A ring's rectangle on screen: the bounds of its circle's projection, grown by the tube.
 Rect ring_rect(const FrameData& f, const DemoState& s, int k) {
   const glm::mat3 frame = gimbal_frame(s.order, s.angles, static_cast<Gimbal>(k));
@@ -34,16 +49,7 @@ Rect ring_rect(const FrameData& f, const DemoState& s, int k) {
   const glm::vec3 e1 = glm::normalize(
       glm::cross(n, std::fabs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
   const glm::vec3 e2 = glm::cross(n, e1);
-  const glm::mat4 vp = f.proj * f.view;
-  Rect r{1e9f, 1e9f, -1e9f, -1e9f};
-  for (int i = 0; i < 256; ++i) {
-    const float a = 6.2831853f * static_cast<float>(i) / 256.0f;
-    glm::vec2 at;
-    if (!to_pixels(vp, f.width, f.height, kRingRadius[k] * (std::cos(a) * e1 + std::sin(a) * e2),
-                   at))
-      continue;
-    r = {std::min(r.l, at.x), std::min(r.t, at.y), std::max(r.r, at.x), std::max(r.b, at.y)};
-  }
+  const Rect r = circle_rect(f, kRingRadius[k], e1, e2);
   // The tube's half width on screen, from the stage sphere's scale: a pixel or two.
   const Rect whole =
       sphere_rect(f.view, f.proj, f.width, f.height, glm::vec3(0.0f), kRingRadius[k]);
@@ -89,6 +95,8 @@ void place_items(FrameData& f, const DemoState& s, Mode shown, const FontFace& f
   p.labels(font);
   if (shown == Mode::Complex) {
     p.sphere("complex plane", glm::vec3(0.0f), complex_plane_radius(s.z));
+    // |z| = 1, in the plane of Re (x) and Im (y): the circle the lecture's unit numbers lie on.
+    p.add("unit circle", circle_rect(f, 1.0f, glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)));
     p.sphere("figure", glm::vec3(0.0f), 0.9f * kGhostRadius * static_cast<float>(std::abs(s.z)));
     return;
   }
