@@ -170,23 +170,38 @@ void check(const Case& c, int w, int h, const Overlay& overlay, int& checked) {
   }
 }
 
-TEST(Layout, NoItemUnderAPanelAtAnySizeAspectOrHudScale) {
+// One shard per HUD scale, with and without the viewer's status lines: six tests that ctest
+// runs side by side (under the sanitizers the whole walk took 147 s as one test).
+struct LayoutShard {
+  float hud_scale;
+  bool status;
+};
+
+class LayoutWalk : public ::testing::TestWithParam<LayoutShard> {};
+
+TEST_P(LayoutWalk, NoItemUnderAPanelAtAnySizeAspectOrHudScale) {
   Overlay overlay;
   for (const SceneFile& f : list_scenes(GIMBAL_SCENES_DIR)) overlay.scenes.push_back(f.title);
+  // The viewer's status lines (a scene playing, a message).
+  if (GetParam().status)
+    overlay.status = {"scene 2/5 Example 3.1: global vs local | step 2/6: Space for the next",
+                      "wrote gimbal-demo-0001.png"};
   int checked = 0;
-  for (float scale : {0.5f, 1.0f, 2.5f}) {
-    const std::vector<Case> cases = all_cases(scale);
-    for (const Case& c : cases)
-      for (const auto& size : kSizes) check(c, size.w, size.h, overlay, checked);
-    // The viewer's status lines too (a scene playing, a message).
-    Overlay with_status = overlay;
-    with_status.status = {"scene 2/5 Example 3.1: global vs local | step 2/6: Space for the next",
-                          "wrote gimbal-demo-0001.png"};
-    for (const Case& c : cases)
-      for (const auto& size : kSizes) check(c, size.w, size.h, with_status, checked);
-  }
-  EXPECT_GT(checked, 10000);
+  for (const Case& c : all_cases(GetParam().hud_scale))
+    for (const auto& size : kSizes) check(c, size.w, size.h, overlay, checked);
+  std::printf("[ figures  ] %d items checked\n", checked);
+  EXPECT_GT(checked, 8000);
 }
+
+INSTANTIATE_TEST_SUITE_P(Layout, LayoutWalk,
+                         ::testing::Values(LayoutShard{0.5f, false}, LayoutShard{0.5f, true},
+                                           LayoutShard{1.0f, false}, LayoutShard{1.0f, true},
+                                           LayoutShard{2.5f, false}, LayoutShard{2.5f, true}),
+                         [](const ::testing::TestParamInfo<LayoutShard>& i) {
+                           const int tenths = static_cast<int>(i.param.hud_scale * 10.0f + 0.5f);
+                           return "hud" + std::to_string(tenths / 10) + "_" +
+                                  std::to_string(tenths % 10) + (i.param.status ? "_status" : "");
+                         });
 
 TEST(Layout, TheGimbalTakesAtLeastFortyPercentOfTheHeight) {
   for (const auto& size : kSizes) {

@@ -159,7 +159,9 @@ foreach(t IN LISTS fuzz_targets)
            COMMAND ${CMAKE_COMMAND} ${common} -DSECONDS=${GIMBAL_FUZZ_SECONDS}
                    -P ${fuzz_dir}/run_fuzz.cmake)
   math(EXPR limit "${GIMBAL_FUZZ_SECONDS} + 120")
-  set_tests_properties(fuzz.run.${t} PROPERTIES LABELS fuzz TIMEOUT ${limit})
+  # COST: started among the first in a ctest -j run (tests/window/CMakeLists.txt says why).
+  set_tests_properties(fuzz.run.${t} PROPERTIES LABELS fuzz TIMEOUT ${limit}
+                                                COST ${GIMBAL_FUZZ_SECONDS})
   add_test(NAME fuzz.regressions.${t}
            COMMAND ${CMAKE_COMMAND} ${common} -DSECONDS=0 -P ${fuzz_dir}/run_fuzz.cmake)
   set_tests_properties(fuzz.regressions.${t} PROPERTIES LABELS fuzz-replay TIMEOUT 300)
