@@ -46,11 +46,7 @@ Mods mods_from_glfw(int m) {
   return mods;
 }
 
-InputQueue::InputQueue(GLFWwindow* window)
-    : window_(window), pointer_([this](const glm::dvec2& at) -> std::optional<glm::dvec2> {
-        if (!view_map_) return std::nullopt;
-        return view_map_(at.x, at.y);
-      }) {
+InputQueue::InputQueue(GLFWwindow* window) : window_(window) {
   glfwSetWindowUserPointer(window, this);
   glfwSetKeyCallback(window, on_key);
   glfwSetMouseButtonCallback(window, on_button);

@@ -3,8 +3,6 @@
 #pragma once
 
 #include <bitset>
-#include <functional>
-#include <optional>
 #include <vector>
 
 #include "app/verbs/keymap.h"
@@ -30,8 +28,7 @@ class InputQueue {
 
   // Window coordinates (the cursor's) to view units of the 3D view it grabs (GrabView), or
   // none where nothing is grabbed.
-  using ViewMap = std::function<std::optional<glm::dvec2>(double x, double y)>;
-  void set_view_map(ViewMap m) { view_map_ = std::move(m); }
+  void set_view_map(PointerMap::ViewMap m) { pointer_.set_view_map(std::move(m)); }
 
   // The commands since the last call, in the order they happened.
   std::vector<Input> take();
@@ -49,8 +46,7 @@ class InputQueue {
   GLFWwindow* window_;
   std::vector<Input> queue_;
   bool redraw_ = true;
-  ViewMap view_map_;
-  PointerMap pointer_;  // the buttons and the cursor -> drag, hover, orbit (uses view_map_)
+  PointerMap pointer_;  // the buttons and the cursor -> drag, hover, orbit
   std::bitset<static_cast<size_t>(Key::Count)> down_;  // keys whose press this window saw
 };
 

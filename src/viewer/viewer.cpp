@@ -90,7 +90,7 @@ class Viewer {
     if (!o.script.empty())
       script_watch_ = std::make_unique<FileWatch>(o.script, [] { glfwPostEmptyEvent(); });
     script_path_ = o.script;
-    input_.set_view_map([this](double x, double y) { return view_point(x, y); });
+    input_.set_view_map([this](const glm::dvec2& at) { return view_point(at.x, at.y); });
   }
 
   void run() {

@@ -10,7 +10,7 @@ void PointerMap::press(Button b, bool shift, const glm::dvec2& at, std::vector<C
     orbiting_ = true;
     return;
   }
-  if (b != Button::Left || grabbing_) return;
+  if (b != Button::Left || grabbing_ || !view_map_) return;
   if (const auto p = view_map_(at)) {
     grabbing_ = true;
     out.push_back(grab_command(GrabStep::Press, *p));
@@ -34,6 +34,7 @@ void PointerMap::move(const glm::dvec2& at, std::vector<Command>& out) {
     out.push_back(drag_command(d.x, d.y));
     return;
   }
+  if (!view_map_) return;
   const auto p = view_map_(at);
   // Off the grabbable view nothing is lit; a drag that leaves it goes on from its last point.
   if (!p) {

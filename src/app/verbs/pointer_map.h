@@ -23,7 +23,9 @@ class PointerMap {
   using ViewMap = std::function<std::optional<glm::dvec2>(const glm::dvec2& at)>;
   enum class Button { Left, Right, Other };
 
+  PointerMap() = default;
   explicit PointerMap(ViewMap m) : view_map_(std::move(m)) {}
+  void set_view_map(ViewMap m) { view_map_ = std::move(m); }
 
   // Each appends the commands the event makes to `out`.
   void press(Button b, bool shift, const glm::dvec2& at, std::vector<Command>& out);
