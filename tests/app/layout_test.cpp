@@ -159,6 +159,32 @@ void check(const Case& c, int w, int h, const Overlay& overlay, int& checked) {
     ++checked;
   }
   check_texts(l, frames, where);
+  // No label on the aircraft: off the disc its core projects to, in each view that draws it.
+  for (const FrameData& f : frames) {
+    const bool craft = std::any_of(f.placed.begin(), f.placed.end(), [](const NamedRect& i) {
+      return i.name.size() >= 8 && i.name.compare(i.name.size() - 8, 8, "aircraft") == 0;
+    });
+    if (!craft) continue;
+    const Rect c = sphere_rect(f.view, f.proj, f.width, f.height, glm::vec3(0.0f), kAircraftCore);
+    const glm::vec2 centre(0.5f * (c.l + c.r), 0.5f * (c.t + c.b));
+    const float radius = 0.5f * std::min(c.width(), c.height());
+    for (const NamedRect& label : f.placed) {
+      if (label.name.find("label ") == std::string::npos) continue;
+      const Rect r = Rect::of(label.rect);
+      const glm::vec2 near = glm::clamp(centre, glm::vec2(r.l, r.t), glm::vec2(r.r, r.b));
+      EXPECT_GE(glm::length(near - centre), radius - 0.5f)
+          << where << ": " << label.name << " " << rect_text(label.rect) << " on the aircraft";
+    }
+  }
+  // No two drawn lines of text on one another (a HUD's lines touch, edge to edge: not a meeting).
+  for (size_t i = 0; i < l.texts.size(); ++i)
+    for (size_t j = i + 1; j < l.texts.size(); ++j) {
+      const Rect a = Rect::of(l.texts[i].rect).inset(0.5f),
+                 b = Rect::of(l.texts[j].rect).inset(0.5f);
+      EXPECT_FALSE(a.meets(b)) << where << ": '" << l.texts[i].text << "' "
+                               << rect_text(l.texts[i].rect) << " on '" << l.texts[j].text << "' "
+                               << rect_text(l.texts[j].rect);
+    }
   // Every text line at least 3% of the window's height.
   const float min_line = 0.03f * static_cast<float>(h);
   for (const FrameData& f : frames) {
@@ -294,6 +320,39 @@ TEST(Layout, LargestFreeRectangleAvoidsEveryPanel) {
   EXPECT_FLOAT_EQ(free.r, 100);
   EXPECT_FLOAT_EQ(free.b, 80);
   EXPECT_TRUE(largest_free(area, {{0, 0, 100, 100}}).empty());
+}
+
+}  // namespace
+}  // namespace gd
+
+namespace gd {
+namespace {
+
+// At lock the lost direction's letter would sit on the canopy (scene 1): it moves off the
+// aircraft, and a thin line in its colour leads back to the arrow's tip it names.
+TEST(Layout, ALabelMovedOffTheAircraftHasALeaderToItsPoint) {
+  DemoState s;
+  run_script(parse_script("euler 60 -90 60\n", "lock", Mode::Euler), s, nullptr);
+  const FrameData f = build_frames(s, *hud_font(), 1920, 1080)[0];
+  const auto lost = std::find_if(f.labels.begin(), f.labels.end(),
+                                 [](const Label& l) { return l.text == "lost"; });
+  ASSERT_NE(lost, f.labels.end());
+  ASSERT_TRUE(lost->shown);
+  glm::vec2 tip;
+  ASSERT_TRUE(to_pixels(f.proj * f.view, f.width, f.height, lost->world, tip));
+  EXPECT_GT(glm::length(lost->at - tip), 0.5f * hud_font()->metrics(lost->size_px).line_height)
+      << "not moved";
+  const auto leader = std::find_if(f.strokes.begin(), f.strokes.end(), [&](const Stroke& k) {
+    return k.points.size() == 2 && glm::length(k.points[0] - tip) < 3.0f;
+  });
+  ASSERT_NE(leader, f.strokes.end()) << "no line leads back to the tip";
+  EXPECT_EQ(glm::vec3(leader->color), glm::vec3(lost->color));
+  // It ends at the label's box, not inside it.
+  const glm::vec4 b = label_box(*lost, *hud_font());
+  const Rect r{lost->at.x - b.x, lost->at.y - b.y, lost->at.x + b.z, lost->at.y + b.w};
+  const glm::vec2 end = leader->points[1];
+  EXPECT_FALSE(end.x > r.l + 1 && end.x < r.r - 1 && end.y > r.t + 1 && end.y < r.b - 1);
+  EXPECT_LT(glm::length(glm::clamp(end, glm::vec2(r.l, r.t), glm::vec2(r.r, r.b)) - end), 3.0f);
 }
 
 }  // namespace

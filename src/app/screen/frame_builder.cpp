@@ -1,6 +1,7 @@
 #include "app/screen/frame_builder.h"
 
 #include <algorithm>
+#include <optional>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -21,6 +22,8 @@ constexpr float kSplitHudScale = 0.62f;
 constexpr float kSidePanelShare = 0.37f;  // the converter and vector panels' widest share
 // The smallest room, as a share of a view's shorter side, that the stage is drawn in.
 constexpr float kLeastStage = 0.25f;
+// The narrowest column, as a share of the window's width, the status lines are wrapped into.
+constexpr float kStatusLeast = 0.3f;
 
 TextSizes text_sizes(const DemoState& s, const FontFace& font, int height) {
   const float em = hud_em_px(height, s.hud_scale), min = min_text_em(font, height);
@@ -30,15 +33,18 @@ TextSizes text_sizes(const DemoState& s, const FontFace& font, int height) {
 
 Rect rect_of(const HudBlock& b) { return Rect::of(b.rect); }
 
-// A block at em `size`, made smaller (down to `min`) until its panel fits `max_w` x `max_h`.
-template <typename Make>
-HudBlock fitted(const FontFace& font, float size, float min, float max_w, float max_h, int vw,
-                int vh, Make make) {
+// A panel at most `max_w` x `max_h`.
+auto within(float max_w, float max_h) {
+  return [=](const Rect& r) { return r.width() <= max_w && r.height() <= max_h; };
+}
+
+// A block at em `size`, made smaller (down to `min`) until its panel `fits`.
+template <typename Fits, typename Make>
+HudBlock fitted(const FontFace& font, float size, float min, Fits fits, int vw, int vh, Make make) {
   for (;;) {
     HudBlock b = make(size);
     place_block(b, font, vw, vh);
-    const Rect r = rect_of(b);
-    if ((r.width() <= max_w && r.height() <= max_h) || size <= min) return b;
+    if (fits(rect_of(b)) || size <= min) return b;
     size = std::max(min, size * 0.92f);
   }
 }
@@ -49,13 +55,15 @@ HudBlock main_block(const DemoState& s, Mode shown, bool compact, const FontFace
                     const TextSizes& t, int vw, int vh, float bottom_reserve) {
   const float share = s.mode == Mode::Split ? kSplitHudShare : kHudShare;
   const float max_w = share * static_cast<float>(vw);
-  const float max_h = static_cast<float>(vh) - bottom_reserve;
+  const float max_bottom = static_cast<float>(vh) - bottom_reserve;
   const float size = s.mode == Mode::Split ? std::max(t.min, t.main * kSplitHudScale) : t.main;
-  HudBlock b = fitted(font, size, t.min, max_w, max_h, vw, vh,
+  // Its bottom, not its height: the panel starts a margin below the view's top.
+  const auto fits = [&](const Rect& r) { return r.width() <= max_w && r.b <= max_bottom; };
+  HudBlock b = fitted(font, size, t.min, fits, vw, vh,
                       [&](float em) { return hud_main(s, shown, em, compact); });
-  // Where even the smallest full panel is taller than the room above the panels at the bottom
-  // (a plot and a caption), the compact one.
-  if (!compact && rect_of(b).height() > max_h)
+  // Where even the smallest full panel reaches into the panels at the bottom (a plot and a
+  // caption), the compact one.
+  if (!compact && rect_of(b).b > max_bottom)
     return main_block(s, shown, true, font, t, vw, vh, bottom_reserve);
   return b;
 }
@@ -107,7 +115,7 @@ HudBlock help_block(const Overlay& overlay, const FontFace& font, const TextSize
   HudBlock b;
   for (HelpForm form :
        {HelpForm::Stacked, HelpForm::TwoColumns, HelpForm::Short, HelpForm::Numbers}) {
-    b = fitted(font, t.help, t.min, max_w, max_h, w, h,
+    b = fitted(font, t.help, t.min, within(max_w, max_h), w, h,
                [&](float em) { return hud_help(overlay.scenes, em, form); });
     if (rect_of(b).height() <= max_h && rect_of(b).width() <= max_w) break;
   }
@@ -127,7 +135,7 @@ HudBlock status_block(const Overlay& overlay, const FontFace& font, const TextSi
                       int h, float left) {
   const TextMetrics m = font.metrics(t.status);
   const float room = std::max(static_cast<float>(w) - left - 2 * m.margin - 2 * m.pad,
-                              0.3f * static_cast<float>(w));
+                              kStatusLeast * static_cast<float>(w));
   HudBlock b = hud_status(overlay.status, m, room);
   place_block(b, font, w, h);
   return b;
@@ -182,7 +190,7 @@ std::vector<HudBlock> side_panels(const DemoState& s, const FontFace& font, cons
   std::vector<HudBlock> out;
   float column_x = 0.0f;
   for (const Make& m : makes) {
-    HudBlock b = fitted(font, largest, t.min, max_w, end - edge - margin, w, h,
+    HudBlock b = fitted(font, largest, t.min, within(max_w, end - edge - margin), w, h,
                         [&](float em) { return made(m, em); });
     if (b.lines.empty()) continue;
     b = place(b, column_x, edge);
@@ -241,13 +249,23 @@ FrameData build_view(const DemoState& s, Mode shown, const FontFace& font, const
 
 // The plot: a strip across the window above the caption; the views keep the room above.
 // Returns the room the bottom panels now take.
+// `left` > 0: the strip starts there (right of a HUD too tall to end above it).
 float add_plot(FrameData& over, const DemoState& s, const FontFace& font, const TextSizes& t,
-               int width, int height, float bottom_reserve) {
+               int width, int height, float bottom_reserve, float left = 0.0f) {
   if (!plot_shown(s)) return bottom_reserve;
   const float margin = font.metrics(t.min).margin;
   // Its text grows with the HUD's only to half again the legible minimum: the stage keeps room.
-  const PlotPanel p = plot_panel(s, font, std::min(t.help, 1.5f * t.min), t.min, width, height,
-                                 margin, static_cast<float>(height) - bottom_reserve);
+  PlotPanel p =
+      plot_panel(s, font, std::min(t.help, 1.5f * t.min), t.min, width - static_cast<int>(left),
+                 height, margin, static_cast<float>(height) - bottom_reserve);
+  if (left > 0.0f) {
+    const glm::vec4 dx(left, 0.0f, left, 0.0f);
+    p.rect += dx;
+    for (Fill& f : p.fills) f.rect += dx;
+    for (Stroke& k : p.strokes)
+      for (glm::vec2& q : k.points) q.x += left;
+    for (HudBlock& b : p.text) b.rect += dx;
+  }
   over.panels.push_back({"plot", p.rect});
   over.fills.insert(over.fills.end(), p.fills.begin(), p.fills.end());
   over.strokes.insert(over.strokes.end(), p.strokes.begin(), p.strokes.end());
@@ -302,6 +320,16 @@ Window window_panels(const DemoState& s, const FontFace& font, const Overlay& ov
   return w;
 }
 
+// Whether `r` meets a panel of the view or of the window, or leaves the window.
+bool meets_panel(const Window& w, const FrameData& f, const Rect& r) {
+  const Rect window{0, 0, static_cast<float>(w.width), static_cast<float>(w.height)};
+  if (!r.inside(window)) return true;
+  for (const auto* list : {&f.panels, &w.over.panels})
+    for (const NamedRect& p : *list)
+      if (r.meets(Rect::of(p.rect))) return true;
+  return false;
+}
+
 // One view: the status line and the side panels go right of the HUD (or the help), so the view
 // (and its HUD) is placed first without them. A status line that meets nothing placed leaves the
 // stage where it was (a message appearing must not move the aircraft); otherwise, and for the
@@ -309,6 +337,28 @@ Window window_panels(const DemoState& s, const FontFace& font, const Overlay& ov
 FrameData single_view(Window& w) {
   FrameData f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0),
                            w.bottom_reserve, "");
+  // A HUD still too tall for the room above the plot at its smallest (a large HUD size, with a
+  // caption): the plot starts right of it instead, and the view is placed again.
+  const auto panel = [](const FrameData& in, const std::string& name) {
+    const auto it = std::find_if(in.panels.begin(), in.panels.end(),
+                                 [&](const NamedRect& p) { return p.name == name; });
+    return it == in.panels.end() ? std::optional<Rect>() : Rect::of(it->rect);
+  };
+  const std::optional<Rect> hud = panel(f, "hud"), plot = panel(w.over, "plot");
+  if (hud && plot && hud->meets(*plot)) {
+    const auto is_plot = [](const auto& x) { return x.name == "plot"; };
+    w.over.panels.erase(std::remove_if(w.over.panels.begin(), w.over.panels.end(), is_plot),
+                        w.over.panels.end());
+    w.over.hud.erase(std::remove_if(w.over.hud.begin(), w.over.hud.end(),
+                                    [](const HudBlock& b) { return b.layout_name == "plot"; }),
+                     w.over.hud.end());
+    w.over.fills.clear();  // the plot's own: no other window-wide panel has fills or strokes
+    w.over.strokes.clear();
+    const float caption_band = static_cast<float>(w.height) - plot->b;
+    add_plot(w.over, w.s, w.font, w.t, w.width, w.height, caption_band, hud->r);
+    f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0), w.bottom_reserve,
+                   "");
+  }
   if (!w.overlay.status.empty() || w.s.forms || w.s.vector) {
     float left = 0.0f;
     for (const NamedRect& p : f.panels) left = std::max(left, p.rect.z);
@@ -317,10 +367,23 @@ FrameData single_view(Window& w) {
     float top = 0.0f;
     bool reframe = w.s.forms || w.s.vector;
     if (!w.overlay.status.empty()) {
-      add_panel(w.over, status_block(w.overlay, w.font, w.t, w.width, w.height, left), "status");
-      const Rect status = Rect::of(w.over.panels.back().rect).inset(-w.margin);
-      top = w.over.panels.back().rect.w;
-      for (const NamedRect& p : f.placed) reframe |= status.meets(Rect::of(p.rect));
+      // Right of the HUD (or the help); where that leaves too narrow a column, below it; where
+      // that meets a panel too, the status waits until there is room (the help closes, -).
+      HudBlock b = status_block(w.overlay, w.font, w.t, w.width, w.height, left);
+      if (meets_panel(w, f, rect_of(b))) {
+        b = status_block(w.overlay, w.font, w.t, w.width, w.height, 0.0f);
+        b.anchor = Anchor::TopLeft;
+        for (const auto* list : {&f.panels, &w.over.panels})
+          for (const NamedRect& p : *list)
+            if (p.name == "hud" || p.name == "help") b.offset.y = std::max(b.offset.y, p.rect.w);
+        place_block(b, w.font, w.width, w.height);
+      }
+      if (!meets_panel(w, f, rect_of(b))) {
+        add_panel(w.over, b, "status");
+        const Rect status = Rect::of(w.over.panels.back().rect).inset(-w.margin);
+        if (b.anchor == Anchor::TopRight) top = w.over.panels.back().rect.w;
+        for (const NamedRect& p : f.placed) reframe |= status.meets(Rect::of(p.rect));
+      }
     }
     w.add_side_panels(left, top, false);
     if (reframe)
@@ -330,7 +393,8 @@ FrameData single_view(Window& w) {
   for (const HudBlock& b : w.over.hud) f.hud.push_back(b);
   for (const NamedRect& p : w.over.panels) f.panels.push_back(p);
   f.fills = std::move(w.over.fills);  // the plot's (the view draws none of its own)
-  f.strokes = std::move(w.over.strokes);
+  // The plot's strokes after the view's own (the lines leading to moved labels).
+  f.strokes.insert(f.strokes.end(), w.over.strokes.begin(), w.over.strokes.end());
   add_text_items(f, w.font, "view");
   return f;
 }
@@ -359,8 +423,14 @@ std::vector<FrameData> split_views(Window& w) {
   } halves[] = {{Mode::Euler, 0, left_w}, {Mode::Quaternion, right_x, w.width - right_x}};
   for (const auto& h : halves) {
     const std::string name = mode_name(h.mode);
+    // The half's HUD ends above the status and side panels at the bottom of its column.
+    float reserve = w.bottom_reserve;
+    for (const NamedRect& p : w.over.panels)
+      if (p.name != "plot" && p.name != "caption" && p.rect.x < static_cast<float>(h.x + h.w) &&
+          p.rect.z > static_cast<float>(h.x))
+        reserve = std::max(reserve, static_cast<float>(w.height) - p.rect.y + w.margin);
     frames.push_back(build_view(w.s, h.mode, w.font, w.t, h.x, h.w, w.height,
-                                w.shared(static_cast<float>(h.x)), w.bottom_reserve, name + ": "));
+                                w.shared(static_cast<float>(h.x)), reserve, name + ": "));
     frames.back().panels.insert(
         frames.back().panels.begin(),
         {"view " + name, {0, 0, static_cast<float>(h.w), static_cast<float>(w.height)}});

@@ -15,6 +15,9 @@ namespace gd {
 constexpr float kStageRadius = 1.46f;
 // A ghost (the aircraft at 1.1 times a largest extent of 1) lies within this radius of its place.
 constexpr float kGhostRadius = 0.96f;
+// Labels keep off the disc this sphere projects to: half the aircraft's largest extent of 1.1,
+// and a little more, holds its body (only corners of its box reach out to kGhostRadius).
+constexpr float kAircraftCore = 0.6f;
 // World axes run out to this distance, with their letters just beyond.
 constexpr float kWorldAxisLength = 1.7f;
 constexpr float kWorldLabelAt = 1.78f;

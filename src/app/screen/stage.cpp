@@ -1,5 +1,8 @@
 #include "app/screen/stage.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/screen/hud.h"
@@ -57,14 +60,106 @@ Rect ring_rect(const FrameData& f, const DemoState& s, int k) {
   return r.inset(-tube);
 }
 
+Rect box_at(const glm::vec2& at, const glm::vec4& box) {
+  return {at.x - box.x, at.y - box.y, at.x + box.z, at.y + box.w};
+}
+
+// A disc on screen that labels keep off: the aircraft's.
+struct Disc {
+  glm::vec2 centre{0.0f};
+  float radius = 0.0f;
+  bool meets(const Rect& r) const {
+    const glm::vec2 near = glm::clamp(centre, glm::vec2(r.l, r.t), glm::vec2(r.r, r.b));
+    return glm::length(near - centre) < radius;
+  }
+};
+
+// Where a label goes: at its point where that is clear of the labels placed before it (and, when
+// `of_aircraft`, of the aircraft); else moved away from the stage's centre (or turned up to 90
+// degrees from that) by the least distance, in quarter lines, that clears them and stays in the
+// free rectangle, with a thin line leading back to its point when it moved more than half a
+// line. False where nothing clears.
+bool place_clear(Label& l, const glm::vec4& box, const glm::vec2& centre, const Rect& free,
+                 const Disc* aircraft, std::vector<Rect>& taken, std::vector<Stroke>& leaders) {
+  const auto clear = [&](const Rect& r) {
+    if (aircraft && aircraft->meets(r)) return false;
+    return std::none_of(taken.begin(), taken.end(),
+                        [&](const Rect& t) { return r.inset(0.5f).meets(t.inset(0.5f)); });
+  };
+  const glm::vec2 anchor = l.at;
+  if (const Rect r = box_at(anchor, box); clear(r)) {
+    taken.push_back(r);
+    return true;
+  }
+  const float line = box.y + box.w;
+  glm::vec2 out = anchor - centre;
+  out = glm::length(out) > 1.0f ? glm::normalize(out) : glm::vec2(0.0f, -1.0f);
+  const auto turned = [&](float deg) {
+    const float a = glm::radians(deg), c = std::cos(a), s = std::sin(a);
+    return glm::vec2(c * out.x - s * out.y, s * out.x + c * out.y);
+  };
+  // Far enough to leave the aircraft's disc from its centre, and two lines more.
+  const float reach = 2.0f * (aircraft ? aircraft->radius : 0.0f) + 2.0f * line;
+  const int steps = static_cast<int>(std::ceil(reach / (0.25f * line)));
+  for (int k = 1; k <= steps; ++k) {
+    const float d = 0.25f * line * static_cast<float>(k);
+    for (float deg : {0.0f, 30.0f, -30.0f, 60.0f, -60.0f, 90.0f, -90.0f}) {
+      const glm::vec2 at = anchor + d * turned(deg);
+      const Rect r = box_at(at, box);
+      if (!r.inside(free) || !clear(r)) continue;
+      l.at = at;
+      taken.push_back(r);
+      if (d > 0.5f * line) {
+        // From the point to the box's nearest edge, a little short of both.
+        const glm::vec2 edge = glm::clamp(anchor, glm::vec2(r.l, r.t), glm::vec2(r.r, r.b));
+        const glm::vec2 dir = glm::normalize(edge - anchor);
+        if (glm::length(edge - anchor) > 6.0f)
+          leaders.push_back({{anchor + 2.0f * dir, edge - 2.0f * dir},
+                             glm::vec4(glm::vec3(l.color), 0.8f),
+                             std::max(1.5f, 0.06f * line)});
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
 // The labels' places on screen, and every item's rectangle.
 class Placer {
  public:
   Placer(FrameData& f, const std::string& prefix) : f_(f), prefix_(prefix) {}
-  void labels(const FontFace& font) {
+  void labels(const FontFace& font, const Rect& free, float min_em, bool complex_plane) {
     const glm::mat4 vp = f_.proj * f_.view;
-    for (Label& l : f_.labels) {
+    glm::vec2 centre(0.5f * static_cast<float>(f_.width), 0.5f * static_cast<float>(f_.height));
+    to_pixels(vp, f_.width, f_.height, glm::vec3(0.0f), centre);
+    std::vector<Rect> taken;
+    // The aircraft at the origin (none in the complex plane): the disc its core projects to.
+    Disc aircraft;
+    if (!complex_plane) {
+      const Rect r = bounds(glm::vec3(0.0f), kAircraftCore);
+      aircraft = {{0.5f * (r.l + r.r), 0.5f * (r.t + r.b)}, 0.5f * std::min(r.width(), r.height())};
+    }
+    // The last added first: a scene's own labels (v, a ghost's, an angle, the lost direction, a
+    // ring's letter) keep their places; the world axes' letters, added first, give way.
+    for (auto it = f_.labels.rbegin(); it != f_.labels.rend(); ++it) {
+      Label& l = *it;
       l.shown = to_pixels(vp, f_.width, f_.height, l.world, l.at);
+      if (!l.shown) continue;
+      // Clear of the labels and the aircraft; else so at the legible minimum size (a large HUD
+      // on a small stage); else a world axis's letter is left out, and any other label is placed
+      // clear of the labels alone.
+      const glm::vec2 at = l.at;
+      const Disc* craft = aircraft.radius > 0.0f ? &aircraft : nullptr;
+      if (place_clear(l, label_box(l, font), centre, free, craft, taken, f_.strokes)) continue;
+      const float size = l.size_px;
+      l.size_px = min_em;
+      if (place_clear(l, label_box(l, font), centre, free, craft, taken, f_.strokes)) continue;
+      l.size_px = size;
+      l.at = at;
+      l.shown = !l.text.empty() && l.text.front() != '+' &&
+                place_clear(l, label_box(l, font), centre, free, nullptr, taken, f_.strokes);
+    }
+    for (const Label& l : f_.labels) {
       if (!l.shown) continue;
       const glm::vec4 box = label_box(l, font);
       f_.placed.push_back({prefix_ + "label " + l.text,
@@ -90,9 +185,9 @@ class Placer {
 };
 
 void place_items(FrameData& f, const DemoState& s, Mode shown, const FontFace& font,
-                 const std::string& prefix) {
+                 const Rect& free, float min_em, const std::string& prefix) {
   Placer p(f, prefix);
-  p.labels(font);
+  p.labels(font, free, min_em, shown == Mode::Complex);
   if (shown == Mode::Complex) {
     p.sphere("complex plane", glm::vec3(0.0f), complex_plane_radius(s.z));
     // |z| = 1, in the plane of Re (x) and Im (y): the circle the lecture's unit numbers lie on.
@@ -181,7 +276,7 @@ void add_stage(FrameData& f, const DemoState& s, Mode shown, const FontFace& fon
     if (fits) break;
   }
   f.view = camera_view(camera, camera.distance);
-  place_items(f, s, shown, font, prefix);
+  place_items(f, s, shown, font, free, min_em, prefix);
 }
 
 }  // namespace gd
