@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <map>
+#include <set>
 
 #include "app/scenes/lecture_scenes.h"
 #include "app/scenes/script.h"
@@ -353,6 +355,43 @@ TEST(Layout, ALabelMovedOffTheAircraftHasALeaderToItsPoint) {
   const glm::vec2 end = leader->points[1];
   EXPECT_FALSE(end.x > r.l + 1 && end.x < r.r - 1 && end.y > r.t + 1 && end.y < r.b - 1);
   EXPECT_LT(glm::length(glm::clamp(end, glm::vec2(r.l, r.t), glm::vec2(r.r, r.b)) - end), 3.0f);
+}
+
+}  // namespace
+}  // namespace gd
+
+namespace gd {
+namespace {
+
+// Item 4 of the layout: the main HUD's text keeps one size through a scene at each window size,
+// whatever the mode (its size is set by the widest line any mode has). Not yet where a plot
+// appears: the panel still shrinks to end above it (scenes 6 and 10), so steps with a plot are
+// left out here.
+TEST(Layout, TheHudKeepsOneSizeThroughASceneWhateverTheMode) {
+  const Overlay overlay;
+  std::map<std::string, std::set<float>> sizes;
+  size_t widest = 0;
+  for (const Case& c : all_cases(1.0f)) {
+    const size_t at = c.name.rfind(c.name.find(" step ") != std::string::npos ? " step " : " ");
+    const std::string scene = c.name.substr(0, at);
+    for (const auto& size : kSizes)
+      for (const FrameData& f : build_frames(c.state, *hud_font(), size.w, size.h, overlay))
+        for (const HudBlock& b : f.hud) {
+          if (b.layout_name != "hud") continue;
+          for (const HudLine& l : b.lines)
+            widest = std::max(widest, static_cast<size_t>(std::count_if(
+                                          l.text.begin(), l.text.end(),
+                                          [](char ch) { return (ch & 0xC0) != 0x80; })));
+          if (!plot_shown(c.state))
+            sizes[scene + " at " + std::to_string(size.w) + "x" + std::to_string(size.h)].insert(
+                b.size_px);
+        }
+  }
+  EXPECT_LE(widest, kHudWidestLine);
+  EXPECT_GT(sizes.size(), 100u);
+  for (const auto& [where, v] : sizes)
+    EXPECT_EQ(v.size(), 1u) << where << ": " << v.size() << " sizes, " << *v.begin() << " to "
+                            << *v.rbegin();
 }
 
 }  // namespace

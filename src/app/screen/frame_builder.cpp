@@ -56,7 +56,18 @@ HudBlock main_block(const DemoState& s, Mode shown, bool compact, const FontFace
   const float share = s.mode == Mode::Split ? kSplitHudShare : kHudShare;
   const float max_w = share * static_cast<float>(vw);
   const float max_bottom = static_cast<float>(vh) - bottom_reserve;
-  const float size = s.mode == Mode::Split ? std::max(t.min, t.main * kSplitHudScale) : t.main;
+  float size = s.mode == Mode::Split ? std::max(t.min, t.main * kSplitHudScale) : t.main;
+  if (s.mode != Mode::Split) {
+    // The size at which the widest line any mode's panel has fits, whatever this one holds: the
+    // text keeps its size when the mode changes (a 4:3 screen would otherwise fit each mode's
+    // lines at a size of their own).
+    const std::string widest(kHudWidestLine, 'M');
+    for (;;) {
+      const TextMetrics m = font.metrics(size);
+      if (m.measure(widest) + 2 * m.pad <= max_w || size <= t.min) break;
+      size = std::max(t.min, size * 0.92f);
+    }
+  }
   // Its bottom, not its height: the panel starts a margin below the view's top.
   const auto fits = [&](const Rect& r) { return r.width() <= max_w && r.b <= max_bottom; };
   HudBlock b = fitted(font, size, t.min, fits, vw, vh,

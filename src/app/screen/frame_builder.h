@@ -2,6 +2,7 @@
 // (quaternion and matrix modes), world axes, a ground grid, the HUD. Pure math, no GL.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,11 @@ namespace gd {
 FrameData build_frame(const DemoState& s, const FontFace& font, int width, int height);
 
 // What the viewer adds that is not part of the state.
+// The most characters a line of the main HUD panel holds, in any mode ("  axis (-0.43, -0.88,
+// -0.21) 134.8°"): the panel's text size is the one at which such a line fits, so that it stays
+// when the mode changes. The layout test checks every panel's lines against it.
+constexpr size_t kHudWidestLine = 35;
+
 struct Overlay {
   std::vector<std::string> scenes;  // lecture scene titles for the help overlay, keys 1, 2, ...
   std::vector<std::string> status;  // top right: the scene and step, then a passing message
