@@ -14,6 +14,7 @@ add_custom_command(OUTPUT ${shader_cpp}
 add_library(gimbal_render STATIC
   font.cpp
   gpu_mesh.cpp
+  line_quads.cpp
   mesh_pass.cpp
   mesh_programs.cpp
   renderer.cpp

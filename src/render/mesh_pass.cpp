@@ -2,6 +2,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "render/line_quads.h"
 #include "render/shapes.h"
 
 namespace gd {
@@ -159,6 +160,10 @@ void MeshPass::begin(const FrameData& frame, bool translucent, bool unlit) {
 void MeshPass::draw_lines(const FrameData& frame) {
   if (frame.lines.empty()) return;
   begin(frame, false, true);
+  if (const float px = line_width_px(frame.height); px > 1.0f) {
+    draw_wide_lines(frame, px);
+    return;
+  }
   line_data_.clear();
   for (const LineVertex& v : frame.lines)
     line_data_.insert(line_data_.end(), {v.position.x, v.position.y, v.position.z, 0, 1, 0});
@@ -180,6 +185,42 @@ void MeshPass::draw_lines(const FrameData& frame) {
     first = end;
   }
   glBindVertexArray(0);
+}
+
+// Core GL draws lines one pixel wide: wider ones are quads, made on screen and drawn with a
+// view-projection of identity, one draw per run of one colour as in draw_lines.
+void MeshPass::draw_wide_lines(const FrameData& frame, float px) {
+  const glm::mat4 vp = frame.proj * frame.view;
+  line_data_.clear();
+  std::vector<std::pair<size_t, glm::vec4>> runs;  // first vertex of each colour's run
+  const std::size_t n = frame.lines.size() / 2 * 2;
+  for (std::size_t i = 0; i < n; i += 2) {
+    const std::vector<LineVertex> segment(frame.lines.begin() + static_cast<long>(i),
+                                          frame.lines.begin() + static_cast<long>(i) + 2);
+    const std::vector<glm::vec3> quad = line_quads(segment, vp, frame.width, frame.height, px);
+    if (quad.empty()) continue;
+    const glm::vec4& c = frame.lines[i].color;
+    if (runs.empty() || runs.back().second != c) runs.push_back({line_data_.size() / 6, c});
+    for (const glm::vec3& q : quad) line_data_.insert(line_data_.end(), {q.x, q.y, q.z, 0, 1, 0});
+  }
+  if (line_data_.empty()) return;
+  glBindVertexArray(line_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, line_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(line_data_.size() * sizeof(float)),
+               line_data_.data(), GL_STREAM_DRAW);
+  MeshProgram& p = use(MeshLayout{});
+  const glm::mat4 id(1.0f);
+  glUniformMatrix4fv(p.view_proj, 1, GL_FALSE, glm::value_ptr(id));
+  glUniformMatrix4fv(p.model, 1, GL_FALSE, glm::value_ptr(id));
+  const std::size_t vertices = line_data_.size() / 6;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const std::size_t first = runs[r].first,
+                      end = r + 1 < runs.size() ? runs[r + 1].first : vertices;
+    glUniform4fv(p.color, 1, glm::value_ptr(runs[r].second));
+    glDrawArrays(GL_TRIANGLES, static_cast<GLint>(first), static_cast<GLsizei>(end - first));
+  }
+  glBindVertexArray(0);
+  p.frame = 0;  // its view-projection is the identity now: the next use sets the frame's again
 }
 
 // Each trail is one tube, meshed in world space and drawn in one call (a rod and a ball a

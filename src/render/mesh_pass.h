@@ -41,6 +41,7 @@ class MeshPass {
   void set_culling(bool on, GLenum front);
   void draw_item(const DrawItem& item, bool translucent);
   void draw_tubes(const FrameData& frame, bool translucent);
+  void draw_wide_lines(const FrameData& frame, float px);
 
   MeshPrograms programs_;
   std::vector<MeshBuffer> buffers_;  // [0]: the shapes, by MeshId - 1; then the model's layouts

@@ -174,3 +174,34 @@ TEST_F(RenderGL, TextAtlasesStayFewWhateverSizesAreDrawn) {
 
 }  // namespace
 }  // namespace gd
+
+namespace gd {
+namespace {
+
+// A vertical line through the middle of a 64 px wide frame `height` rows tall: how many pixels
+// of its middle row it covers.
+int line_pixels_across(int height) {
+  Offscreen target(64, height);
+  Renderer renderer(Model{}, hud_font());
+  FrameData f;
+  f.width = 64;
+  f.height = height;
+  f.view = glm::lookAt(glm::vec3(0.013f, 0, 3), glm::vec3(0.013f, 0, 0), glm::vec3(0, 1, 0));
+  f.proj = glm::perspective(glm::radians(40.0f), 64.0f / static_cast<float>(height), 0.1f, 20.0f);
+  f.lines = {{{0, -0.5f, 0}, glm::vec4(1)}, {{0, 0.5f, 0}, glm::vec4(1)}};
+  target.bind();
+  renderer.draw(f);
+  gl_check("drawing a line");
+  const std::vector<std::uint8_t> rgba = target.read_rgba();
+  const std::vector<std::uint8_t> row(rgba.begin() + (height / 2) * 64 * 4,
+                                      rgba.begin() + (height / 2 + 1) * 64 * 4);
+  return drawn(row);
+}
+
+TEST_F(RenderGL, LinesAreOnePixelUpToFullHdAndTwoAtFourK) {
+  EXPECT_EQ(line_pixels_across(1080), 1);
+  EXPECT_EQ(line_pixels_across(2160), 2);
+}
+
+}  // namespace
+}  // namespace gd
