@@ -74,8 +74,8 @@ struct Disc {
   }
 };
 
-// Where a label goes: at its point where that is clear of the labels placed before it (and, when
-// `of_aircraft`, of the aircraft); else moved away from the stage's centre (or turned up to 90
+// Where a label goes: at its point where that is clear of the labels placed before it (and of
+// the `aircraft` disc, where given); else moved away from the stage's centre (or turned up to 90
 // degrees from that) by the least distance, in quarter lines, that clears them and stays in the
 // free rectangle, with a thin line leading back to its point when it moved more than half a
 // line. False where nothing clears.
@@ -161,9 +161,7 @@ class Placer {
     }
     for (const Label& l : f_.labels) {
       if (!l.shown) continue;
-      const glm::vec4 box = label_box(l, font);
-      f_.placed.push_back({prefix_ + "label " + l.text,
-                           {l.at.x - box.x, l.at.y - box.y, l.at.x + box.z, l.at.y + box.w}});
+      add("label " + l.text, box_at(l.at, label_box(l, font)));
     }
   }
   Rect bounds(const glm::vec3& c, float r) const {
