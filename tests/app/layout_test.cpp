@@ -363,11 +363,12 @@ TEST(Layout, ALabelMovedOffTheAircraftHasALeaderToItsPoint) {
 namespace gd {
 namespace {
 
-// Item 4 of the layout: the main HUD's text keeps one size through a scene at each window size,
-// whatever the mode (its size is set by the widest line any mode has). Not yet where a plot
-// appears: the panel still shrinks to end above it (scenes 6 and 10), so steps with a plot are
-// left out here.
-TEST(Layout, TheHudKeepsOneSizeThroughASceneWhateverTheMode) {
+// Each text role keeps one size through a scene at each window size, whatever the mode: the
+// main HUD (its size is set by the widest line any mode has), the split halves' HUDs, captions,
+// plots, the status, help, converter and vector panels. Not yet the main HUD where a plot
+// appears: it still shrinks to end above it (scenes 6 and 10), so for the main HUD steps with a
+// plot are left out here.
+TEST(Layout, EachTextRoleKeepsOneSizeThroughASceneWhateverTheMode) {
   const Overlay overlay;
   std::map<std::string, std::set<float>> sizes;
   size_t widest = 0;
@@ -377,14 +378,17 @@ TEST(Layout, TheHudKeepsOneSizeThroughASceneWhateverTheMode) {
     for (const auto& size : kSizes)
       for (const FrameData& f : build_frames(c.state, *hud_font(), size.w, size.h, overlay))
         for (const HudBlock& b : f.hud) {
-          if (b.layout_name != "hud") continue;
+          const std::string role = scene + " at " + std::to_string(size.w) + "x" +
+                                   std::to_string(size.h) + " " + b.layout_name;
+          if (b.layout_name != "hud") {  // caption, plot, status, help, forms, vector, split HUDs
+            sizes[role].insert(b.size_px);
+            continue;
+          }
           for (const HudLine& l : b.lines)
             widest = std::max(widest, static_cast<size_t>(std::count_if(
                                           l.text.begin(), l.text.end(),
                                           [](char ch) { return (ch & 0xC0) != 0x80; })));
-          if (!plot_shown(c.state))
-            sizes[scene + " at " + std::to_string(size.w) + "x" + std::to_string(size.h)].insert(
-                b.size_px);
+          if (!plot_shown(c.state)) sizes[role].insert(b.size_px);
         }
   }
   EXPECT_LE(widest, kHudWidestLine);
