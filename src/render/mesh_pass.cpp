@@ -194,11 +194,11 @@ void MeshPass::draw_wide_lines(const FrameData& frame, float px) {
   line_data_.clear();
   std::vector<std::pair<size_t, glm::vec4>> runs;  // first vertex of each colour's run
   const std::size_t n = frame.lines.size() / 2 * 2;
+  glm::vec3 quad[6];
   for (std::size_t i = 0; i < n; i += 2) {
-    const std::vector<LineVertex> segment(frame.lines.begin() + static_cast<long>(i),
-                                          frame.lines.begin() + static_cast<long>(i) + 2);
-    const std::vector<glm::vec3> quad = line_quads(segment, vp, frame.width, frame.height, px);
-    if (quad.empty()) continue;
+    if (!segment_quad(frame.lines[i].position, frame.lines[i + 1].position, vp, frame.width,
+                      frame.height, px, quad))
+      continue;
     const glm::vec4& c = frame.lines[i].color;
     if (runs.empty() || runs.back().second != c) runs.push_back({line_data_.size() / 6, c});
     for (const glm::vec3& q : quad) line_data_.insert(line_data_.end(), {q.x, q.y, q.z, 0, 1, 0});

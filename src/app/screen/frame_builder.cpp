@@ -61,12 +61,15 @@ HudBlock main_block(const DemoState& s, Mode shown, bool compact, const FontFace
     // The size at which the widest line any mode's panel has fits, whatever this one holds: the
     // text keeps its size when the mode changes (a 4:3 screen would otherwise fit each mode's
     // lines at a size of their own).
-    const std::string widest(kHudWidestLine, 'M');
-    for (;;) {
-      const TextMetrics m = font.metrics(size);
-      if (m.measure(widest) + 2 * m.pad <= max_w || size <= t.min) break;
-      size = std::max(t.min, size * 0.92f);
-    }
+    const auto widest = [](float em) {
+      HudBlock b;
+      b.size_px = em;
+      b.lines.push_back({std::string(kHudWidestLine, 'M')});
+      return b;
+    };
+    size = fitted(
+               font, size, t.min, [&](const Rect& r) { return r.width() <= max_w; }, vw, vh, widest)
+               .size_px;
   }
   // Its bottom, not its height: the panel starts a margin below the view's top.
   const auto fits = [&](const Rect& r) { return r.width() <= max_w && r.b <= max_bottom; };

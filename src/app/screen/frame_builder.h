@@ -16,12 +16,12 @@ namespace gd {
 // placed, the stage framed into the room they leave. `font` measures the HUD.
 FrameData build_frame(const DemoState& s, const FontFace& font, int width, int height);
 
-// What the viewer adds that is not part of the state.
 // The most characters a line of the main HUD panel holds, in any mode ("  axis (-0.43, -0.88,
 // -0.21) 134.8°"): the panel's text size is the one at which such a line fits, so that it stays
 // when the mode changes. The layout test checks every panel's lines against it.
 constexpr size_t kHudWidestLine = 35;
 
+// What the viewer adds that is not part of the state.
 struct Overlay {
   std::vector<std::string> scenes;  // lecture scene titles for the help overlay, keys 1, 2, ...
   std::vector<std::string> status;  // top right: the scene and step, then a passing message

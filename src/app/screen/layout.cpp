@@ -146,6 +146,10 @@ glm::vec4 label_box(const Label& l, const FontFace& font) {
   return {w * 0.5f, m.ascent - base, w * 0.5f + 2.0f, m.line_height - m.ascent + base + 2.0f};
 }
 
+Rect box_at(const glm::vec2& at, const glm::vec4& box) {
+  return {at.x - box.x, at.y - box.y, at.x + box.z, at.y + box.w};
+}
+
 void add_text_items(FrameData& f, const FontFace& font, const std::string& view) {
   for (const HudBlock& b : f.hud) {
     const TextMetrics m = font.metrics(b.size_px);
@@ -162,9 +166,8 @@ void add_text_items(FrameData& f, const FontFace& font, const std::string& view)
   }
   for (const Label& l : f.labels) {
     if (!l.shown || l.text.empty()) continue;
-    const glm::vec4 box = label_box(l, font);
-    f.texts.push_back(
-        {view, l.text, {l.at.x - box.x, l.at.y - box.y, l.at.x + box.z, l.at.y + box.w}});
+    const Rect r = box_at(l.at, label_box(l, font));
+    f.texts.push_back({view, l.text, {r.l, r.t, r.r, r.b}});
   }
 }
 

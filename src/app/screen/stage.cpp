@@ -60,10 +60,6 @@ Rect ring_rect(const FrameData& f, const DemoState& s, int k) {
   return r.inset(-tube);
 }
 
-Rect box_at(const glm::vec2& at, const glm::vec4& box) {
-  return {at.x - box.x, at.y - box.y, at.x + box.z, at.y + box.w};
-}
-
 // A disc on screen that labels keep off: the aircraft's.
 struct Disc {
   glm::vec2 centre{0.0f};
@@ -139,6 +135,7 @@ class Placer {
       const Rect r = bounds(glm::vec3(0.0f), kAircraftCore);
       aircraft = {{0.5f * (r.l + r.r), 0.5f * (r.t + r.b)}, 0.5f * std::min(r.width(), r.height())};
     }
+    const Disc* craft = complex_plane ? nullptr : &aircraft;
     // The last added first: a scene's own labels (v, a ghost's, an angle, the lost direction, a
     // ring's letter) keep their places; the world axes' letters, added first, give way.
     for (auto it = f_.labels.rbegin(); it != f_.labels.rend(); ++it) {
@@ -149,7 +146,6 @@ class Placer {
       // on a small stage); else a world axis's letter is left out, and any other label is placed
       // clear of the labels alone.
       const glm::vec2 at = l.at;
-      const Disc* craft = aircraft.radius > 0.0f ? &aircraft : nullptr;
       if (place_clear(l, label_box(l, font), centre, free, craft, taken, f_.strokes)) continue;
       const float size = l.size_px;
       l.size_px = min_em;
