@@ -330,31 +330,55 @@ TEST(Layout, LargestFreeRectangleAvoidsEveryPanel) {
 namespace gd {
 namespace {
 
-// At lock the lost direction's letter would sit on the canopy (scene 1): it moves off the
-// aircraft, and a thin line in its colour leads back to the arrow's tip it names.
-TEST(Layout, ALabelMovedOffTheAircraftHasALeaderToItsPoint) {
-  DemoState s;
-  run_script(parse_script("euler 60 -90 60\n", "lock", Mode::Euler), s, nullptr);
-  const FrameData f = build_frames(s, *hud_font(), 1920, 1080)[0];
-  const auto lost = std::find_if(f.labels.begin(), f.labels.end(),
-                                 [](const Label& l) { return l.text == "lost"; });
-  ASSERT_NE(lost, f.labels.end());
-  ASSERT_TRUE(lost->shown);
-  glm::vec2 tip;
-  ASSERT_TRUE(to_pixels(f.proj * f.view, f.width, f.height, lost->world, tip));
-  EXPECT_GT(glm::length(lost->at - tip), 0.5f * hud_font()->metrics(lost->size_px).line_height)
-      << "not moved";
-  const auto leader = std::find_if(f.strokes.begin(), f.strokes.end(), [&](const Stroke& k) {
-    return k.points.size() == 2 && glm::length(k.points[0] - tip) < 3.0f;
-  });
-  ASSERT_NE(leader, f.strokes.end()) << "no line leads back to the tip";
-  EXPECT_EQ(glm::vec3(leader->color), glm::vec3(lost->color));
-  // It ends at the label's box, not inside it.
-  const glm::vec4 b = label_box(*lost, *hud_font());
-  const Rect r{lost->at.x - b.x, lost->at.y - b.y, lost->at.x + b.z, lost->at.y + b.w};
-  const glm::vec2 end = leader->points[1];
-  EXPECT_FALSE(end.x > r.l + 1 && end.x < r.r - 1 && end.y > r.t + 1 && end.y < r.b - 1);
-  EXPECT_LT(glm::length(glm::clamp(end, glm::vec2(r.l, r.t), glm::vec2(r.r, r.b)) - end), 3.0f);
+// A label moved off its point (at lock, the lost direction's letter would sit on the canopy;
+// scene 1's lock step at 4K; the side view's axes): where its box ends a line's height or more
+// from its point, a thin line in its colour leads back to the point; closer, there is none (a
+// short stub reads as a mark beside the letters, "_y", "-+Y"). Both happen in these frames.
+TEST(Layout, ALabelMovedOffItsPointHasALeaderWhereItEndsALineAway) {
+  std::vector<std::pair<std::string, DemoState>> states;
+  DemoState lock;
+  run_script(parse_script("euler 60 -90 60\n", "lock", Mode::Euler), lock, nullptr);
+  states.push_back({"lock", lock});
+  for (const Case& c : all_cases(1.0f))
+    if (c.name.find("01-gimbal-lock.txt step 5") != std::string::npos ||
+        c.name.find("view_side_caption.txt end") != std::string::npos)
+      states.push_back({c.name, c.state});
+  ASSERT_EQ(states.size(), 3u);
+  int with = 0, without = 0;
+  for (const auto& [name, s] : states)
+    for (const auto& [w, h] : {std::pair{640, 480}, {1024, 768}, {1920, 1080}, {3840, 2160}}) {
+      SCOPED_TRACE(name + " at " + std::to_string(w) + "x" + std::to_string(h));
+      const FrameData f = build_frames(s, *hud_font(), w, h)[0];
+      for (const Label& l : f.labels) {
+        glm::vec2 point;
+        if (!l.shown || !to_pixels(f.proj * f.view, f.width, f.height, l.world, point)) continue;
+        const glm::vec4 b = label_box(l, *hud_font());
+        const float line = b.y + b.w;  // the box's height: a line of the label's text
+        if (glm::length(l.at - point) <= 0.5f * line) continue;  // not moved
+        const Rect r{l.at.x - b.x, l.at.y - b.y, l.at.x + b.z, l.at.y + b.w};
+        const float gap =
+            glm::length(glm::clamp(point, glm::vec2(r.l, r.t), glm::vec2(r.r, r.b)) - point);
+        const auto leader = std::find_if(f.strokes.begin(), f.strokes.end(), [&](const Stroke& k) {
+          return k.points.size() == 2 && glm::length(k.points[0] - point) < 3.0f &&
+                 glm::vec3(k.color) == glm::vec3(l.color);
+        });
+        if (gap < line) {
+          EXPECT_EQ(leader, f.strokes.end()) << l.text << ": a stub, " << gap << " px";
+          ++without;
+          continue;
+        }
+        ++with;
+        ASSERT_NE(leader, f.strokes.end()) << l.text << ": no line back, " << gap << " px away";
+        // It ends at the label's box, not inside it.
+        const glm::vec2 end = leader->points[1];
+        EXPECT_FALSE(end.x > r.l + 1 && end.x < r.r - 1 && end.y > r.t + 1 && end.y < r.b - 1);
+        EXPECT_LT(glm::length(glm::clamp(end, glm::vec2(r.l, r.t), glm::vec2(r.r, r.b)) - end),
+                  3.0f);
+      }
+    }
+  EXPECT_GT(with, 0);
+  EXPECT_GT(without, 0);
+  std::printf("[ figures  ] %d moved labels with a leader, %d without\n", with, without);
 }
 
 }  // namespace
@@ -365,9 +389,8 @@ namespace {
 
 // Each text role keeps one size through a scene at each window size, whatever the mode: the
 // main HUD (its size is set by the widest line any mode has), the split halves' HUDs, captions,
-// plots, the status, help, converter and vector panels. Not yet the main HUD where a plot
-// appears: it still shrinks to end above it (scenes 6 and 10), so for the main HUD steps with a
-// plot are left out here.
+// plots, the status, help, converter and vector panels. Steps with a plot too (scenes 6 and 10):
+// the main HUD keeps its size and the plot starts right of it where they would meet.
 TEST(Layout, EachTextRoleKeepsOneSizeThroughASceneWhateverTheMode) {
   const Overlay overlay;
   std::map<std::string, std::set<float>> sizes;
@@ -388,7 +411,7 @@ TEST(Layout, EachTextRoleKeepsOneSizeThroughASceneWhateverTheMode) {
             widest = std::max(widest, static_cast<size_t>(std::count_if(
                                           l.text.begin(), l.text.end(),
                                           [](char ch) { return (ch & 0xC0) != 0x80; })));
-          if (!plot_shown(c.state)) sizes[role].insert(b.size_px);
+          sizes[role].insert(b.size_px);
         }
   }
   EXPECT_LE(widest, kHudWidestLine);

@@ -364,7 +364,10 @@ TEST(PlotPanel, IsAPanelOfTheLayoutAboveTheCaption) {
   }
   ASSERT_GT(plot.z, plot.x);
   EXPECT_LE(plot.w, caption.y);
-  EXPECT_LE(hud.w, plot.y);
+  // The HUD keeps its size: it ends above the plot, or the plot starts right of it.
+  EXPECT_TRUE(hud.w <= plot.y || hud.z <= plot.x)
+      << "hud " << hud.x << " " << hud.y << " " << hud.z << " " << hud.w << ", plot " << plot.x
+      << " " << plot.y << " " << plot.z << " " << plot.w;
   EXPECT_FALSE(f[0].strokes.empty());
   s.help = true;  // the help overlay is modal: no plot under it
   const std::vector<FrameData> with_help = build_frames(s, *hud_font(), 1280, 720);

@@ -16,8 +16,10 @@ namespace gd {
 
 namespace {
 
-// The main HUD panel's widest share of its view before its text shrinks (then goes compact).
-constexpr float kHudShare = 0.45f, kSplitHudShare = 0.62f;
+// The main HUD panel's widest share of its view before its text shrinks (then goes compact). A
+// HUD made bigger (+) may take more, up to kHudShareMost: on a 4:3 screen the default size
+// already fills 45% with the widest line, and + must still enlarge the text.
+constexpr float kHudShare = 0.45f, kHudShareMost = 0.6f, kSplitHudShare = 0.62f;
 constexpr float kSplitHudScale = 0.62f;
 constexpr float kSidePanelShare = 0.37f;  // the converter and vector panels' widest share
 // The smallest room, as a share of a view's shorter side, that the stage is drawn in.
@@ -38,22 +40,43 @@ auto within(float max_w, float max_h) {
   return [=](const Rect& r) { return r.width() <= max_w && r.height() <= max_h; };
 }
 
-// A block at em `size`, made smaller (down to `min`) until its panel `fits`.
+// A block at em `size`, or where its panel does not fit so, at the largest whole-pixel size down
+// to `min` at which it `fits` (at `min` whatever the room). The largest, not the first of a
+// series of steps down: a bigger `size` (+) never gives smaller text.
 template <typename Fits, typename Make>
 HudBlock fitted(const FontFace& font, float size, float min, Fits fits, int vw, int vh, Make make) {
-  for (;;) {
-    HudBlock b = make(size);
+  const auto at = [&](float em) {
+    HudBlock b = make(em);
     place_block(b, font, vw, vh);
-    if (fits(rect_of(b)) || size <= min) return b;
-    size = std::max(min, size * 0.92f);
+    return b;
+  };
+  HudBlock b = at(size);
+  if (fits(rect_of(b)) || size <= min) return b;
+  // Fits at lo (or lo is min), not at hi.
+  float lo = min, hi = size;
+  HudBlock best = at(min);
+  if (!fits(rect_of(best))) return best;
+  while (std::floor(hi) - std::ceil(lo) >= 1.0f) {
+    const float mid = std::floor(0.5f * (lo + hi));
+    if (mid <= lo) break;
+    HudBlock m = at(mid);
+    if (fits(rect_of(m))) {
+      lo = mid;
+      best = std::move(m);
+    } else {
+      hi = mid;
+    }
   }
+  return best;
 }
 
 // The main HUD panel of one view, full or compact as asked, at a size that fits its share of the
 // view (its text shrinks down to the legible minimum).
 HudBlock main_block(const DemoState& s, Mode shown, bool compact, const FontFace& font,
                     const TextSizes& t, int vw, int vh, float bottom_reserve) {
-  const float share = s.mode == Mode::Split ? kSplitHudShare : kHudShare;
+  const float share = s.mode == Mode::Split
+                          ? kSplitHudShare
+                          : std::min(kHudShareMost, kHudShare * std::max(1.0f, s.hud_scale));
   const float max_w = share * static_cast<float>(vw);
   const float max_bottom = static_cast<float>(vh) - bottom_reserve;
   float size = s.mode == Mode::Split ? std::max(t.min, t.main * kSplitHudScale) : t.main;
@@ -299,8 +322,9 @@ struct Window {
   int width, height;
   TextSizes t;
   float margin;
-  float bottom_reserve;  // the caption's band at the bottom (the HUD stays above it)
-  FrameData over;        // the window-wide panels
+  float bottom_reserve;   // the bottom panels' band: the caption's and a plot's
+  float caption_reserve;  // the caption's band alone: the single view's HUD ends above it
+  FrameData over;         // the window-wide panels
 
   std::vector<Rect> shared(float dx) const {
     std::vector<Rect> r;
@@ -317,7 +341,7 @@ struct Window {
 
 Window window_panels(const DemoState& s, const FontFace& font, const Overlay& overlay, int width,
                      int height) {
-  Window w{s, font, overlay, width, height, text_sizes(s, font, height), 0.0f, 0.0f, {}};
+  Window w{s, font, overlay, width, height, text_sizes(s, font, height), 0.0f, 0.0f, 0.0f, {}};
   w.margin = font.metrics(w.t.min).margin;
   w.over.width = width;
   w.over.height = height;
@@ -330,6 +354,7 @@ Window window_panels(const DemoState& s, const FontFace& font, const Overlay& ov
     add_panel(w.over, c, "caption");
   }
   if (s.help) add_panel(w.over, help_block(overlay, font, w.t, width, height), "help");
+  w.caption_reserve = w.bottom_reserve;
   w.bottom_reserve = add_plot(w.over, s, font, w.t, width, height, w.bottom_reserve);
   return w;
 }
@@ -349,17 +374,21 @@ bool meets_panel(const Window& w, const FrameData& f, const Rect& r) {
 // stage where it was (a message appearing must not move the aircraft); otherwise, and for the
 // side panels, the view is placed again around them.
 FrameData single_view(Window& w) {
+  // The HUD keeps its size when a plot appears (one text size through a scene): it is fitted
+  // above the caption alone, and a plot it reaches into starts right of it instead, and the view
+  // is placed again.
   FrameData f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0),
-                           w.bottom_reserve, "");
-  // A HUD still too tall for the room above the plot at its smallest (a large HUD size, with a
-  // caption): the plot starts right of it instead, and the view is placed again.
+                           w.caption_reserve, "");
   const auto panel = [](const FrameData& in, const std::string& name) {
     const auto it = std::find_if(in.panels.begin(), in.panels.end(),
                                  [&](const NamedRect& p) { return p.name == name; });
     return it == in.panels.end() ? std::optional<Rect>() : Rect::of(it->rect);
   };
-  const std::optional<Rect> hud = panel(f, "hud"), plot = panel(w.over, "plot");
-  if (hud && plot && hud->meets(*plot)) {
+  // Twice at most: the view placed again may choose the other (full or compact) HUD, which can
+  // reach the moved plot too.
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::optional<Rect> hud = panel(f, "hud"), plot = panel(w.over, "plot");
+    if (!hud || !plot || !hud->meets(*plot)) break;
     const auto is_plot = [](const auto& x) { return x.name == "plot"; };
     w.over.panels.erase(std::remove_if(w.over.panels.begin(), w.over.panels.end(), is_plot),
                         w.over.panels.end());
@@ -370,7 +399,7 @@ FrameData single_view(Window& w) {
     w.over.strokes.clear();
     const float caption_band = static_cast<float>(w.height) - plot->b;
     add_plot(w.over, w.s, w.font, w.t, w.width, w.height, caption_band, hud->r);
-    f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0), w.bottom_reserve,
+    f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0), w.caption_reserve,
                    "");
   }
   if (!w.overlay.status.empty() || w.s.forms || w.s.vector) {
@@ -402,7 +431,7 @@ FrameData single_view(Window& w) {
     w.add_side_panels(left, top, false);
     if (reframe)
       f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0),
-                     w.bottom_reserve, "");
+                     w.caption_reserve, "");
   }
   for (const HudBlock& b : w.over.hud) f.hud.push_back(b);
   for (const NamedRect& p : w.over.panels) f.panels.push_back(p);

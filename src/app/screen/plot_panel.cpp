@@ -112,18 +112,42 @@ std::string number(double v) {
 // Where the parts of the panel go, at one text size.
 struct Geometry {
   TextMetrics m;
-  int rows = 1;         // title and legend in one row, or two
+  int rows = 1;         // text rows above the chart: the title's, and the legend's below it
   float width = 2.0f;   // of the chart's lines
   float sample = 0.0f;  // a legend entry's line sample
   Rect panel, area;
+  std::vector<glm::vec2> entries;  // each legend entry's (x from the title's start, row)
 };
 
-float legend_width(const Geometry& g, const std::vector<Series>& series, bool band) {
-  const float gap = std::round(0.4f * g.m.em), space = g.m.em;
-  float w = 0.0f;
-  for (const Series& l : series) w += g.sample + gap + g.m.measure(l.label) + space;
-  if (band) w += g.m.em + gap + g.m.measure("near lock") + space;
-  return w - space;
+// A legend entry's width: the series' line sample and label, or the band's square and label.
+std::vector<float> entry_widths(const Geometry& g, const std::vector<Series>& series, bool band) {
+  const float gap = std::round(0.4f * g.m.em);
+  std::vector<float> w;
+  for (const Series& l : series) w.push_back(g.sample + gap + g.m.measure(l.label));
+  if (band) w.push_back(g.m.em + gap + g.m.measure("near lock"));
+  return w;
+}
+
+// The legend beside the title where all of it fits there, else in rows below it, each entry
+// on the row it still fits on (a narrow plot wraps its legend rather than shrinking its text).
+// Sets g.entries and g.rows.
+void flow_legend(Geometry& g, const std::vector<float>& widths, float title_w, float room) {
+  const float space = g.m.em;
+  float all = 0.0f;
+  for (float w : widths) all += w + space;
+  g.entries.clear();
+  float x = title_w + 1.5f * g.m.em;
+  int row = 0;
+  if (x + all - space > room) x = room + 1.0f;  // the first entry starts the second row
+  for (float w : widths) {
+    if (x > 0.0f && x + w > room) {
+      ++row;
+      x = 0.0f;
+    }
+    g.entries.push_back({x, static_cast<float>(row)});
+    x += w + space;
+  }
+  g.rows = row + 1;
 }
 
 // The text rows, the half lines above and below the chart (its top and bottom labels), the
@@ -152,10 +176,10 @@ Geometry geometry(const DemoState& s, const FontFace& font, float em, float min_
        size = std::max(min_em, std::floor(size * 0.92f))) {
     g.m = font.metrics(size);
     g.sample = std::max(2.0f * g.m.em, 12.0f * g.width);
-    const float legend = legend_width(g, series, has_band(s)), room = inner - 2 * g.m.pad;
-    const float title_w = g.m.measure(title);
-    g.rows = title_w + 1.5f * g.m.em + legend <= room ? 1 : 2;
-    const bool fits = std::max(title_w, legend) <= room;
+    const std::vector<float> widths = entry_widths(g, series, has_band(s));
+    const float room = inner - 2 * g.m.pad, title_w = g.m.measure(title);
+    flow_legend(g, widths, title_w, room);
+    const bool fits = std::max(title_w, *std::max_element(widths.begin(), widths.end())) <= room;
     const float text = text_height(g.m, g.rows);
     float h = std::min(chart, most - text);
     if ((fits && h >= 2.5f * g.m.line_height) || size <= min_em) {
@@ -192,23 +216,24 @@ void add_legend(PlotPanel& p, const Geometry& g, const DemoState& s,
                 const std::vector<Series>& series) {
   const TextMetrics& m = g.m;
   const float gap = std::round(0.4f * m.em);
-  const std::string title = title_of(s);
-  float x = g.panel.l + m.pad, y = g.panel.t + m.pad;
-  p.text.push_back(text_at(m, x, y, title, palette::kText));
-  if (g.rows == 1) x += m.measure(title) + 1.5f * m.em;
-  else y += m.line_height;
-  const float mid = y + 0.5f * m.line_height;
-  for (const Series& l : series) {
-    p.strokes.push_back(line({{x, mid}, {x + g.sample, mid}}, l.colour, g.width, l.dash * g.width));
-    x += g.sample + gap;
-    p.text.push_back(text_at(m, x, y, l.label, l.colour));
-    x += m.measure(l.label) + m.em;
+  const float x0 = g.panel.l + m.pad, y0 = g.panel.t + m.pad;
+  p.text.push_back(text_at(m, x0, y0, title_of(s), palette::kText));
+  const auto at = [&](size_t i) {
+    return glm::vec2(x0 + g.entries[i].x, y0 + g.entries[i].y * m.line_height);
+  };
+  for (size_t i = 0; i < series.size(); ++i) {
+    const Series& l = series[i];
+    const glm::vec2 q = at(i);
+    const float mid = q.y + 0.5f * m.line_height;
+    p.strokes.push_back(
+        line({{q.x, mid}, {q.x + g.sample, mid}}, l.colour, g.width, l.dash * g.width));
+    p.text.push_back(text_at(m, q.x + g.sample + gap, q.y, l.label, l.colour));
   }
   if (!has_band(s)) return;
+  const glm::vec2 q = at(series.size());
   p.fills.push_back(
-      {{x, y + 0.15f * m.line_height, x + m.em, y + 0.85f * m.line_height}, kBandColour});
-  x += m.em + gap;
-  p.text.push_back(text_at(m, x, y, "near lock", palette::kLock));
+      {{q.x, q.y + 0.15f * m.line_height, q.x + m.em, q.y + 0.85f * m.line_height}, kBandColour});
+  p.text.push_back(text_at(m, q.x + m.em + gap, q.y, "near lock", palette::kLock));
 }
 
 struct Chart {

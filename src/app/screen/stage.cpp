@@ -73,8 +73,8 @@ struct Disc {
 // Where a label goes: at its point where that is clear of the labels placed before it (and of
 // the `aircraft` disc, where given); else moved away from the stage's centre (or turned up to 90
 // degrees from that) by the least distance, in quarter lines, that clears them and stays in the
-// free rectangle, with a thin line leading back to its point when it moved more than half a
-// line. False where nothing clears.
+// free rectangle, with a thin line leading back to its point when its box ends a line's height
+// or more from it. False where nothing clears.
 bool place_clear(Label& l, const glm::vec4& box, const glm::vec2& centre, const Rect& free,
                  const Disc* aircraft, std::vector<Rect>& taken, std::vector<Stroke>& leaders) {
   const auto clear = [&](const Rect& r) {
@@ -105,14 +105,15 @@ bool place_clear(Label& l, const glm::vec4& box, const glm::vec2& centre, const 
       if (!r.inside(free) || !clear(r)) continue;
       l.at = at;
       taken.push_back(r);
-      if (d > 0.5f * line) {
-        // From the point to the box's nearest edge, a little short of both.
-        const glm::vec2 edge = glm::clamp(anchor, glm::vec2(r.l, r.t), glm::vec2(r.r, r.b));
+      // From the point to the box's nearest edge, a little short of both. A line shorter than
+      // a line of text is high would read as a mark beside the letters ("_y", "-+Y"): a label
+      // that close still reads as its point's.
+      const glm::vec2 edge = glm::clamp(anchor, glm::vec2(r.l, r.t), glm::vec2(r.r, r.b));
+      if (glm::length(edge - anchor) >= line) {
         const glm::vec2 dir = glm::normalize(edge - anchor);
-        if (glm::length(edge - anchor) > 6.0f)
-          leaders.push_back({{anchor + 2.0f * dir, edge - 2.0f * dir},
-                             glm::vec4(glm::vec3(l.color), 0.8f),
-                             std::max(1.5f, 0.06f * line)});
+        leaders.push_back({{anchor + 2.0f * dir, edge - 2.0f * dir},
+                           glm::vec4(glm::vec3(l.color), 0.8f),
+                           std::max(1.5f, 0.06f * line)});
       }
       return true;
     }
