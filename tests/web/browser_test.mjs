@@ -218,16 +218,16 @@ for (const [key, code] of Object.entries(keyCode)) {
   if (d) fail(`key ${key} (${row[2]}): differs from the desktop at ${d}`);
   else ok(`key ${key}: ${row[2]}`);
 }
-// PgDn: the next step of a scene.
+// PgDn: the next step of a scene (scene 6's step 3 is a 0.2 s spin on from step 2).
 {
-  const text = readFileSync(path.join(scenesDir, scenes[0]), 'utf8');
+  const text = readFileSync(path.join(scenesDir, scenes[5]), 'utf8');
   await page.evaluate(() => window.gimbal.hold(false));
-  await page.evaluate(() => window.gimbal.open(1, 1));
+  await page.evaluate(() => window.gimbal.open(6, 2));
   await page.keyboard.press('PageDown');
-  // The scene plays on to its step 2 in time; the address says when it is there.
-  await page.waitForFunction(() => location.hash === '#scene=1&step=2', { timeout: 20000 });
-  const d = differ(await state(), nativeState(upToStep(text, 2)));
-  if (d) fail(`PgDn: scene 1 step 2 differs at ${d}`);
+  // The scene plays on to its step 3 in time; the address says when it is there.
+  await page.waitForFunction(() => location.hash === '#scene=6&step=3', { timeout: 20000 });
+  const d = differ(await state(), nativeState(upToStep(text, 3)));
+  if (d) fail(`PgDn: scene 6 step 3 differs at ${d}`);
   else ok('PgDn goes to the next step');
 }
 
@@ -340,16 +340,17 @@ for (const [key, code] of Object.entries(keyCode)) {
 // 5. A deep link opens its step, and the address follows the steps.
 {
   const text = readFileSync(path.join(scenesDir, scenes[5]), 'utf8');
-  await open('#scene=6&step=3');
-  let d = differ(await state(), nativeState(upToStep(text, 3)));
-  if (d) fail(`#scene=6&step=3: differs at ${d}`);
+  // Step 2, whose next step is a 0.2 s spin on.
+  await open('#scene=6&step=2');
+  let d = differ(await state(), nativeState(upToStep(text, 2)));
+  if (d) fail(`#scene=6&step=2: differs at ${d}`);
   await page.focus('#canvas');
   await page.keyboard.press('PageDown');
-  await page.waitForFunction(() => location.hash === '#scene=6&step=4', { timeout: 20000 })
+  await page.waitForFunction(() => location.hash === '#scene=6&step=3', { timeout: 20000 })
     .catch(() => {});
   const hash = await page.evaluate(() => location.hash);
-  if (hash !== '#scene=6&step=4') fail(`after PgDn the address is ${hash}, not #scene=6&step=4`);
-  if (!d && hash === '#scene=6&step=4') ok('#scene=6&step=3 opens its step; PgDn makes it step=4');
+  if (hash !== '#scene=6&step=3') fail(`after PgDn the address is ${hash}, not #scene=6&step=3`);
+  if (!d && hash === '#scene=6&step=3') ok('#scene=6&step=2 opens its step; PgDn makes it step=3');
   await open('#mode=split&order=ZXY');
   const s = await state();
   if (s.mode !== 'split' || s.order !== 'ZXY') fail(`#mode=split&order=ZXY gave ${s.mode} ${s.order}`);

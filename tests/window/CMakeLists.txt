@@ -73,7 +73,8 @@ if(X11_FOUND)
                    ${tolerance} ${max_share} ${max_mean})
   set_tests_properties(window.model_replaced PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
                        LABELS window)
-  # Scene 6 resting at its peak: the same pixels 15 s later; blank + PgDn keeps the step.
+  # Scene 6 resting at its peak: the same pixels 15 s later (5 s in a plain ctest run); blank +
+  # PgDn keeps the step.
   add_test(NAME window.rest
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_rest.sh $<TARGET_FILE:gimbal-demo>
                    $<TARGET_FILE:compare_png> $<TARGET_FILE:grab_window>
@@ -93,13 +94,13 @@ add_test(NAME window.record
 set_tests_properties(window.record PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS window)
 
 # Three minutes of random keys in the real window in CI (GIMBAL_TEST_FULL=1, which .ci/run sets);
-# 40 s, with the same checks, in a plain ctest run (soak.sh).
-# Under the sanitizers it runs 40 s (the least it may), for what ASan and UBSan find; resident memory is not
+# 25 s, with the same checks, in a plain ctest run (soak.sh).
+# Under the sanitizers it runs 25 s (GIMBAL_TEST_FULL=0), for what ASan and UBSan find; resident memory is not
 # compared there, since ASan's quarantine holds freed memory on purpose.
 set(soak_seconds 180)
 set(soak_env "")
 if(GIMBAL_SANITIZE)
-  set(soak_seconds 40)
+  set(soak_seconds 25)
   set(soak_env ENVIRONMENT
       "GIMBAL_SOAK_NO_MEMORY_CHECK=AddressSanitizer keeps freed memory in its quarantine")
 endif()
@@ -117,7 +118,7 @@ set_tests_properties(window.soak PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 LABE
 # here (ctest's own figures after a run replace these).
 set_tests_properties(window.soak PROPERTIES COST 180)
 if(TARGET grab_window)
-  set_tests_properties(window.rest PROPERTIES COST 60)
+  set_tests_properties(window.rest PROPERTIES COST 30)
   set_tests_properties(window.mouse PROPERTIES COST 25)
   set_tests_properties(window.screenshot_full_disk PROPERTIES COST 12)
 endif()

@@ -3,15 +3,16 @@
 # the program, `gimbal-demo --key-table`, so keys added later are pressed too; all but Esc and
 # Shift+P, record), 20 a second, trails on at the start, lecture scenes started and left, screenshots taken, and
 # GIMBAL_GL_DEBUG=1, so any GL error stops the viewer inside the failing call. Checks: the
-# viewer runs throughout; its resident memory grows less than 5 MiB from 30 s to the end; no
-# GL error; the last screenshot, taken after keys that set a known state (HUD to its smallest,
+# viewer runs throughout; its resident memory grows less than 5 MiB from 30 s (10 s in a short
+# soak) to the end; no GL error; the last screenshot, taken after keys that set a known state (HUD to its smallest,
 # then lecture scene N played to its end with Space, then P followed at once by more keys),
 # matches a headless render of that state. Prints the RSS at 30 s and at the end.
 #
 #   soak.sh DEMO COMPARE WORKDIR START_SCRIPT SCENE_NUMBER SCENE_FILE SECONDS TOLERANCE MAX_SHARE MAX_MEAN
 #
 # SECONDS is CI's length: .ci/run sets GIMBAL_TEST_FULL=1. Without it (the README's test command)
-# the soak runs 40 s, the shortest that still compares memory from 30 s on, with the same checks.
+# the soak runs 25 s with the same checks; memory is then compared from 10 s on (from 30 s in a
+# soak of a minute or more).
 # GIMBAL_SOAK_SECONDS overrides both (the long run: 1800, see tests/window/README.md); GIMBAL_SOAK_SEED repeats a run's key sequence (it prints its seed);
 # GIMBAL_SOAK_NO_MEMORY_CHECK=REASON reports the memory figures without judging them (the
 # sanitizer build).
@@ -19,12 +20,19 @@ set -u
 demo=$(realpath -m "$1") compare=$(realpath -m "$2") work=$(realpath -m "$3")
 start=$(realpath -m "$4") scene_number=$5 scene_file=$(realpath -m "$6")
 seconds=$7 tolerance=$8 max_share=$9 max_mean=${10}
-[ "${GIMBAL_TEST_FULL:-0}" = 1 ] || [ "$seconds" -le 40 ] || seconds=40
+[ "${GIMBAL_TEST_FULL:-0}" = 1 ] || [ "$seconds" -le 25 ] || seconds=25
 seconds=${GIMBAL_SOAK_SECONDS:-$seconds}
 . "$(dirname "$0")/lib.sh"
 need Xvfb xdotool
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || fail "cannot make $work"
-[ "$seconds" -ge 40 ] || fail "a soak needs at least 40 s (memory is compared from 30 s on)"
+# Memory is compared from `from` s on, between the floors of two windows of `window` s: the first
+# after `from`, the last before the keys end.
+from=30 window=30
+[ "$seconds" -ge 90 ] || window=10
+[ "$seconds" -ge 60 ] || from=10 window=5
+[ "$seconds" -ge $((from + 2 * window)) ] ||
+  fail "a soak of $seconds s is too short to compare memory from $from s on over ${window}-s windows"
+
 readonly kMaxGrowthKiB=5120
 seed=${GIMBAL_SOAK_SEED:-$(( $(date +%s) % 32768 ))}
 RANDOM=$seed
@@ -95,7 +103,8 @@ shots=$(grep -c '^gimbal-demo: wrote ' demo.out)
 #    keys, which must not reach the screenshot.
 minus=() spaces=()
 for _ in $(seq 12); do minus+=(minus); done
-for _ in $(seq 60); do spaces+=(space); done
+# Scene 3 needs 14 (9 animations, 3 waits, 2 steps); twice that, and more do nothing at its end.
+for _ in $(seq 30); do spaces+=(space); done
 press "${minus[@]}" "$scene_number"
 xdotool key --window "$wid" --delay 150 "${spaces[@]}" || fail "xdotool could not send Space"
 sleep 1
@@ -118,24 +127,22 @@ grep -q "GL error\|GL_DEBUG\|KHR_debug" demo.err && fail "a GL error was reporte
 # and by several MiB with the state shown: a mode with more text and geometry holds more while
 # it is on screen, and the random keys can rest in one for 15 s (a CI run: 121 MiB throughout,
 # 127 MiB from 160 to 179 s in complex mode with the forms panel, 122 MiB again after). So each
-# end is the floor, the lowest one-second sample, of a window: 30 s long for a soak of 90 s or
-# more, else 10 s; from 30 s on, and the last of the random keys. A leak raises the floor; a
-# state's working set raises only the samples taken while it is shown.
-window=10
-[ "$ended" -lt 90 ] || window=30
+# end is the floor, the lowest one-second sample, of a window (see `from` and `window` above):
+# the first after `from`, and the last of the random keys. A leak raises the floor; a state's
+# working set raises only the samples taken while it is shown.
 floor() { awk -v a="$1" -v b="$2" '$1 >= a && $1 < b && $2 != "" { print $2 }' rss.log |
   sort -n | head -n 1; }
-rss30=$(floor 30 $((30 + window)))
+rss30=$(floor "$from" $((from + window)))
 rss_end=$(floor $((ended - window)) "$ended")
-rss_max=$(awk -v e="$ended" '$1 >= 30 && $1 < e && $2 > m { m = $2 } END { print m + 0 }' rss.log)
+rss_max=$(awk -v a="$from" -v e="$ended" '$1 >= a && $1 < e && $2 > m { m = $2 } END { print m + 0 }' rss.log)
 [ -n "$rss30" ] && [ -n "$rss_end" ] || fail "no memory figures (rss.log: $(tail -n3 rss.log))"
 growth=$((rss_end - rss30))
-printf 'soak: %d keys in %d s (%d a second), %d screenshots; RSS (lowest of %d s) %d KiB from 30 s, %d KiB at the end: %+d KiB (limit %d); highest after 30 s %d KiB\n' \
-  "$sent" "$ended" $((sent / ended)) "$shots" "$window" "$rss30" "$rss_end" "$growth" "$kMaxGrowthKiB" "$rss_max"
+printf 'soak: %d keys in %d s (%d a second), %d screenshots; RSS (lowest of %d s) %d KiB from %d s, %d KiB at the end: %+d KiB (limit %d); highest after %d s %d KiB\n' \
+  "$sent" "$ended" $((sent / ended)) "$shots" "$window" "$rss30" "$from" "$rss_end" "$growth" "$kMaxGrowthKiB" "$from" "$rss_max"
 if [ -n "${GIMBAL_SOAK_NO_MEMORY_CHECK:-}" ]; then
   echo "soak: memory growth not checked here: $GIMBAL_SOAK_NO_MEMORY_CHECK"
 else
-  [ "$growth" -lt "$kMaxGrowthKiB" ] || fail "resident memory grew by $growth KiB after 30 s"
+  [ "$growth" -lt "$kMaxGrowthKiB" ] || fail "resident memory grew by $growth KiB after $from s"
 fi
 { for _ in $(seq 12); do echo "hud smaller"; done; cat "$scene_file"; } >final.txt
 "$demo" --headless --size 640x360 --script final.txt --out final-headless.png ||

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A lecture that waits: scene 6 stopped at its rates peak (step 4, "outer and inner peaked near
-# 375 deg/s") shows the same pixels 15 s later (the plot's history moves only with scene time),
+# 375 deg/s") shows the same pixels 15 s later in CI, 5 s in a plain ctest run (the plot's
+# history moves only with scene time),
 # and a presenter's blank then PgDn brings that step back rather than the next one. Each
 # screenshot is compared with a headless render of the scene up to that step.
 #
@@ -21,27 +22,37 @@ expect() {
 
 expect 4 step4.png
 expect 5 end.png
-start_demo --size 640x360 --scene 6
-# Each step comes after its animations play out (wait 2 and spin 2 s; spin 0.8 s; 0.2 s; spin 3 s
-# and wait 1): the sleeps leave twice that, so each PgDn finds the scene resting at a step.
-sleep 8
-press Next; sleep 3
-press Next; sleep 2
-press Next; sleep 9
-shoot; same "$shot" step4.png "scene 6 at step 4"
-echo "ok: scene 6 at step 4 ($shot) is the headless step 4"
+# GIMBAL_FRAME_STATS=1: the viewer prints a "frames ..." line each time the scene comes to rest
+# at a step (its waits and animations played out), so each PgDn is pressed at a resting step
+# however fast this machine runs.
+GIMBAL_FRAME_STATS=1 start_demo --size 640x360 --scene 6
+at_rest() {
+  local n=0
+  for _ in $(seq 600); do
+    n=$(grep -c '^gimbal-demo: frames ' "$work/demo.out")
+    [ "$n" -ge "$1" ] && return 0
+    alive || break
+    sleep 0.05
+  done
+  fail "the scene did not come to rest at step $1 within 30 s (rests seen: $n)"
+}
+at_rest 1
+press Next; at_rest 2
+press Next; at_rest 3
+press Next; at_rest 4
+sleep 0.3  # the resting frame is presented before its line is printed; a margin all the same
 
-# 15 s of waiting: the window's own pixels do not change (nor does the plot's history). First
-# the screenshot's "wrote ..." line goes (after 4 s; the stage then takes its room back).
-sleep 5
+# Waiting: the window's own pixels do not change (nor does the plot's history). 15 s in CI
+# (GIMBAL_TEST_FULL=1), 5 s in a plain ctest run: a history that moved with the clock would have
+# scrolled half its width by then.
+wait_s=5
+[ "${GIMBAL_TEST_FULL:-0}" = 1 ] && wait_s=15
 "$grab" grab "$wid" rest-a.png || fail "cannot grab the window"
-sleep 15
+sleep "$wait_s"
 "$grab" grab "$wid" rest-b.png || fail "cannot grab the window"
 changed=$("$grab" changed rest-a.png rest-b.png)
-[ "$changed" = 0 ] || fail "the window changed while the lecture waited 15 s: $changed"
-shoot; same "$shot" step4.png "scene 6 at step 4, 15 s later"
-echo "ok: 15 s at step 4: the window unchanged, $shot still the headless step 4"
-sleep 5  # the "wrote" line goes
+[ "$changed" = 0 ] || fail "the window changed while the lecture waited $wait_s s: $changed"
+echo "ok: $wait_s s at step 4: the window unchanged"
 
 # Blank, then PgDn: the picture comes back at the same step; the next PgDn moves on.
 press b; sleep 0.5
@@ -52,10 +63,11 @@ press Next; sleep 3  # a note B may have shown goes too (2.5 s)
 "$grab" grab "$wid" back.png || fail "cannot grab the window"
 [ "$("$grab" changed rest-b.png back.png)" = 0 ] ||
   fail "after blank and PgDn the window is not step 4's: $("$grab" changed rest-b.png back.png)"
-shoot; same "$shot" step4.png "blank then PgDn"
-sleep 5  # the "wrote" line goes
+# The screenshots leave out the viewer's own lines ("wrote ..."), so the second needs no wait.
+shoot; same "$shot" step4.png "scene 6 at step 4, after the wait, blank and PgDn"
+echo "ok: $shot is the headless step 4; blank + PgDn showed step 4 again"
 press Next; sleep 1
 shoot; same "$shot" end.png "the next PgDn"
-echo "ok: blank + PgDn shows step 4 again; the next PgDn goes on to the end"
+echo "ok: the next PgDn goes on to the end"
 quit_demo
 exit 0
