@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "app/scenes/lecture_scenes.h"
 #include "app/scenes/player.h"
 #include "app/scenes/script.h"
 #include "app/screen/frame_builder.h"
 #include "app/screen/hud.h"
+#include "app/screen/palette.h"
 #include "app/state/plot_history.h"
 #include "app/verbs/keymap.h"
 #include "core/matrix_model.h"
@@ -250,16 +252,35 @@ TEST(Scenes, DriftSkewsThenSnapsBack) {
   EXPECT_NE(skewed.caption.find("||R^T R - I|| = 0.34, det R = 0.97"), std::string::npos)
       << skewed.caption;
   // Neither drifted matrix is a rotation: the HUD reads its axis and angle as the nearest
-  // rotation's and says so.
-  for (const DemoState* d : {&drifted, &skewed}) {
+  // rotation's and says so. The scale and skew show: the columns' lengths and angles in the HUD
+  // (1.195 for x and z at det 1.43, y to z at 103.6 when skewed), and a white ring on each drawn
+  // axis where a unit column's shaft would end.
+  const auto white_rings = [](const FrameData& frame) {
+    return std::count_if(frame.items.begin(), frame.items.end(), [](const DrawItem& i) {
+      return i.mesh == MeshId::Cylinder && i.color == palette::kText;
+    });
+  };
+  for (const auto& [d, lengths, angles] :
+       {std::tuple{&drifted, "lengths x 1.195 y 1.000 z 1.195", "angles yz 90.0"},
+        std::tuple{&skewed, "lengths x 1.025 y 0.979 z 1.000", "angles yz 103.6\xc2\xb0"}}) {
     EXPECT_FALSE(is_rotation(d->matrix.r()));
     std::string hud;
     const FrameData frame = build_frame(*d, *hud_font(), 1920, 1080);
     for (const HudLine& l : frame.hud[0].lines) hud += l.text + "\n";
     EXPECT_NE(hud.find("not a rotation; nearest rotation:\n  axis "), std::string::npos) << hud;
+    EXPECT_NE(hud.find(std::string(lengths) + "\n"), std::string::npos) << hud;
+    EXPECT_NE(hud.find(std::string("\n") + angles), std::string::npos) << hud;
+    EXPECT_NE(hud.find("white rings: where length 1 ends"), std::string::npos) << hud;
+    EXPECT_EQ(white_rings(frame), 3);
   }
   const DemoState end = run_scene(f->path);
   EXPECT_LT(end.matrix.orthonormality_error(), 1e-5f);
+  // A rotation again: no rings, no lengths.
+  const FrameData cured = build_frame(end, *hud_font(), 1920, 1080);
+  std::string hud;
+  for (const HudLine& l : cured.hud[0].lines) hud += l.text + "\n";
+  EXPECT_EQ(hud.find("lengths"), std::string::npos) << hud;
+  EXPECT_EQ(white_rings(cured), 0);
 }
 
 TEST(Scenes, GimbalLockAndThreeOrders) {

@@ -1,10 +1,12 @@
 // The main HUD panel's lines: what the model shown holds, in a narrow column so that the panel
 // leaves the stage its room. Full (every number the lecture uses) or compact (the essentials).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "app/screen/claims.h"
+#include "app/screen/frame_builder.h"
 #include "app/screen/hud.h"
 #include "app/screen/palette.h"
 #include "core/axis_angle.h"
@@ -171,6 +173,26 @@ void add_quaternion(HudBlock& b, const DemoState& s, bool compact) {
   if (s.trail) add_line(b, "trail: path of the nose", palette::kTrailModel);
 }
 
+// What drift did to the columns (the body axes): their lengths (1 in a rotation) and the angles
+// between them (90 degrees), with the white rings that mark unit length on the drawn axes.
+void add_drift_shape(HudBlock& b, const glm::mat3& r) {
+  const auto len = [&](int k) { return static_cast<double>(glm::length(r[k])); };
+  const auto angle = [&](int i, int j) {
+    const double c = glm::dot(r[i], r[j]) / (glm::length(r[i]) * glm::length(r[j]));
+    return glm::degrees(std::acos(std::clamp(c, -1.0, 1.0)));
+  };
+  add_line(b, "lengths x " + fmt("%.3f", len(0)) + " y " + fmt("%.3f", len(1)) + " z " +
+                  fmt("%.3f", len(2)));
+  std::string angles;
+  for (const char* f : {"%.1f", "%.0f"}) {  // one decimal where the line fits the panel
+    angles = "angles yz " + fmt(f, angle(1, 2)) + "\xc2\xb0 zx " + fmt(f, angle(2, 0)) +
+             "\xc2\xb0 xy " + fmt(f, angle(0, 1)) + "\xc2\xb0";
+    if (angles.size() - 3 <= kHudWidestLine) break;  // three degree signs: 2 bytes, 1 letter each
+  }
+  add_line(b, angles);
+  add_line(b, "white rings: where length 1 ends", palette::kDim);
+}
+
 void add_matrix(HudBlock& b, const DemoState& s, bool compact) {
   const glm::mat3 r = s.orientation_in(Mode::Matrix);
   add_line(b, compact ? std::string("MATRIX  ") + frame_name(s.frame) : "ACCUMULATED MATRIX");
@@ -188,6 +210,7 @@ void add_matrix(HudBlock& b, const DemoState& s, bool compact) {
   std::snprintf(e, sizeof e, "%.2e", static_cast<double>(err));  // small errors are the point
   add_line(b, std::string("||RtR - I|| = ") + e, err > 1e-3f ? palette::kLock : palette::kText);
   add_line(b, "det R = " + fmt("%.6f", s.matrix.det()));
+  if (!compact && !is_rotation(r)) add_drift_shape(b, r);
   // The exaggeration is always labelled, compact or not: the drift shown is not float's own.
   if (s.matrix.exaggerate_bits() > 0)
     add_wrapped(b,

@@ -127,11 +127,20 @@ void add_drag_arc(FrameData& f, const Drag& d) {
   f.items.push_back(ball(glm::mat4(1.0f), glm::vec3(d.p1 * kArcballRadius), 0.04f, palette::kArc));
 }
 
-void add_body_axes(FrameData& f, const glm::mat3& orientation) {
+void add_body_axes(FrameData& f, const glm::mat3& orientation, bool unit_marks) {
   const glm::mat4 r(orientation);
+  constexpr float kLength = 0.95f, kHead = 0.12f, kShaft = 0.018f;
   for (Axis a : {Axis::X, Axis::Y, Axis::Z}) {
     const glm::vec3 dir = axis_vector(a);
-    add_arrow(f, r, dir, 0.95f, 0.018f, palette::axis(a));
+    add_arrow(f, r, dir, kLength, kShaft, palette::axis(a));
+    // Where the shaft of a unit-length column ends (its head's base), on the column's own line:
+    // a longer column's arrow runs on past the ring, a shorter one's stops before it. On the
+    // same line, so the view foreshortens both alike.
+    if (unit_marks) {
+      const glm::vec3 col = glm::normalize(orientation * dir);
+      f.items.push_back(rod(glm::mat4(1.0f), col, kLength - kHead - 0.03f, kLength - kHead,
+                            2.4f * kShaft, palette::kText));
+    }
     f.labels.push_back({glm::vec3(r * glm::vec4(dir * 1.03f, 1.0f)),
                         std::string(1, static_cast<char>(axis_letter(a) + ('a' - 'A'))),
                         palette::axis(a), 0.0f});

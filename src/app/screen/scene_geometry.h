@@ -30,7 +30,9 @@ glm::vec3 ring_normal(const EulerOrder& o, int k);
 // The three rings in their gimbal frames, axles, the stand, and near lock the halos and the arrow
 // of the direction lost.
 void add_rings(FrameData& f, const DemoState& s);
-void add_body_axes(FrameData& f, const glm::mat3& orientation);
+// The body axes as arrows: the orientation's columns. With unit_marks (a drifted matrix, no
+// rotation), a white ring on each column's line where a unit-length column's shaft would end.
+void add_body_axes(FrameData& f, const glm::mat3& orientation, bool unit_marks = false);
 // The arcball drag's arc on its sphere, from the grabbed point to the cursor's.
 void add_drag_arc(FrameData& f, const Drag& d);
 void add_ghosts(FrameData& f, const DemoState& s);

@@ -10,6 +10,7 @@
 #include "app/screen/scene_geometry.h"
 #include "app/state/drag.h"
 #include "core/angles.h"
+#include "core/matrix_model.h"
 
 namespace gd {
 
@@ -222,7 +223,7 @@ void add_3d_content(FrameData& f, const DemoState& s, Mode shown) {
   if (shown == Mode::Euler) {
     add_rings(f, s);
   } else {
-    add_body_axes(f, orientation);
+    add_body_axes(f, orientation, shown == Mode::Matrix && !is_rotation(s.matrix.r()));
     add_axis_angle(f, axis_angle_rotation(s, shown));
   }
   add_ghosts(f, s);
