@@ -11,11 +11,13 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "app/scenes/lecture_scenes.h"
 #include "app/scenes/script.h"
 #include "app/screen/frame_builder.h"
+#include "app/screen/hud.h"
 #include "app/screen/layout.h"
 #include "app/screen/plot_panel.h"
 #include "app/screen/scene_geometry.h"
@@ -419,6 +421,51 @@ TEST(Layout, EachTextRoleKeepsOneSizeThroughASceneWhateverTheMode) {
   for (const auto& [where, v] : sizes)
     EXPECT_EQ(v.size(), 1u) << where << ": " << v.size() << " sizes, " << *v.begin() << " to "
                             << *v.rbegin();
+}
+
+}  // namespace
+}  // namespace gd
+
+namespace gd {
+namespace {
+
+// The main HUD is full or compact as the state asks (a scene line, or the lecturer's key); where
+// the full one cannot fit at all it shows compact, but then at every step of that scene at that
+// size: within a scene it changes only where the state's choice changes.
+TEST(Layout, TheHudIsCompactOrFullAsTheSceneAsksAtEveryStep) {
+  const auto shown_compact = [](const DemoState& s, const FrameData& f) -> std::optional<bool> {
+    for (const HudBlock& b : f.hud)
+      if (b.layout_name == "hud" && !b.lines.empty()) {
+        const std::string head = b.lines.front().text;
+        if (head == hud_main(s, s.mode, 20.0f, true).lines.front().text) return true;
+        if (head == hud_main(s, s.mode, 20.0f, false).lines.front().text) return false;
+      }
+    return std::nullopt;
+  };
+  std::map<std::string, std::pair<bool, bool>> last;  // scene at size: asked, shown
+  int checked = 0;
+  for (const Case& c : all_cases(1.0f)) {
+    if (c.state.mode == Mode::Split) continue;  // the halves' HUDs are compact by design
+    const size_t at = c.name.rfind(c.name.find(" step ") != std::string::npos ? " step " : " ");
+    const std::string scene = c.name.substr(0, at);
+    for (const auto& size : kSizes) {
+      const FrameData f = build_frames(c.state, *hud_font(), size.w, size.h)[0];
+      const std::optional<bool> shown = shown_compact(c.state, f);
+      if (!shown) continue;
+      const std::string key =
+          scene + " at " + std::to_string(size.w) + "x" + std::to_string(size.h);
+      const auto it = last.find(key);
+      if (it != last.end() && it->second.first == c.state.hud_compact) {
+        EXPECT_EQ(*shown, it->second.second)
+            << c.name << " at " << size.w << "x" << size.h << ": the HUD went "
+            << (*shown ? "compact" : "full") << " with nothing asking";
+        ++checked;
+      }
+      last[key] = {c.state.hud_compact, *shown};
+    }
+  }
+  EXPECT_GT(checked, 200);
+  std::printf("[ figures  ] %d step-to-step pairs checked\n", checked);
 }
 
 }  // namespace
