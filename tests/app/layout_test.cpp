@@ -21,6 +21,7 @@
 #include "app/screen/layout.h"
 #include "app/screen/plot_panel.h"
 #include "app/screen/scene_geometry.h"
+#include "app/screen/stage.h"
 #include "app/session/session.h"
 
 namespace gd {
@@ -178,6 +179,29 @@ void check(const Case& c, int w, int h, const Overlay& overlay, int& checked) {
       const glm::vec2 near = glm::clamp(centre, glm::vec2(r.l, r.t), glm::vec2(r.r, r.b));
       EXPECT_GE(glm::length(near - centre), radius - 0.5f)
           << where << ": " << label.name << " " << rect_text(label.rect) << " on the aircraft";
+    }
+  }
+  // No label on an arrow's shaft it does not name (the body axes, v and v').
+  for (const FrameData& f : frames) {
+    Mode shown = c.state.mode;
+    for (const NamedRect& i : f.placed) {
+      if (i.name.rfind("euler: ", 0) == 0) shown = Mode::Euler;
+      if (i.name.rfind("quaternion: ", 0) == 0) shown = Mode::Quaternion;
+    }
+    if (f.placed.empty() || shown == Mode::Split) continue;
+    const glm::mat4 vp = f.proj * f.view;
+    for (const LabelShaft& sh : label_shafts(c.state, shown)) {
+      glm::vec2 a, b;
+      if (!to_pixels(vp, f.width, f.height, sh.from, a) ||
+          !to_pixels(vp, f.width, f.height, sh.to, b))
+        continue;
+      for (const NamedRect& label : f.placed) {
+        const size_t at = label.name.find("label ");
+        if (at == std::string::npos || label.name.substr(at + 6) == sh.owner) continue;
+        EXPECT_FALSE(segment_meets(Rect::of(label.rect).inset(0.5f), a, b))
+            << where << ": " << label.name << " " << rect_text(label.rect) << " on the shaft of "
+            << sh.owner;
+      }
     }
   }
   // No two drawn lines of text on one another (a HUD's lines touch, edge to edge: not a meeting).

@@ -146,6 +146,20 @@ glm::vec4 label_box(const Label& l, const FontFace& font) {
   return {w * 0.5f, m.ascent - base, w * 0.5f + 2.0f, m.line_height - m.ascent + base + 2.0f};
 }
 
+bool segment_meets(const Rect& r, const glm::vec2& a, const glm::vec2& b) {
+  const glm::vec2 d = b - a;
+  float t0 = 0.0f, t1 = 1.0f;
+  const auto clip = [&](float p, float q) {  // p t <= q
+    if (p == 0.0f) return q >= 0.0f;
+    const float t = q / p;
+    if (p < 0.0f) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    return t0 <= t1;
+  };
+  return clip(-d.x, a.x - r.l) && clip(d.x, r.r - a.x) && clip(-d.y, a.y - r.t) &&
+         clip(d.y, r.b - a.y);
+}
+
 Rect box_at(const glm::vec2& at, const glm::vec4& box) {
   return {at.x - box.x, at.y - box.y, at.x + box.z, at.y + box.w};
 }

@@ -62,6 +62,8 @@ bool to_pixels(const glm::mat4& view_proj, int width, int height, const glm::vec
 glm::vec4 label_box(const Label& l, const FontFace& font);
 // The rectangle of a box (label_box's four distances) around the point `at`.
 Rect box_at(const glm::vec2& at, const glm::vec4& box);
+// Whether any part of the segment a-b lies inside r (Liang-Barsky clipping).
+bool segment_meets(const Rect& r, const glm::vec2& a, const glm::vec2& b);
 
 // Lists every line of text the frame draws in `f.texts`: each non-empty line of each HUD block
 // (under the block's panel) and each shown label (under `view`: "view" or "view euler"...), with

@@ -129,7 +129,7 @@ void add_drag_arc(FrameData& f, const Drag& d) {
 
 void add_body_axes(FrameData& f, const glm::mat3& orientation, bool unit_marks) {
   const glm::mat4 r(orientation);
-  constexpr float kLength = 0.95f, kHead = 0.12f, kShaft = 0.018f;
+  constexpr float kLength = kBodyAxisLength, kHead = 0.12f, kShaft = 0.018f;
   for (Axis a : {Axis::X, Axis::Y, Axis::Z}) {
     const glm::vec3 dir = axis_vector(a);
     add_arrow(f, r, dir, kLength, kShaft, palette::axis(a));

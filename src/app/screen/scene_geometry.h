@@ -30,6 +30,8 @@ glm::vec3 ring_normal(const EulerOrder& o, int k);
 // The three rings in their gimbal frames, axles, the stand, and near lock the halos and the arrow
 // of the direction lost.
 void add_rings(FrameData& f, const DemoState& s);
+// The body axes' arrows' length (a unit column's).
+constexpr float kBodyAxisLength = 0.95f;
 // The body axes as arrows: the orientation's columns. With unit_marks (a drifted matrix, no
 // rotation), a white ring on each column's line where a unit-length column's shaft would end.
 void add_body_axes(FrameData& f, const glm::mat3& orientation, bool unit_marks = false);

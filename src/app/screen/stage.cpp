@@ -71,15 +71,32 @@ struct Disc {
   }
 };
 
+// What labels keep off besides one another: the aircraft's disc, and the arrows' shafts on screen
+// (each but by the label that names it).
+struct KeepOff {
+  Disc aircraft;
+  struct Shaft {
+    glm::vec2 a, b;
+    std::string owner;
+  };
+  std::vector<Shaft> shafts;
+  bool meets(const Rect& r, const std::string& text) const {
+    if (aircraft.meets(r)) return true;
+    return std::any_of(shafts.begin(), shafts.end(), [&](const Shaft& s) {
+      return s.owner != text && segment_meets(r, s.a, s.b);
+    });
+  }
+};
+
 // Where a label goes: at its point where that is clear of the labels placed before it (and of
 // the `aircraft` disc, where given); else moved away from the stage's centre (or turned up to 90
 // degrees from that) by the least distance, in quarter lines, that clears them and stays in the
 // free rectangle, with a thin line leading back to its point when its box ends a line's height
 // or more from it. False where nothing clears.
 bool place_clear(Label& l, const glm::vec4& box, const glm::vec2& centre, const Rect& free,
-                 const Disc* aircraft, std::vector<Rect>& taken, std::vector<Stroke>& leaders) {
+                 const KeepOff* keep, std::vector<Rect>& taken, std::vector<Stroke>& leaders) {
   const auto clear = [&](const Rect& r) {
-    if (aircraft && aircraft->meets(r)) return false;
+    if (keep && keep->meets(r, l.text)) return false;
     return std::none_of(taken.begin(), taken.end(),
                         [&](const Rect& t) { return r.inset(0.5f).meets(t.inset(0.5f)); });
   };
@@ -96,7 +113,7 @@ bool place_clear(Label& l, const glm::vec4& box, const glm::vec2& centre, const 
     return glm::vec2(c * out.x - s * out.y, s * out.x + c * out.y);
   };
   // Far enough to leave the aircraft's disc from its centre, and two lines more.
-  const float reach = 2.0f * (aircraft ? aircraft->radius : 0.0f) + 2.0f * line;
+  const float reach = 2.0f * (keep ? keep->aircraft.radius : 0.0f) + 2.0f * line;
   const int steps = static_cast<int>(std::ceil(reach / (0.25f * line)));
   for (int k = 1; k <= steps; ++k) {
     const float d = 0.25f * line * static_cast<float>(k);
@@ -126,18 +143,26 @@ bool place_clear(Label& l, const glm::vec4& box, const glm::vec2& centre, const 
 class Placer {
  public:
   Placer(FrameData& f, const std::string& prefix) : f_(f), prefix_(prefix) {}
-  void labels(const FontFace& font, const Rect& free, float min_em, bool complex_plane) {
+  void labels(const FontFace& font, const Rect& free, float min_em, bool complex_plane,
+              const std::vector<LabelShaft>& shafts) {
     const glm::mat4 vp = f_.proj * f_.view;
     glm::vec2 centre(0.5f * static_cast<float>(f_.width), 0.5f * static_cast<float>(f_.height));
     to_pixels(vp, f_.width, f_.height, glm::vec3(0.0f), centre);
     std::vector<Rect> taken;
     // The aircraft at the origin (none in the complex plane): the disc its core projects to.
-    Disc aircraft;
+    KeepOff keep;
     if (!complex_plane) {
       const Rect r = bounds(glm::vec3(0.0f), kAircraftCore);
-      aircraft = {{0.5f * (r.l + r.r), 0.5f * (r.t + r.b)}, 0.5f * std::min(r.width(), r.height())};
+      keep.aircraft = {{0.5f * (r.l + r.r), 0.5f * (r.t + r.b)},
+                       0.5f * std::min(r.width(), r.height())};
     }
-    const Disc* craft = complex_plane ? nullptr : &aircraft;
+    for (const LabelShaft& sh : shafts) {
+      glm::vec2 a, b;
+      if (to_pixels(vp, f_.width, f_.height, sh.from, a) &&
+          to_pixels(vp, f_.width, f_.height, sh.to, b))
+        keep.shafts.push_back({a, b, sh.owner});
+    }
+    const KeepOff* craft = complex_plane ? nullptr : &keep;
     // The last added first: a scene's own labels (v, a ghost's, an angle, the lost direction, a
     // ring's letter) keep their places; the world axes' letters, added first, give way.
     for (auto it = f_.labels.rbegin(); it != f_.labels.rend(); ++it) {
@@ -183,7 +208,7 @@ class Placer {
 void place_items(FrameData& f, const DemoState& s, Mode shown, const FontFace& font,
                  const Rect& free, float min_em, const std::string& prefix) {
   Placer p(f, prefix);
-  p.labels(font, free, min_em, shown == Mode::Complex);
+  p.labels(font, free, min_em, shown == Mode::Complex, label_shafts(s, shown));
   if (shown == Mode::Complex) {
     p.sphere("complex plane", glm::vec3(0.0f), complex_plane_radius(s.z));
     // |z| = 1, in the plane of Re (x) and Im (y): the circle the lecture's unit numbers lie on.
@@ -239,6 +264,24 @@ void add_3d_content(FrameData& f, const DemoState& s, Mode shown) {
 }
 
 }  // namespace
+
+std::vector<LabelShaft> label_shafts(const DemoState& s, Mode shown) {
+  std::vector<LabelShaft> out;
+  if (shown == Mode::Complex) return out;
+  if (shown == Mode::Quaternion || shown == Mode::Matrix) {
+    const glm::mat3 r = s.orientation_in(shown);
+    for (Axis a : {Axis::X, Axis::Y, Axis::Z})
+      out.push_back({glm::vec3(0.0f), r * axis_vector(a) * kBodyAxisLength,
+                     std::string(1, static_cast<char>(axis_letter(a) + ('a' - 'A')))});
+  }
+  if (s.vector) {
+    const glm::vec3 v = glm::normalize(glm::vec3(*s.vector)) *
+                        std::min(static_cast<float>(glm::length(*s.vector)), kVectorDrawn);
+    out.push_back({glm::vec3(0.0f), v, "v"});
+    out.push_back({glm::vec3(0.0f), s.orientation_quat_in(shown) * v, "v'"});
+  }
+  return out;
+}
 
 glm::mat4 camera_view(const Camera& c, double distance) {
   const double yaw = deg_to_rad(c.yaw_deg), pitch = deg_to_rad(c.pitch_deg);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "app/screen/layout.h"
 #include "app/state/state.h"
@@ -26,6 +27,14 @@ glm::mat4 camera_view(const Camera& c, double distance);
 struct TextSizes {
   float main, caption, label, status, help, min;
 };
+
+// An arrow's shaft that labels keep off, but the one that names it (`owner`): the body axes
+// (x, y, z) and the vector's v and v', in world space.
+struct LabelShaft {
+  glm::vec3 from, to;
+  std::string owner;
+};
+std::vector<LabelShaft> label_shafts(const DemoState& s, Mode shown);
 
 // Adds the stage of model `shown` to `f` (its width and height set), framed into `free`; labels
 // at `label_em`, or at `min_em` where that does not fit. Item names start with `prefix`.
