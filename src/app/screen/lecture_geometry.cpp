@@ -61,8 +61,10 @@ void add_axis_angle(FrameData& f, const glm::quat& q) {
   f.labels.push_back({arc.back() * 1.25f, degrees_text(aa.degrees), color, 0.0f});
 }
 
+// Room for the unit circle, its labels and a figure up to |z| = 1.5 (scene 8 keeps one scale
+// until |z| passes that), else for z itself.
 float complex_plane_radius(const Complex& z) {
-  return std::max(2.25f, static_cast<float>(std::abs(z)) * 1.1f);
+  return std::max(1.65f, static_cast<float>(std::abs(z)) * 1.1f);
 }
 
 void add_complex_plane(FrameData& f, const Complex& z) {
@@ -73,6 +75,7 @@ void add_complex_plane(FrameData& f, const Complex& z) {
   f.lines.push_back({{0, -r, 0}, axis_color});
   f.lines.push_back({{0, r, 0}, axis_color});
   for (float radius : {1.0f, 2.0f}) {
+    if (radius >= r) continue;  // |z| = 2 only where the plane reaches it
     std::vector<glm::vec3> circle;
     for (int i = 0; i <= 96; ++i) {
       const float t = 2.0f * 3.14159265f * static_cast<float>(i) / 96.0f;

@@ -54,8 +54,9 @@ constexpr float kVectorDrawn = 1.6f;
 void add_vector(FrameData& f, const glm::dvec3& v, const glm::quat& q);
 // The rotation's axis through the origin, with an arc of its angle (quaternion and matrix modes).
 void add_axis_angle(FrameData& f, const glm::quat& q);
-// The complex plane (Re right, Im up, seen from the front): unit circle, the circle of radius 2,
-// z as an arrow, and the aircraft seen from above, turned by arg z and scaled by |z|.
+// The complex plane (Re right, Im up, seen from the front): unit circle, the circle of radius 2
+// where the plane reaches it, z as an arrow, and the aircraft seen from above, turned by arg z
+// and scaled by |z|.
 void add_complex_plane(FrameData& f, const Complex& z);
 // What the complex plane keeps inside the view, around the origin.
 float complex_plane_radius(const Complex& z);

@@ -23,7 +23,17 @@ std::vector<Keep> keep_list(const FrameData& f, const DemoState& s, const FontFa
                             float label_em, float radius) {
   const TextMetrics m = font.metrics(label_em);
   const float margin = 0.5f * m.measure("lost") + 2.0f;
-  std::vector<Keep> keep = {{glm::vec3(0.0f), radius, glm::vec4(margin, m.em, margin, m.em)}};
+  const glm::vec4 box(margin, m.em, margin, m.em);
+  std::vector<Keep> keep;
+  if (s.mode == Mode::Complex) {
+    // The plane faces the camera: its disc of `radius` spans exactly its four points on Re and
+    // Im, where a sphere of that radius would project a fifth larger.
+    for (const glm::vec3& p : {glm::vec3(radius, 0, 0), glm::vec3(-radius, 0, 0),
+                               glm::vec3(0, radius, 0), glm::vec3(0, -radius, 0)})
+      keep.push_back({p, 0.0f, box});
+  } else {
+    keep.push_back({glm::vec3(0.0f), radius, box});
+  }
   for (const Label& l : f.labels)
     if (glm::length(l.world) > radius) keep.push_back({l.world, 0.0f, label_box(l, font)});
   if (s.mode == Mode::Complex) return keep;
@@ -210,7 +220,9 @@ void place_items(FrameData& f, const DemoState& s, Mode shown, const FontFace& f
   Placer p(f, prefix);
   p.labels(font, free, min_em, shown == Mode::Complex, label_shafts(s, shown));
   if (shown == Mode::Complex) {
-    p.sphere("complex plane", glm::vec3(0.0f), complex_plane_radius(s.z));
+    // The plane faces the camera: its disc, not the sphere about it.
+    p.add("complex plane",
+          circle_rect(f, complex_plane_radius(s.z), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)));
     // |z| = 1, in the plane of Re (x) and Im (y): the circle the lecture's unit numbers lie on.
     p.add("unit circle", circle_rect(f, 1.0f, glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)));
     p.sphere("figure", glm::vec3(0.0f), 0.9f * kGhostRadius * static_cast<float>(std::abs(s.z)));
