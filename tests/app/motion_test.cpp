@@ -364,7 +364,8 @@ TEST(PlotPanel, IsAPanelOfTheLayoutAboveTheCaption) {
   }
   ASSERT_GT(plot.z, plot.x);
   EXPECT_LE(plot.w, caption.y);
-  // The HUD keeps its size: it ends above the plot, or the plot starts right of it.
+  // The HUD keeps its size: it ends above the plot (under it, or across the window), or the plot
+  // starts right of it.
   EXPECT_TRUE(hud.w <= plot.y || hud.z <= plot.x)
       << "hud " << hud.x << " " << hud.y << " " << hud.z << " " << hud.w << ", plot " << plot.x
       << " " << plot.y << " " << plot.z << " " << plot.w;

@@ -287,13 +287,16 @@ FrameData build_view(const DemoState& s, Mode shown, const FontFace& font, const
 // The plot: a strip across the window above the caption; the views keep the room above.
 // Returns the room the bottom panels now take.
 // `left` > 0: the strip starts there (right of a HUD too tall to end above it).
+// `right` >= 0: the strip ends there (under a HUD, in its column).
 float add_plot(FrameData& over, const DemoState& s, const FontFace& font, const TextSizes& t,
-               int width, int height, float bottom_reserve, float left = 0.0f) {
+               int width, int height, float bottom_reserve, float left = 0.0f,
+               float right = -1.0f) {
   if (!plot_shown(s)) return bottom_reserve;
   const float margin = font.metrics(t.min).margin;
+  const int frame_w = right < 0.0f ? width : static_cast<int>(right + margin);
   // Its text grows with the HUD's only to half again the legible minimum: the stage keeps room.
   PlotPanel p =
-      plot_panel(s, font, std::min(t.help, 1.5f * t.min), t.min, width - static_cast<int>(left),
+      plot_panel(s, font, std::min(t.help, 1.5f * t.min), t.min, frame_w - static_cast<int>(left),
                  height, margin, static_cast<float>(height) - bottom_reserve);
   if (left > 0.0f) {
     const glm::vec4 dx(left, 0.0f, left, 0.0f);
@@ -375,8 +378,7 @@ bool meets_panel(const Window& w, const FrameData& f, const Rect& r) {
 // side panels, the view is placed again around them.
 FrameData single_view(Window& w) {
   // The HUD keeps its size when a plot appears (one text size through a scene): it is fitted
-  // above the caption alone, and a plot it reaches into starts right of it instead, and the view
-  // is placed again.
+  // above the caption alone, and the plot goes where it leaves room (below).
   FrameData f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0),
                            w.caption_reserve, "");
   const auto panel = [](const FrameData& in, const std::string& name) {
@@ -384,11 +386,15 @@ FrameData single_view(Window& w) {
                                  [&](const NamedRect& p) { return p.name == name; });
     return it == in.panels.end() ? std::optional<Rect>() : Rect::of(it->rect);
   };
-  // Twice at most: the view placed again may choose the other (full or compact) HUD, which can
-  // reach the moved plot too.
-  for (int pass = 0; pass < 2; ++pass) {
-    const std::optional<Rect> hud = panel(f, "hud"), plot = panel(w.over, "plot");
-    if (!hud || !plot || !hud->meets(*plot)) break;
+  const auto plot_em = [&] {
+    for (const HudBlock& b : w.over.hud)
+      if (b.layout_name == "plot") return b.size_px;
+    return 0.0f;
+  };
+  const std::optional<Rect> first = panel(w.over, "plot");
+  const float caption_band = first ? static_cast<float>(w.height) - first->b : 0.0f;
+  // The plot taken out of the window's panels and laid out again from `left` to `right`.
+  const auto replot = [&](float left, float right) {
     const auto is_plot = [](const auto& x) { return x.name == "plot"; };
     w.over.panels.erase(std::remove_if(w.over.panels.begin(), w.over.panels.end(), is_plot),
                         w.over.panels.end());
@@ -397,10 +403,38 @@ FrameData single_view(Window& w) {
                      w.over.hud.end());
     w.over.fills.clear();  // the plot's own: no other window-wide panel has fills or strokes
     w.over.strokes.clear();
-    const float caption_band = static_cast<float>(w.height) - plot->b;
-    add_plot(w.over, w.s, w.font, w.t, w.width, w.height, caption_band, hud->r);
-    f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0), w.caption_reserve,
-                   "");
+    add_plot(w.over, w.s, w.font, w.t, w.width, w.height, caption_band, left, right);
+    return panel(w.over, "plot");
+  };
+  if (const std::optional<Rect> hud = panel(f, "hud"); hud && first) {
+    // Under the HUD, in its column, where it fits there at its text size: the stage then keeps
+    // the view's whole height beside the HUD. The view is placed again around it; should that
+    // pick the other (full or compact) HUD and meet the plot, the plot goes back across.
+    const float em = plot_em();
+    const std::optional<Rect> under = replot(0.0f, hud->r);
+    bool placed = false;
+    if (under && under->t >= hud->b + w.margin && plot_em() == em) {
+      FrameData g = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0),
+                               w.caption_reserve, "");
+      const std::optional<Rect> h = panel(g, "hud");
+      if (h && !h->meets(*under)) {
+        f = std::move(g);
+        placed = true;
+      }
+    }
+    if (!placed) {
+      replot(0.0f, -1.0f);
+      // Across the window below the HUD and the stage; or, where the HUD reaches into it, right
+      // of the HUD. Twice at most: the view placed again may choose the other HUD, which can
+      // reach the moved plot too.
+      for (int pass = 0; pass < 2; ++pass) {
+        const std::optional<Rect> h = panel(f, "hud"), plot = panel(w.over, "plot");
+        if (!h || !plot || !h->meets(*plot)) break;
+        replot(h->r, -1.0f);
+        f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0),
+                       w.caption_reserve, "");
+      }
+    }
   }
   if (!w.overlay.status.empty() || w.s.forms || w.s.vector) {
     float left = 0.0f;
