@@ -240,5 +240,44 @@ TEST(Claims, ComplexAnglesAddAsWritten) {
   EXPECT_EQ(angles_add_claim(135.0, 90.0, -135.0), "arg 135.0 + 90.0 = 225.0, i.e. -135.0");
 }
 
+// The axis-angle line names an axis only for a rotation; the identity (and anything the HUD
+// would print as 0.0 degrees) has none. Over random axes and angles from 0 to 1 degree and up
+// to 180; and in the HUD of quaternion mode at rest and after a turn.
+TEST(Claims, AxisAngleNamesAnAxisOnlyForARotation) {
+  std::mt19937 g(7);
+  std::uniform_real_distribution<double> small(0.0, 1.0), any(0.0, 180.0);
+  int none = 0, some = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const glm::dvec3 axis = random_unit(g);
+    const double deg = i % 2 ? small(g) : any(g);
+    const std::string c = axis_angle_claim(axis, deg);
+    char printed[32];
+    std::snprintf(printed, sizeof printed, "%.1f\xc2\xb0", deg);
+    EXPECT_NE(c.find(printed), std::string::npos) << c;
+    if (deg < kNoRotationDegrees) {
+      EXPECT_TRUE(starts_with(c, "no rotation: no axis")) << c;
+      ++none;
+    } else {
+      glm::dvec3 read(0.0);
+      ASSERT_EQ(std::sscanf(c.c_str(), "axis (%lf, %lf, %lf)", &read.x, &read.y, &read.z), 3) << c;
+      EXPECT_LE(glm::length(read - axis), 0.01) << c << " for " << deg;  // two decimals each
+      ++some;
+    }
+  }
+  EXPECT_GT(none, 10);
+  EXPECT_GT(some, 1000);
+  const auto hud_text = [](const char* script) {
+    DemoState s;
+    run_script(parse_script(script, "s", Mode::Euler), s, nullptr);
+    std::string t;
+    for (const HudLine& l : hud_main(s, Mode::Quaternion, 20.0f, false).lines) t += l.text + "\n";
+    return t;
+  };
+  EXPECT_NE(hud_text("mode quaternion\n").find("no rotation: no axis (0.0\xc2\xb0)\n"),
+            std::string::npos);
+  EXPECT_NE(hud_text("mode quaternion\nrotate y 40\n").find("axis (0.00, 1.00, 0.00) 40.0"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace gd

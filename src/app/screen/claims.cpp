@@ -22,6 +22,13 @@ std::string outer_and_inner(const EulerOrder& o) {
 
 }  // namespace
 
+std::string axis_angle_claim(const glm::dvec3& axis, double degrees) {
+  char deg[32];
+  std::snprintf(deg, sizeof deg, "%.1f\xc2\xb0", degrees);
+  if (degrees < kNoRotationDegrees) return std::string("no rotation: no axis (") + deg + ")";
+  return "axis " + direction_text(glm::vec3(axis)) + " " + deg;
+}
+
 std::string direction_text(const glm::vec3& v) {
   return "(" + fixed2(v.x) + ", " + fixed2(v.y) + ", " + fixed2(v.z) + ")";
 }

@@ -41,6 +41,15 @@ std::optional<std::string> no_gain_claim(const EulerOrder& order, const EulerAng
 // the angle it is: "arg 135.0 + 90.0 = 225.0, i.e. -135.0" (never a false "= -135.0").
 std::string angles_add_claim(double before_deg, double factor_deg, double after_deg);
 
+// A rotation of less than this many degrees counts as none: the stage draws no axis for it, and
+// the HUD names none. The HUD prints the angle with one decimal, so below this it would print
+// 0.0 (or 0.1) beside an axis the rotation does not have.
+constexpr double kNoRotationDegrees = 0.05;
+
+// The HUD's axis-angle line: "axis (0.63, 0.55, 0.55) 115.7°", or for less than
+// kNoRotationDegrees "no rotation: no axis (0.0°)" (the identity turns about every axis alike).
+std::string axis_angle_claim(const glm::dvec3& axis, double degrees);
+
 // "(0.00, 0.00, -1.00)": how a direction is printed in these sentences.
 std::string direction_text(const glm::vec3& v);
 

@@ -108,8 +108,7 @@ void add_lock(HudBlock& b, const DemoState& s, bool compact) {
 
 void add_axis_angle(HudBlock& b, const DemoState& s, Mode shown) {
   const AxisAngle aa = axis_angle(glm::dquat(axis_angle_rotation(s, shown)));
-  const std::string text =
-      "axis " + vec(glm::vec3(aa.axis)) + " " + fmt("%.1f", aa.degrees) + "\xc2\xb0";
+  const std::string text = axis_angle_claim(aa.axis, aa.degrees);
   // A drifted matrix is no rotation and has no axis and angle of its own: say whose they are.
   if (shown == Mode::Matrix && !is_rotation(s.matrix.r())) {
     add_line(b, "not a rotation; nearest rotation:", palette::kLock);

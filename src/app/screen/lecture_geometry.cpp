@@ -3,6 +3,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "app/screen/claims.h"
 #include "app/screen/palette.h"
 #include "app/screen/scene_geometry.h"
 #include "core/axis_angle.h"
@@ -44,7 +45,7 @@ void add_vector(FrameData& f, const glm::dvec3& v, const glm::quat& q) {
 
 void add_axis_angle(FrameData& f, const glm::quat& q) {
   const AxisAngle aa = axis_angle(glm::dquat(q.w, q.x, q.y, q.z));
-  if (aa.degrees < 0.05) return;  // the identity: no axis to show
+  if (aa.degrees < kNoRotationDegrees) return;  // the identity: no axis to show
   const glm::vec3 axis(aa.axis);
   const glm::vec4 color = palette::kLock;
   f.lines.push_back({-axis * 1.3f, dim(color, 0.6f)});
