@@ -411,6 +411,7 @@ FrameData single_view(Window& w) {
     // the view's whole height beside the HUD. The view is placed again around it; should that
     // pick the other (full or compact) HUD and meet the plot, the plot goes back across.
     const float em = plot_em();
+    const FrameData across = w.over;  // the window's panels with the plot across the window
     const std::optional<Rect> under = replot(0.0f, hud->r);
     bool placed = false;
     if (under && under->t >= hud->b + w.margin && plot_em() == em) {
@@ -423,7 +424,7 @@ FrameData single_view(Window& w) {
       }
     }
     if (!placed) {
-      replot(0.0f, -1.0f);
+      w.over = across;
       // Across the window below the HUD and the stage; or, where the HUD reaches into it, right
       // of the HUD. Twice at most: the view placed again may choose the other HUD, which can
       // reach the moved plot too.

@@ -2,7 +2,6 @@
 // (quaternion and matrix modes), world axes, a ground grid, the HUD. Pure math, no GL.
 #pragma once
 
-#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -15,11 +14,6 @@ namespace gd {
 // The frame of a single-view state (euler, quaternion or matrix mode), with its layout: panels
 // placed, the stage framed into the room they leave. `font` measures the HUD.
 FrameData build_frame(const DemoState& s, const FontFace& font, int width, int height);
-
-// The most characters a line of the main HUD panel holds, in any mode ("  axis (-0.43, -0.88,
-// -0.21) 134.8°"): the panel's text size is the one at which such a line fits, so that it stays
-// when the mode changes. The layout test checks every panel's lines against it.
-constexpr size_t kHudWidestLine = 35;
 
 // What the viewer adds that is not part of the state.
 struct Overlay {

@@ -1,6 +1,7 @@
 // The HUD text for a state: plain lines, so tests can read what the lecturer will see.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,6 +12,11 @@
 #include "text/font_face.h"
 
 namespace gd {
+
+// The most characters a line of the main HUD panel holds, in any mode ("  axis (-0.43, -0.88,
+// -0.21) 134.8°"): the panel's text size is the one at which such a line fits, so that it stays
+// when the mode changes. The layout test checks every panel's lines against it.
+constexpr size_t kHudWidestLine = 35;
 
 // The main panel (top left) for the model `shown` (s.mode, or one half of a split view: euler
 // or quaternion): full (order and reading, angles, lock, q, R, errors) or compact (the essentials).

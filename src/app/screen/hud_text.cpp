@@ -6,7 +6,6 @@
 #include <string>
 
 #include "app/screen/claims.h"
-#include "app/screen/frame_builder.h"
 #include "app/screen/hud.h"
 #include "app/screen/palette.h"
 #include "core/axis_angle.h"

@@ -28,10 +28,14 @@ std::string degrees_text(double d) {
 
 }  // namespace
 
+glm::vec3 vector_drawn(const glm::dvec3& v) {
+  return glm::normalize(glm::vec3(v)) * std::min(static_cast<float>(glm::length(v)), kVectorDrawn);
+}
+
 void add_vector(FrameData& f, const glm::dvec3& v, const glm::quat& q) {
   const glm::vec3 dir = glm::normalize(glm::vec3(v));
   const float length = std::min(static_cast<float>(glm::length(v)), kVectorDrawn);
-  const glm::vec3 from = dir * length, to = q * from;
+  const glm::vec3 from = vector_drawn(v), to = q * from;
   add_arrow(f, glm::mat4(1.0f), dir, length, 0.02f, palette::kText);
   add_arrow(f, glm::mat4(1.0f), glm::normalize(to), length, 0.02f, palette::kTrailModel);
   // The arc v takes to v' as the rotation grows from none to q: about q's axis.

@@ -127,6 +127,10 @@ void add_drag_arc(FrameData& f, const Drag& d) {
   f.items.push_back(ball(glm::mat4(1.0f), glm::vec3(d.p1 * kArcballRadius), 0.04f, palette::kArc));
 }
 
+std::string body_axis_letter(Axis a) {
+  return std::string(1, static_cast<char>(axis_letter(a) + ('a' - 'A')));
+}
+
 void add_body_axes(FrameData& f, const glm::mat3& orientation, bool unit_marks) {
   const glm::mat4 r(orientation);
   constexpr float kLength = kBodyAxisLength, kHead = 0.12f, kShaft = 0.018f;
@@ -141,9 +145,8 @@ void add_body_axes(FrameData& f, const glm::mat3& orientation, bool unit_marks) 
       f.items.push_back(rod(glm::mat4(1.0f), col, kLength - kHead - 0.03f, kLength - kHead,
                             2.4f * kShaft, palette::kText));
     }
-    f.labels.push_back({glm::vec3(r * glm::vec4(dir * 1.03f, 1.0f)),
-                        std::string(1, static_cast<char>(axis_letter(a) + ('a' - 'A'))),
-                        palette::axis(a), 0.0f});
+    f.labels.push_back(
+        {glm::vec3(r * glm::vec4(dir * 1.03f, 1.0f)), body_axis_letter(a), palette::axis(a), 0.0f});
   }
 }
 

@@ -3,6 +3,7 @@
 // builder puts them on screen (app/screen/layout.h).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "app/state/state.h"
@@ -30,6 +31,8 @@ glm::vec3 ring_normal(const EulerOrder& o, int k);
 // The three rings in their gimbal frames, axles, the stand, and near lock the halos and the arrow
 // of the direction lost.
 void add_rings(FrameData& f, const DemoState& s);
+// A body axis's letter, lower case: "x", "y", "z" (the world's are "+X"...).
+std::string body_axis_letter(Axis a);
 // The body axes' arrows' length (a unit column's).
 constexpr float kBodyAxisLength = 0.95f;
 // The body axes as arrows: the orientation's columns. With unit_marks (a drifted matrix, no
@@ -51,6 +54,8 @@ void add_arrow(FrameData& f, const glm::mat4& frame, const glm::vec3& dir, float
 // A vector under the sandwich product: v and v' = q v q^-1 as arrows from the origin (drawn at
 // most kVectorDrawn long), the arc from one to the other about q's axis, and their letters.
 constexpr float kVectorDrawn = 1.6f;
+// v as its arrow is drawn: along v, at most kVectorDrawn long.
+glm::vec3 vector_drawn(const glm::dvec3& v);
 void add_vector(FrameData& f, const glm::dvec3& v, const glm::quat& q);
 // The rotation's axis through the origin, with an arc of its angle (quaternion and matrix modes).
 void add_axis_angle(FrameData& f, const glm::quat& q);

@@ -243,8 +243,7 @@ void place_items(FrameData& f, const DemoState& s, Mode shown, const FontFace& f
   for (size_t i = 0; i < s.ghosts.size(); ++i)
     p.sphere("ghost " + std::to_string(i + 1), s.ghosts[i].at, kGhostRadius);
   if (s.vector) {
-    const glm::vec3 v = glm::normalize(glm::vec3(*s.vector)) *
-                        std::min(static_cast<float>(glm::length(*s.vector)), kVectorDrawn);
+    const glm::vec3 v = vector_drawn(*s.vector);
     p.arrow("vector v", v);
     p.arrow("vector v'", s.orientation_quat_in(shown) * v);
   }
@@ -283,12 +282,10 @@ std::vector<LabelShaft> label_shafts(const DemoState& s, Mode shown) {
   if (shown == Mode::Quaternion || shown == Mode::Matrix) {
     const glm::mat3 r = s.orientation_in(shown);
     for (Axis a : {Axis::X, Axis::Y, Axis::Z})
-      out.push_back({glm::vec3(0.0f), r * axis_vector(a) * kBodyAxisLength,
-                     std::string(1, static_cast<char>(axis_letter(a) + ('a' - 'A')))});
+      out.push_back({glm::vec3(0.0f), r * axis_vector(a) * kBodyAxisLength, body_axis_letter(a)});
   }
   if (s.vector) {
-    const glm::vec3 v = glm::normalize(glm::vec3(*s.vector)) *
-                        std::min(static_cast<float>(glm::length(*s.vector)), kVectorDrawn);
+    const glm::vec3 v = vector_drawn(*s.vector);
     out.push_back({glm::vec3(0.0f), v, "v"});
     out.push_back({glm::vec3(0.0f), s.orientation_quat_in(shown) * v, "v'"});
   }
