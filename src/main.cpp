@@ -13,6 +13,8 @@
 #include "app/state/state.h"
 #include "app/verbs/command.h"
 #include "app/verbs/keymap.h"
+#include "asset/fit.h"
+#include "asset/gltf_loader.h"
 #include "platform/heap.h"
 #include "run_batch.h"
 #include "run_headless.h"
@@ -42,6 +44,8 @@ int print_layout(const gd::Options& o) {
   }
   gd::Overlay overlay;
   overlay.scenes = gd::scene_titles();
+  // The model frames the stage (how far it reaches), as in the image of the same state.
+  overlay.model_reach = gd::asset::reach(gd::load_model(gd::model_path(o)));
   const auto frames = gd::build_frames(state, *gd::hud_font(), o.width, o.height, overlay);
   std::fputs(gd::layout_json(gd::screen_layout(frames, o.width, o.height)).c_str(), stdout);
   return 0;

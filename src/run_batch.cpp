@@ -15,6 +15,7 @@
 #include "app/screen/layout.h"
 #include "app/session/batch_list.h"
 #include "app/session/data_paths.h"
+#include "asset/fit.h"
 #include "asset/gltf_loader.h"
 #include "platform/atomic_file.h"
 #include "platform/context.h"
@@ -61,17 +62,22 @@ std::string json_for(const Options& o, const DemoState& state, const FontFace& f
 // all for the usual batch of one model).
 class Renderers {
  public:
+  struct Entry {
+    std::unique_ptr<Renderer> renderer;
+    float reach;  // Overlay::model_reach
+  };
   explicit Renderers(std::shared_ptr<const FontFace> font) : font_(std::move(font)) {}
-  Renderer& get(const std::string& path) {
+  Entry& get(const std::string& path) {
     auto it = by_path_.find(path);
-    if (it != by_path_.end()) return *it->second;
+    if (it != by_path_.end()) return it->second;
     const Model model = load_model(path);
-    return *by_path_.emplace(path, std::make_unique<Renderer>(model, font_)).first->second;
+    Entry e{std::make_unique<Renderer>(model, font_), asset::reach(model)};
+    return by_path_.emplace(path, std::move(e)).first->second;
   }
 
  private:
   std::shared_ptr<const FontFace> font_;
-  std::map<std::string, std::unique_ptr<Renderer>> by_path_;
+  std::map<std::string, Entry> by_path_;
 };
 
 }  // namespace
@@ -117,10 +123,12 @@ int run_batch(const Options& o) {
         throw ScriptError(e.where + ": " + err.what());
       }
       const Script script = parse_script(src.text, src.name, state.mode);
-      Renderer& renderer = renderers.get(e.model.empty() ? default_model : e.model);
+      const Renderers::Entry& model = renderers.get(e.model.empty() ? default_model : e.model);
+      Renderer& renderer = *model.renderer;
       target.resize(e.width, e.height);
       Overlay overlay;
       overlay.scenes = titles;
+      overlay.model_reach = model.reach;
       const auto render_to = [&](const DemoState& s, const std::string& path) {
         target.bind();
         for (const FrameData& f : build_frames(s, *font, e.width, e.height, overlay))

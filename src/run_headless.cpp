@@ -6,6 +6,7 @@
 #include "app/scenes/script.h"
 #include "app/screen/frame_builder.h"
 #include "app/session/data_paths.h"
+#include "asset/fit.h"
 #include "asset/gltf_loader.h"
 #include "platform/context.h"
 #include "platform/gl_check.h"
@@ -34,8 +35,9 @@ int run_headless(const Options& o) {
   Offscreen target(o.width, o.height);
   const std::shared_ptr<const FontFace> font = hud_font();
   Renderer renderer(model, font);
-  model = Model();  // uploaded: the CPU copy of a large model need not stay for the frames
   Overlay overlay;
+  overlay.model_reach = asset::reach(model);
+  model = Model();  // uploaded: the CPU copy of a large model need not stay for the frames
   overlay.scenes = scene_titles();  // the help overlay lists them as the viewer does
 
   const auto draw = [&](const DemoState& s) {

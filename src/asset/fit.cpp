@@ -37,4 +37,11 @@ void fit_unit_box(gd::Model& model) {
   }
 }
 
+float reach(const gd::Model& model) {
+  float r = 0.0f;
+  for (const gd::Primitive& p : model.primitives)
+    for (const gd::Vertex& v : p.vertices) r = std::max(r, glm::length(v.position));
+  return r;
+}
+
 }  // namespace gd::asset

@@ -10,4 +10,7 @@ namespace gd::asset {
 // point (zero extent: there is no size to scale to).
 void fit_unit_box(gd::Model& model);
 
+// A fitted model's farthest vertex from its centre (the origin): at most sqrt(3)/2, a box's corner.
+float reach(const gd::Model& model);
+
 }  // namespace gd::asset

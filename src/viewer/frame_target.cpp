@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "asset/fit.h"
 #include "platform/gl_check.h"
 #include "platform/glfw_window.h"
 #include "platform/png_writer.h"
@@ -38,6 +39,7 @@ FrameTarget::FrameTarget(GlfwWindow& window, const Model& model,
     : window_(window),
       font_(std::move(font)),
       renderer_(std::make_unique<Renderer>(model, font_)),
+      reach_(asset::reach(model)),
       target_(1, 1),
       limits_(query_limits()),
       max_side_(limits_.max_side()) {}
@@ -134,6 +136,7 @@ std::string FrameTarget::screenshot(const DemoState& s, Overlay overlay, const s
 void FrameTarget::replace_model(const Model& model) {
   auto fresh = std::make_unique<Renderer>(model, font_);
   renderer_ = std::move(fresh);
+  reach_ = asset::reach(model);
 }
 
 }  // namespace gd

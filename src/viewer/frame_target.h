@@ -48,6 +48,8 @@ class FrameTarget {
 
   // Draws a new model from now on. Throws RenderError; the old model stays then.
   void replace_model(const Model& model);
+  // The model's reach (Overlay::model_reach): the viewer frames the stage by it.
+  float model_reach() const { return reach_; }
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -56,6 +58,7 @@ class FrameTarget {
   GlfwWindow& window_;
   std::shared_ptr<const FontFace> font_;
   std::unique_ptr<Renderer> renderer_;
+  float reach_;
   Offscreen target_;
   RenderLimits limits_;
   int max_side_ = 1;  // limits_.max_side(), lowered after an allocation failed

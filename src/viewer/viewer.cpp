@@ -87,6 +87,7 @@ class Viewer {
         model_watch_(model_path, target_, [] { glfwPostEmptyEvent(); }),
         clock_(kTicksPerSecond, kMaxFrameGap) {
     overlay_.scenes = session.scene_titles();
+    overlay_.model_reach = target_.model_reach();
     if (!o.script.empty())
       script_watch_ = std::make_unique<FileWatch>(o.script, [] { glfwPostEmptyEvent(); });
     script_path_ = o.script;
@@ -143,6 +144,7 @@ class Viewer {
   // leaves the scene as it was loaded.
   void look_at_files() {
     if (const ModelWatch::Result m = model_watch_.poll(); !m.message.empty()) {
+      overlay_.model_reach = target_.model_reach();
       show(m.message, m.error);
       dirty_ = true;
     }

@@ -8,6 +8,7 @@
 
 #include "app/scenes/script.h"
 #include "app/screen/layout.h"
+#include "asset/fit.h"
 #include "asset/gltf_loader.h"
 #include "web/dom_keys.h"
 
@@ -49,6 +50,7 @@ WebApp::WebApp(const std::string& model_path, const std::string& scenes_dir)
                              std::max(1, last_height_), at);
       }) {
   overlay_.scenes = session_.scene_titles();
+  overlay_.model_reach = asset::reach(model_);
 }
 
 void WebApp::show(const std::string& message) {
@@ -174,6 +176,7 @@ std::string WebApp::load_model(const std::string& path) {
     auto r = std::make_unique<Renderer>(m, font_);  // the old one stays until this one exists
     renderer_ = std::move(r);
     model_ = std::move(m);
+    overlay_.model_reach = asset::reach(model_);
     show("loaded " + path);
     return "";
   } catch (const std::exception& e) {

@@ -4,10 +4,11 @@ add_executable(app_tests cli_test.cpp data_paths_test.cpp script_test.cpp
   player_session_test.cpp scenes_frames_test.cpp
   viewer_commands_test.cpp)
 find_package(nlohmann_json 3 REQUIRED)  # scene_captions_test reads --print-state's JSON
-target_link_libraries(app_tests PRIVATE gimbal_app GTest::gtest_main nlohmann_json::nlohmann_json
+target_link_libraries(app_tests PRIVATE gimbal_app gimbal_asset GTest::gtest_main nlohmann_json::nlohmann_json
   gimbal_warnings)
 target_compile_definitions(app_tests PRIVATE GIMBAL_SCENES_DIR="${CMAKE_SOURCE_DIR}/assets/scenes"
   GIMBAL_GOLDEN_SCENES_DIR="${CMAKE_SOURCE_DIR}/tests/golden/scenes"
+  GIMBAL_AIRCRAFT="${CMAKE_SOURCE_DIR}/assets/aircraft.glb"
   GIMBAL_DATA_FROM_BIN="${GIMBAL_DATA_FROM_BIN}")
 gimbal_test_pch(app_tests)
 gtest_discover_tests(app_tests TEST_PREFIX "app.")

@@ -23,6 +23,8 @@
 #include "app/screen/scene_geometry.h"
 #include "app/screen/stage.h"
 #include "app/session/session.h"
+#include "asset/fit.h"
+#include "asset/gltf_loader.h"
 
 namespace gd {
 namespace {
@@ -134,6 +136,15 @@ void check_texts(const ScreenLayout& l, const std::vector<FrameData>& frames,
   }
 }
 
+// The mode a frame shows: the state's, or in split view its half's.
+Mode shown_in(const DemoState& s, const FrameData& f) {
+  for (const NamedRect& i : f.placed) {
+    if (i.name.rfind("euler: ", 0) == 0) return Mode::Euler;
+    if (i.name.rfind("quaternion: ", 0) == 0) return Mode::Quaternion;
+  }
+  return s.mode;
+}
+
 void check(const Case& c, int w, int h, const Overlay& overlay, int& checked) {
   const std::vector<FrameData> frames = build_frames(c.state, *hud_font(), w, h, overlay);
   const ScreenLayout l = screen_layout(frames, w, h);
@@ -170,9 +181,10 @@ void check(const Case& c, int w, int h, const Overlay& overlay, int& checked) {
       return i.name.size() >= 8 && i.name.compare(i.name.size() - 8, 8, "aircraft") == 0;
     });
     if (!craft) continue;
-    const Rect c = sphere_rect(f.view, f.proj, f.width, f.height, glm::vec3(0.0f), kAircraftCore);
-    const glm::vec2 centre(0.5f * (c.l + c.r), 0.5f * (c.t + c.b));
-    const float radius = 0.5f * std::min(c.width(), c.height());
+    const Rect core = sphere_rect(f.view, f.proj, f.width, f.height, glm::vec3(0.0f),
+                                  body_sizes(c.state, shown_in(c.state, f)).core());
+    const glm::vec2 centre(0.5f * (core.l + core.r), 0.5f * (core.t + core.b));
+    const float radius = 0.5f * std::min(core.width(), core.height());
     for (const NamedRect& label : f.placed) {
       if (label.name.find("label ") == std::string::npos) continue;
       const Rect r = Rect::of(label.rect);
@@ -183,11 +195,7 @@ void check(const Case& c, int w, int h, const Overlay& overlay, int& checked) {
   }
   // No label on an arrow's shaft it does not name (the body axes, v and v').
   for (const FrameData& f : frames) {
-    Mode shown = c.state.mode;
-    for (const NamedRect& i : f.placed) {
-      if (i.name.rfind("euler: ", 0) == 0) shown = Mode::Euler;
-      if (i.name.rfind("quaternion: ", 0) == 0) shown = Mode::Quaternion;
-    }
+    const Mode shown = shown_in(c.state, f);
     if (f.placed.empty() || shown == Mode::Split) continue;
     const glm::mat4 vp = f.proj * f.view;
     for (const LabelShaft& sh : label_shafts(c.state, shown)) {
@@ -490,6 +498,100 @@ TEST(Layout, TheHudIsCompactOrFullAsTheSceneAsksAtEveryStep) {
   }
   EXPECT_GT(checked, 200);
   std::printf("[ figures  ] %d step-to-step pairs checked\n", checked);
+}
+
+}  // namespace
+}  // namespace gd
+
+namespace gd {
+namespace {
+
+// The 40% rule, at the default HUD scale at every step of every bundled and golden scene, ghosts
+// and plots included: the gimbal (the outline of its outer ring in any orientation) is at least
+// 40% of its view's height; the complex plane's unit circle likewise; where only the aircraft is
+// drawn (quaternion and matrix), the bundled aircraft's own vertices, projected as drawn, span at
+// least 40% of the view's smaller side in their larger direction (with its ghosts, where there
+// are any); where a vector is shown there,
+// v and v' are the subject, and the sphere they lie on (v as drawn; |v'| = |v|) does so.
+// The frames are built with the bundled aircraft's reach, as the program builds them.
+TEST(Layout, TheStageTakesFortyPercentOfItsViewAtEveryStep) {
+  const Model aircraft = load_model(GIMBAL_AIRCRAFT);
+  Overlay overlay;  // the bundled aircraft's reach, as the program gives it
+  overlay.model_reach = asset::reach(aircraft);
+  const auto share = [&](const DemoState& s, const FrameData& f) -> std::pair<std::string, float> {
+    const float h = static_cast<float>(f.height);
+    const float side = static_cast<float>(std::min(f.width, f.height));
+    for (const NamedRect& i : f.placed) {
+      const std::string& n = i.name;
+      if (n.size() >= 6 && n.compare(n.size() - 6, 6, "gimbal") == 0) {
+        const Rect ring =
+            sphere_rect(f.view, f.proj, f.width, f.height, glm::vec3(0.0f), kRingRadius[0]);
+        return {"gimbal", ring.height() / h};
+      }
+      if (n.size() >= 11 && n.compare(n.size() - 11, 11, "unit circle") == 0)
+        return {"unit circle", Rect::of(i.rect).height() / h};
+    }
+    if (s.vector) {
+      const Rect r = sphere_rect(f.view, f.proj, f.width, f.height, glm::vec3(0.0f),
+                                 glm::length(vector_drawn(*s.vector)));
+      return {"vector", std::max(r.width(), r.height()) / side};
+    }
+    // The aircraft and its ghosts, every vertex as drawn.
+    Rect r{1e9f, 1e9f, -1e9f, -1e9f};
+    for (const DrawItem& d : f.items) {
+      if (d.mesh != MeshId::Model) continue;
+      const glm::mat4 m = f.proj * f.view * d.model;
+      for (const Primitive& p : aircraft.primitives)
+        for (const Vertex& v : p.vertices) {
+          glm::vec2 at;
+          if (!to_pixels(m, f.width, f.height, v.position, at)) continue;
+          r = {std::min(r.l, at.x), std::min(r.t, at.y), std::max(r.r, at.x), std::max(r.b, at.y)};
+        }
+    }
+    if (r.empty()) return {"", 1.0f};
+    return {s.ghosts.empty() ? "aircraft" : "aircraft and ghosts",
+            std::max(r.width(), r.height()) / side};
+  };
+  // Where it does not hold yet (the window lacks the room beside a full HUD): a plot in a window
+  // narrower than 16:10 (the strip goes under the stage; 33-36%) or beside a split view (the
+  // strip goes under both halves), and on a 5:4 screen the forms panel beside the HUD or the
+  // complex plane with z far out (34-38%). There it must keep what it has; every such view is
+  // listed, with its figure.
+  const auto short_of_room = [](const DemoState& s, int w, int h) -> float {
+    const float aspect = static_cast<float>(w) / static_cast<float>(h);
+    if (plot_shown(s) && s.mode == Mode::Split) return 0.12f;
+    if (plot_shown(s) && aspect < 1.6f) return 0.3f;
+    if (aspect < 1.3f) return 0.33f;
+    return 0.0f;
+  };
+  int checked = 0, short_views = 0;
+  float least = 1.0f;
+  for (const Case& c : all_cases(1.0f)) {
+    if (c.state.help) continue;  // the help overlay covers the stage by design
+    for (const auto& size : kSizes)
+      for (const FrameData& f : build_frames(c.state, *hud_font(), size.w, size.h, overlay)) {
+        const auto [what, got] = share(c.state, f);
+        if (what.empty()) continue;
+        ++checked;
+        const std::string where = c.name + " at " + std::to_string(size.w) + "x" +
+                                  std::to_string(size.h) + ": " + what + " " +
+                                  std::to_string(100.0f * got) + "%";
+        const float floor = short_of_room(c.state, size.w, size.h);
+        if (floor > 0.0f && got < 0.4f) {
+          ++short_views;
+          std::printf("[ short    ] %s\n", where.c_str());
+          EXPECT_GE(got, floor) << where;
+          continue;
+        }
+        least = std::min(least, got);
+        EXPECT_GE(got, 0.4f) << where;
+      }
+  }
+  std::printf(
+      "[ figures  ] %d views checked, the least %.1f%% where the rule holds; %d short of "
+      "room, listed above\n",
+      checked, 100.0 * least, short_views);
+  EXPECT_GT(checked, 800);
 }
 
 }  // namespace

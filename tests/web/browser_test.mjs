@@ -30,7 +30,10 @@ const W = 640, H = 360;
 // Measured (2026-12, Chromium 156, Mesa 22.3.6): at most 0.351% of pixels beyond 24 levels, mean
 // absolute error at most 0.125 (scene 6's plots, thin lines at the curve's steep rise).
 const TOLERANCE = { level: 24, share: 0.01, mean: 0.5 };
-const EPS = 1e-5;  // state numbers: the same float code on both sides
+// State and layout numbers: the same float code on both sides, within a few float ulps of each
+// other (WebAssembly and x86-64 may contract and order float operations differently), so 1e-5 of
+// the number's size (a pixel coordinate near 38 was seen 1.4e-5 apart: 4 ulps).
+const EPS = 1e-5;
 
 let failures = 0;
 const fail = (what) => { failures++; console.log('FAIL: ' + what); };
@@ -46,7 +49,7 @@ const nativeLayout = (script, w, h) =>
 // Where `a` and `b` differ: numbers by more than EPS, anything else at all ('' when equal).
 function differ(a, b, at = '') {
   if (typeof a === 'number' && typeof b === 'number')
-    return Math.abs(a - b) <= EPS ? '' : `${at}: ${a} vs ${b}`;
+    return Math.abs(a - b) <= EPS * Math.max(1, Math.abs(a), Math.abs(b)) ? '' : `${at}: ${a} vs ${b}`;
   if (Array.isArray(a) && Array.isArray(b)) {
     if (a.length !== b.length) return `${at}: length ${a.length} vs ${b.length}`;
     for (let i = 0; i < a.length; i++) { const d = differ(a[i], b[i], `${at}[${i}]`); if (d) return d; }
@@ -125,6 +128,10 @@ async function drawn() {
 }
 const state = async () => JSON.parse(await page.evaluate(() => window.gimbal.state()));
 const layout = async () => JSON.parse(await page.evaluate(() => window.gimbal.layout()));
+// A passing message (a key's "mode: quaternion", a loader's error) shows for 4 s; where it meets
+// the stage the stage is placed around it. gimbal.layout() is --print-layout's, without the
+// page's messages: wait them out.
+const noStatus = () => new Promise((r) => setTimeout(r, 4500));
 
 // The canvas against a PNG file, compared in the page (its 2D canvas decodes both).
 async function compareCanvas(pngFile) {
@@ -308,6 +315,9 @@ for (const [key, code] of Object.entries(keyCode)) {
 // 4. A dropped bad model: the loader's message on the page, the old model still drawn.
 {
   await page.evaluate(() => window.gimbal.script('euler 30 20 10\n', 'drop'));
+  // An earlier step's message may still show: the picture before the drop is taken without one,
+  // as the one after.
+  await noStatus();
   await drawn();
   const ref = path.join(outDir, 'before_drop.png');
   await canvasPng(ref);
@@ -329,7 +339,7 @@ for (const [key, code] of Object.entries(keyCode)) {
     return '';
   })();
   // The loader's message shows on the canvas too, for 4 s; then the picture is the old one.
-  await new Promise((r) => setTimeout(r, 4500));
+  await noStatus();
   await drawn();
   const c = await compareCanvas(ref);
   if (!said.startsWith('bad.glb: ') || c.share > TOLERANCE.share)

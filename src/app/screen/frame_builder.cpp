@@ -9,6 +9,7 @@
 #include "app/screen/layout.h"
 #include "app/screen/palette.h"
 #include "app/screen/plot_panel.h"
+#include "app/screen/scene_geometry.h"
 #include "app/screen/stage.h"
 #include "core/angles.h"
 
@@ -22,6 +23,8 @@ namespace {
 constexpr float kHudShare = 0.45f, kHudShareMost = 0.6f, kSplitHudShare = 0.62f;
 constexpr float kSplitHudScale = 0.62f;
 constexpr float kSidePanelShare = 0.37f;  // the converter and vector panels' widest share
+// A plot in the bottom right corner, beside the stage: its share of the width right of the HUD.
+constexpr float kPlotCornerShare = 0.45f;
 // The smallest room, as a share of a view's shorter side, that the stage is drawn in.
 constexpr float kLeastStage = 0.25f;
 // The narrowest column, as a share of the window's width, the status lines are wrapped into.
@@ -246,9 +249,10 @@ FrameData build_frame(const DemoState& s, const FontFace& font, int width, int h
 namespace {
 
 // One view: its own HUD, the window-wide panels it shares (in its own coordinates), the stage.
-FrameData build_view(const DemoState& s, Mode shown, const FontFace& font, const TextSizes& t,
-                     int x, int width, int height, const std::vector<Rect>& shared,
-                     float bottom_reserve, const std::string& prefix) {
+FrameData build_view(const DemoState& s, float model_reach, Mode shown, const FontFace& font,
+                     const TextSizes& t, int x, int width, int height,
+                     const std::vector<Rect>& shared, float bottom_reserve,
+                     const std::string& prefix) {
   FrameData f;
   f.x = x;
   f.width = width;
@@ -256,8 +260,10 @@ FrameData build_view(const DemoState& s, Mode shown, const FontFace& font, const
   const float margin = font.metrics(t.min).margin;
   Rect free = free_rect(width, height, shared, margin);
   if (s.hud && !s.help) {
-    // The full panel, unless it leaves the stage less than half the view's height and the
-    // compact one leaves more (small screens, split halves).
+    // The full panel, unless it leaves the stage too little room and the compact one leaves more
+    // (small screens, split halves): half the view's height for the gimbal, and for the aircraft
+    // alone (drawn larger, framed with its axes) 0.62 of the view's shorter side, where it spans
+    // about 40% of that side.
     const auto room_with = [&](const HudBlock& b) {
       std::vector<Rect> panels = shared;
       panels.push_back(rect_of(b));
@@ -266,7 +272,10 @@ FrameData build_view(const DemoState& s, Mode shown, const FontFace& font, const
     const auto side = [](const Rect& r) { return std::min(r.width(), r.height()); };
     HudBlock b = main_block(s, shown, s.hud_compact, font, t, width, height, bottom_reserve);
     free = room_with(b);
-    if (!s.hud_compact && side(free) < 0.5f * static_cast<float>(height)) {
+    const float least = shown == Mode::Euler || body_sizes(s, shown).aircraft < kFreeBody.aircraft
+                            ? 0.5f * static_cast<float>(height)
+                            : 0.62f * static_cast<float>(std::min(width, height));
+    if (!s.hud_compact && side(free) < least) {
       const HudBlock c = main_block(s, shown, true, font, t, width, height, bottom_reserve);
       const Rect compact_free = room_with(c);
       if (side(compact_free) > side(free)) {
@@ -280,7 +289,7 @@ FrameData build_view(const DemoState& s, Mode shown, const FontFace& font, const
   // large HUD size), the view shows no stage rather than one under a panel.
   const float room = std::min(free.width(), free.height());
   if (room >= kLeastStage * static_cast<float>(std::min(width, height)))
-    add_stage(f, s, shown, font, t.label, t.min, free, prefix);
+    add_stage(f, s, shown, font, t.label, t.min, free, prefix, model_reach);
   return f;
 }
 
@@ -289,15 +298,15 @@ FrameData build_view(const DemoState& s, Mode shown, const FontFace& font, const
 // `left` > 0: the strip starts there (right of a HUD too tall to end above it).
 // `right` >= 0: the strip ends there (under a HUD, in its column).
 float add_plot(FrameData& over, const DemoState& s, const FontFace& font, const TextSizes& t,
-               int width, int height, float bottom_reserve, float left = 0.0f,
-               float right = -1.0f) {
+               int width, int height, float bottom_reserve, float left = 0.0f, float right = -1.0f,
+               const PlotShares& shares = kPlotStrip) {
   if (!plot_shown(s)) return bottom_reserve;
   const float margin = font.metrics(t.min).margin;
   const int frame_w = right < 0.0f ? width : static_cast<int>(right + margin);
   // Its text grows with the HUD's only to half again the legible minimum: the stage keeps room.
   PlotPanel p =
       plot_panel(s, font, std::min(t.help, 1.5f * t.min), t.min, frame_w - static_cast<int>(left),
-                 height, margin, static_cast<float>(height) - bottom_reserve);
+                 height, margin, static_cast<float>(height) - bottom_reserve, shares);
   if (left > 0.0f) {
     const glm::vec4 dx(left, 0.0f, left, 0.0f);
     p.rect += dx;
@@ -372,15 +381,43 @@ bool meets_panel(const Window& w, const FrameData& f, const Rect& r) {
   return false;
 }
 
+// Whether the plot's text lines, as drawn, all lie inside its panel and none on another (in a
+// narrow panel the axis's labels can meet).
+bool plot_readable(const FrameData& over, const Rect& plot, const FontFace& font) {
+  FrameData lines;
+  for (const HudBlock& b : over.hud)
+    if (b.layout_name == "plot") lines.hud.push_back(b);
+  add_text_items(lines, font, "view");
+  const std::vector<TextItem>& t = lines.texts;
+  for (size_t i = 0; i < t.size(); ++i) {
+    const Rect a = Rect::of(t[i].rect).inset(0.5f);
+    if (!a.inside(plot)) return false;
+    for (size_t j = i + 1; j < t.size(); ++j)
+      if (a.meets(Rect::of(t[j].rect).inset(0.5f))) return false;
+  }
+  return true;
+}
+
+// How large the view draws its stage: the height in pixels of a unit sphere at the origin (0
+// where it draws none).
+float stage_scale(const FrameData& f) {
+  if (f.placed.empty()) return 0.0f;
+  return sphere_rect(f.view, f.proj, f.width, f.height, glm::vec3(0.0f), 1.0f).height();
+}
+
 // One view: the status line and the side panels go right of the HUD (or the help), so the view
 // (and its HUD) is placed first without them. A status line that meets nothing placed leaves the
 // stage where it was (a message appearing must not move the aircraft); otherwise, and for the
 // side panels, the view is placed again around them.
 FrameData single_view(Window& w) {
+  // The view around the window's panels as they are at the call.
+  const auto view = [&] {
+    return build_view(w.s, w.overlay.model_reach, w.s.mode, w.font, w.t, 0, w.width, w.height,
+                      w.shared(0), w.caption_reserve, "");
+  };
   // The HUD keeps its size when a plot appears (one text size through a scene): it is fitted
   // above the caption alone, and the plot goes where it leaves room (below).
-  FrameData f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0),
-                           w.caption_reserve, "");
+  FrameData f = view();
   const auto panel = [](const FrameData& in, const std::string& name) {
     const auto it = std::find_if(in.panels.begin(), in.panels.end(),
                                  [&](const NamedRect& p) { return p.name == name; });
@@ -394,7 +431,7 @@ FrameData single_view(Window& w) {
   const std::optional<Rect> first = panel(w.over, "plot");
   const float caption_band = first ? static_cast<float>(w.height) - first->b : 0.0f;
   // The plot taken out of the window's panels and laid out again from `left` to `right`.
-  const auto replot = [&](float left, float right) {
+  const auto replot = [&](float left, float right, const PlotShares& shares = kPlotStrip) {
     const auto is_plot = [](const auto& x) { return x.name == "plot"; };
     w.over.panels.erase(std::remove_if(w.over.panels.begin(), w.over.panels.end(), is_plot),
                         w.over.panels.end());
@@ -403,7 +440,7 @@ FrameData single_view(Window& w) {
                      w.over.hud.end());
     w.over.fills.clear();  // the plot's own: no other window-wide panel has fills or strokes
     w.over.strokes.clear();
-    add_plot(w.over, w.s, w.font, w.t, w.width, w.height, caption_band, left, right);
+    add_plot(w.over, w.s, w.font, w.t, w.width, w.height, caption_band, left, right, shares);
     return panel(w.over, "plot");
   };
   if (const std::optional<Rect> hud = panel(f, "hud"); hud && first) {
@@ -415,8 +452,7 @@ FrameData single_view(Window& w) {
     const std::optional<Rect> under = replot(0.0f, hud->r);
     bool placed = false;
     if (under && under->t >= hud->b + w.margin && plot_em() == em) {
-      FrameData g = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0),
-                               w.caption_reserve, "");
+      FrameData g = view();
       const std::optional<Rect> h = panel(g, "hud");
       if (h && !h->meets(*under)) {
         f = std::move(g);
@@ -432,10 +468,28 @@ FrameData single_view(Window& w) {
         const std::optional<Rect> h = panel(f, "hud"), plot = panel(w.over, "plot");
         if (!h || !plot || !h->meets(*plot)) break;
         replot(h->r, -1.0f);
-        f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0),
-                       w.caption_reserve, "");
+        f = view();
       }
     }
+    // In the bottom right corner, beside the stage, where that leaves the stage more room than
+    // the strip does (a wide window: the stage then has the height down to the caption).
+    const float right_of_hud = static_cast<float>(w.width) - hud->r;
+    const FrameData kept = w.over;
+    const float em_now = plot_em();
+    const std::optional<Rect> corner =
+        replot(hud->r + (1.0f - kPlotCornerShare) * right_of_hud, -1.0f, kPlotBeside);
+    bool moved = false;
+    if (corner && plot_em() == em_now && plot_readable(w.over, *corner, w.font)) {
+      FrameData g = view();
+      // The same HUD (full or compact) as with the plot under it: only the plot moves.
+      const std::optional<Rect> h = panel(g, "hud"), before = panel(f, "hud");
+      if (h && before && h->height() == before->height() && !h->meets(*corner) &&
+          stage_scale(g) > stage_scale(f)) {
+        f = std::move(g);
+        moved = true;
+      }
+    }
+    if (!moved) w.over = kept;
   }
   if (!w.overlay.status.empty() || w.s.forms || w.s.vector) {
     float left = 0.0f;
@@ -464,9 +518,7 @@ FrameData single_view(Window& w) {
       }
     }
     w.add_side_panels(left, top, false);
-    if (reframe)
-      f = build_view(w.s, w.s.mode, w.font, w.t, 0, w.width, w.height, w.shared(0),
-                     w.caption_reserve, "");
+    if (reframe) f = view();
   }
   for (const HudBlock& b : w.over.hud) f.hud.push_back(b);
   for (const NamedRect& p : w.over.panels) f.panels.push_back(p);
@@ -507,7 +559,7 @@ std::vector<FrameData> split_views(Window& w) {
       if (p.name != "plot" && p.name != "caption" && p.rect.x < static_cast<float>(h.x + h.w) &&
           p.rect.z > static_cast<float>(h.x))
         reserve = std::max(reserve, static_cast<float>(w.height) - p.rect.y + w.margin);
-    frames.push_back(build_view(w.s, h.mode, w.font, w.t, h.x, h.w, w.height,
+    frames.push_back(build_view(w.s, w.overlay.model_reach, h.mode, w.font, w.t, h.x, h.w, w.height,
                                 w.shared(static_cast<float>(h.x)), reserve, name + ": "));
     frames.back().panels.insert(
         frames.back().panels.begin(),

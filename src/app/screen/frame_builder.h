@@ -19,6 +19,10 @@ FrameData build_frame(const DemoState& s, const FontFace& font, int width, int h
 struct Overlay {
   std::vector<std::string> scenes;  // lecture scene titles for the help overlay, keys 1, 2, ...
   std::vector<std::string> status;  // top right: the scene and step, then a passing message
+  // The model's farthest vertex from its centre, its largest extent being 1 (the loader's fit):
+  // the stage keeps all of the aircraft in view by it. sqrt(3)/2 holds any model; the drivers
+  // give the loaded one's (asset/fit.h: reach).
+  float model_reach = 0.8661f;
 };
 
 // Everything to draw for a state, in order, each FrameData into its own viewport: one frame for

@@ -38,47 +38,56 @@ void add_vector(FrameData& f, const glm::dvec3& v, const glm::quat& q) {
   const glm::vec3 from = vector_drawn(v), to = q * from;
   add_arrow(f, glm::mat4(1.0f), dir, length, 0.02f, palette::kText);
   add_arrow(f, glm::mat4(1.0f), glm::normalize(to), length, 0.02f, palette::kTrailModel);
-  // The arc v takes to v' as the rotation grows from none to q: about q's axis.
-  std::vector<glm::vec3> arc;
-  for (int i = 0; i <= 48; ++i)
-    arc.push_back(glm::slerp(glm::quat(1, 0, 0, 0), q, static_cast<float>(i) / 48.0f) * from);
-  add_polyline(f, arc, dim(palette::kTrailModel, 0.8f));
+  add_polyline(f, vector_arc(v, q, 48), dim(palette::kTrailModel, 0.8f));
   f.labels.push_back({from * 1.1f, "v", palette::kText, 0.0f});
   f.labels.push_back({to * 1.1f, "v'", palette::kTrailModel, 0.0f});
 }
 
-void add_axis_angle(FrameData& f, const glm::quat& q) {
-  const AxisAngle aa = axis_angle(glm::dquat(q.w, q.x, q.y, q.z));
-  if (aa.degrees < kNoRotationDegrees) return;  // the identity: no axis to show
-  const glm::vec3 axis(aa.axis);
-  const glm::vec4 color = palette::kLock;
-  f.lines.push_back({-axis * 1.3f, dim(color, 0.6f)});
-  f.lines.push_back({axis * 1.3f, color});
-  // The arc of the angle, in the plane across the axis, from a direction across it.
-  const glm::vec3 helper = std::fabs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
-  const glm::vec3 u = glm::normalize(glm::cross(axis, helper)) * 0.55f;
+std::vector<glm::vec3> vector_arc(const glm::dvec3& v, const glm::quat& q, int segments) {
+  // The path v takes to v' as the rotation grows from none to q: about q's axis.
   std::vector<glm::vec3> arc;
-  const int n = std::max(2, static_cast<int>(aa.degrees / 4.0));
-  for (int i = 0; i <= n; ++i)
-    arc.push_back(glm::angleAxis(glm::radians(static_cast<float>(aa.degrees) * i / n), axis) * u);
-  add_polyline(f, arc, color);
-  add_arrow(f, glm::mat4(1.0f), axis, 1.3f, 0.012f, color);
-  f.labels.push_back({arc.back() * 1.25f, degrees_text(aa.degrees), color, 0.0f});
+  const glm::vec3 from = vector_drawn(v);
+  for (int i = 0; i <= segments; ++i)
+    arc.push_back(glm::slerp(glm::quat(1, 0, 0, 0), q, static_cast<float>(i) / segments) * from);
+  return arc;
 }
 
-// Room for the unit circle, its labels and a figure up to |z| = 1.5 (scene 8 keeps one scale
-// until |z| passes that), else for z itself.
-float complex_plane_radius(const Complex& z) {
-  return std::max(1.65f, static_cast<float>(std::abs(z)) * 1.1f);
+std::optional<AngleArc> angle_arc(const glm::quat& q, const BodySizes& sizes) {
+  const AxisAngle aa = axis_angle(glm::dquat(q.w, q.x, q.y, q.z));
+  if (aa.degrees < kNoRotationDegrees) return std::nullopt;  // the identity: no axis to show
+  AngleArc a{glm::vec3(aa.axis), aa.degrees, {}};
+  // In the plane across the axis, from a direction across it.
+  const glm::vec3 helper = std::fabs(a.axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+  const glm::vec3 u = glm::normalize(glm::cross(a.axis, helper)) * sizes.arc;
+  const int n = std::max(2, static_cast<int>(aa.degrees / 4.0));
+  for (int i = 0; i <= n; ++i)
+    a.arc.push_back(glm::angleAxis(glm::radians(static_cast<float>(aa.degrees) * i / n), a.axis) *
+                    u);
+  return a;
+}
+
+void add_axis_angle(FrameData& f, const glm::quat& q, const BodySizes& sizes) {
+  const std::optional<AngleArc> a = angle_arc(q, sizes);
+  if (!a) return;
+  const glm::vec3 axis = a->axis;
+  const std::vector<glm::vec3>& arc = a->arc;
+  const glm::vec4 color = palette::kLock;
+  f.lines.push_back({-axis * sizes.rotation_axis, dim(color, 0.6f)});
+  f.lines.push_back({axis * sizes.rotation_axis, color});
+  add_polyline(f, arc, color);
+  add_arrow(f, glm::mat4(1.0f), axis, sizes.rotation_axis, 0.012f, color);
+  f.labels.push_back({arc.back() * 1.25f, degrees_text(a->degrees), color, 0.0f});
 }
 
 void add_complex_plane(FrameData& f, const Complex& z) {
-  const float r = complex_plane_radius(z) - 0.05f;
+  const float r = kComplexPlaneRadius - 0.05f;
   const glm::vec4 axis_color = palette::kDim;
-  f.lines.push_back({{-r, 0, 0}, axis_color});
-  f.lines.push_back({{r, 0, 0}, axis_color});
-  f.lines.push_back({{0, -r, 0}, axis_color});
-  f.lines.push_back({{0, r, 0}, axis_color});
+  // An axis runs on past the disc to a z beyond it, on z's side only.
+  const float re = static_cast<float>(z.real()), im = static_cast<float>(z.imag());
+  f.lines.push_back({{std::min(-r, re), 0, 0}, axis_color});
+  f.lines.push_back({{std::max(r, re), 0, 0}, axis_color});
+  f.lines.push_back({{0, std::min(-r, im), 0}, axis_color});
+  f.lines.push_back({{0, std::max(r, im), 0}, axis_color});
   for (float radius : {1.0f, 2.0f}) {
     if (radius >= r) continue;  // |z| = 2 only where the plane reaches it
     std::vector<glm::vec3> circle;
@@ -99,7 +108,7 @@ void add_complex_plane(FrameData& f, const Complex& z) {
                              glm::vec4(0, 0, 0, 1));
   f.items.push_back({MeshId::Model,
                      glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0, 0, 1)) *
-                         glm::scale(glm::mat4(1.0f), glm::vec3(0.9f * length)) * from_above,
+                         glm::scale(glm::mat4(1.0f), glm::vec3(kFigureSize * length)) * from_above,
                      glm::vec4(1.0f)});
   if (length > 0.15f) {
     const glm::vec3 dir(std::cos(angle), std::sin(angle), 0.0f);

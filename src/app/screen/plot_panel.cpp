@@ -18,7 +18,6 @@ namespace {
 constexpr const char* kDegree = "\xc2\xb0";
 // The chart's share of the frame's height, and the most the whole panel takes of the height
 // above it: the stage keeps the rest.
-constexpr float kChartShare = 0.18f, kMostShare = 0.36f;
 const glm::vec4 kPanelColour{0.0f, 0.0f, 0.0f, 0.55f};
 const glm::vec4 kAreaColour{0.0f, 0.0f, 0.0f, 0.35f};
 const glm::vec4 kBandColour{palette::kLock.r, palette::kLock.g, palette::kLock.b, 0.2f};
@@ -165,11 +164,12 @@ float y_label_width(const TextMetrics& m, const Scale& sc) {
 // The largest text size from `em` down to `min_em` at which the legend fits and the panel stays
 // within its share; at `min_em` it is used whatever the room.
 Geometry geometry(const DemoState& s, const FontFace& font, float em, float min_em, int width,
-                  int height, float margin, float bottom, const Scale& sc) {
+                  int height, float margin, float bottom, const Scale& sc,
+                  const PlotShares& shares) {
   const std::vector<Series> series = series_of(s);
   const std::string title = title_of(s);
   const float inner = static_cast<float>(width) - 2 * margin;
-  const float most = kMostShare * bottom, chart = kChartShare * static_cast<float>(height);
+  const float most = shares.most * bottom, chart = shares.chart * static_cast<float>(height);
   Geometry g;
   g.width = std::max(2.0f, std::round(0.0035f * static_cast<float>(height)));
   for (float size = std::floor(std::max(em, min_em));;
@@ -327,11 +327,11 @@ void add_series(PlotPanel& p, const Series& l, const DemoState& s, const Chart& 
 }  // namespace
 
 PlotPanel plot_panel(const DemoState& s, const FontFace& font, float em, float min_em, int width,
-                     int height, float margin, float bottom) {
+                     int height, float margin, float bottom, const PlotShares& shares) {
   const std::vector<Series> series = series_of(s);
   const long long t0 = s.history.now - kPlotTicks;
   Scale scale = scale_of(s, series, t0);
-  const Geometry g = geometry(s, font, em, min_em, width, height, margin, bottom, scale);
+  const Geometry g = geometry(s, font, em, min_em, width, height, margin, bottom, scale, shares);
   // A short chart keeps every other tick, so that its labels do not touch.
   const float step = g.area.height() / static_cast<float>(scale.ticks.size() - 1);
   if (step < 1.2f * g.m.line_height && scale.ticks.size() > 3)

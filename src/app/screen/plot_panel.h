@@ -23,11 +23,19 @@ struct PlotPanel {
 // Whether the plot shows: one is chosen, the HUD is on and the help overlay is not.
 bool plot_shown(const DemoState& s);
 
+// How tall the chart may be: its share of the frame's height, and the whole panel's of the height
+// above its bottom.
+struct PlotShares {
+  float chart = 0.18f, most = 0.36f;
+};
+// A strip across the window, under the stage; a panel in a corner beside the stage is taller.
+constexpr PlotShares kPlotStrip{}, kPlotBeside{0.3f, 0.6f};
+
 // The panel across a frame of width x height, from `margin` to the right edge less it, its
 // bottom at `bottom` (pixels from the top: above the caption). Its text is at `em`, or smaller
-// down to `min_em` where the panel would otherwise take more than about a third of the height above
-// `bottom` or its legend would not fit.
+// down to `min_em` where the panel would otherwise take more than `shares.most` of the height
+// above `bottom` or its legend would not fit.
 PlotPanel plot_panel(const DemoState& s, const FontFace& font, float em, float min_em, int width,
-                     int height, float margin, float bottom);
+                     int height, float margin, float bottom, const PlotShares& shares = kPlotStrip);
 
 }  // namespace gd

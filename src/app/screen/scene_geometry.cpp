@@ -127,39 +127,43 @@ void add_drag_arc(FrameData& f, const Drag& d) {
   f.items.push_back(ball(glm::mat4(1.0f), glm::vec3(d.p1 * kArcballRadius), 0.04f, palette::kArc));
 }
 
+BodySizes body_sizes(const DemoState& s, Mode shown) {
+  return shown == Mode::Euler || s.vector || !s.ghosts.empty() ? kGimbalBody : kFreeBody;
+}
+
 std::string body_axis_letter(Axis a) {
   return std::string(1, static_cast<char>(axis_letter(a) + ('a' - 'A')));
 }
 
-void add_body_axes(FrameData& f, const glm::mat3& orientation, bool unit_marks) {
+void add_body_axes(FrameData& f, const glm::mat3& orientation, float length, bool unit_marks) {
   const glm::mat4 r(orientation);
-  constexpr float kLength = kBodyAxisLength, kHead = 0.12f, kShaft = 0.018f;
+  constexpr float kHead = 0.12f, kShaft = 0.018f;
   for (Axis a : {Axis::X, Axis::Y, Axis::Z}) {
     const glm::vec3 dir = axis_vector(a);
-    add_arrow(f, r, dir, kLength, kShaft, palette::axis(a));
+    add_arrow(f, r, dir, length, kShaft, palette::axis(a));
     // Where the shaft of a unit-length column ends (its head's base), on the column's own line:
     // a longer column's arrow runs on past the ring, a shorter one's stops before it. On the
     // same line, so the view foreshortens both alike.
     if (unit_marks) {
       const glm::vec3 col = glm::normalize(orientation * dir);
-      f.items.push_back(rod(glm::mat4(1.0f), col, kLength - kHead - 0.03f, kLength - kHead,
+      f.items.push_back(rod(glm::mat4(1.0f), col, length - kHead - 0.03f, length - kHead,
                             2.4f * kShaft, palette::kText));
     }
-    f.labels.push_back(
-        {glm::vec3(r * glm::vec4(dir * 1.03f, 1.0f)), body_axis_letter(a), palette::axis(a), 0.0f});
+    f.labels.push_back({glm::vec3(r * glm::vec4(dir * (length + 0.1f), 1.0f)), body_axis_letter(a),
+                        palette::axis(a), 0.0f});
   }
 }
 
-void add_world(FrameData& f) {
+void add_world(FrameData& f, float length) {
   // World axes: thin lines through the origin, labelled at the positive end.
   for (Axis a : {Axis::X, Axis::Y, Axis::Z}) {
     const glm::vec3 d = axis_vector(a);
     const glm::vec4 c = dim(palette::axis(a), 0.85f);
-    f.lines.push_back({-d * kWorldAxisLength, dim(c, 0.45f)});
+    f.lines.push_back({-d * length, dim(c, 0.45f)});
     f.lines.push_back({glm::vec3(0.0f), dim(c, 0.45f)});
     f.lines.push_back({glm::vec3(0.0f), c});
-    f.lines.push_back({d * kWorldAxisLength, c});
-    f.labels.push_back({d * kWorldLabelAt, std::string("+") + axis_letter(a), c, 0.0f});
+    f.lines.push_back({d * length, c});
+    f.labels.push_back({d * (length + 0.07f), std::string("+") + axis_letter(a), c, 0.0f});
   }
   // Ground grid below everything, so up is obvious.
   constexpr float kY = -1.45f, kHalf = 4.0f, kStep = 0.5f;
@@ -196,7 +200,9 @@ void add_ghosts(FrameData& f, const DemoState& s) {
     glm::vec4 color = palette::kGhost;
     if (glm::length(g.at) > 1.0f) color.a = 0.6f;
     f.items.push_back(
-        {MeshId::Model, at * glm::mat4(g.r) * glm::scale(glm::mat4(1.0f), glm::vec3(1.1f)), color});
+        {MeshId::Model,
+         at * glm::mat4(g.r) * glm::scale(glm::mat4(1.0f), glm::vec3(kGimbalBody.aircraft)),
+         color});
     if (!g.label.empty())
       f.labels.push_back({g.at + glm::vec3(0.0f, -0.72f, 0.0f), g.label, palette::kText, 0.0f});
   }

@@ -16,28 +16,68 @@ namespace gd {
 
 namespace {
 
+// How far from the origin the aircraft of a quaternion or matrix view reaches: the model, and the
+// nose trail just ahead of it, grown by a drifted matrix's longest column.
+float aircraft_reach(const DemoState& s, Mode shown, float model_reach) {
+  const glm::mat3 r = s.orientation_in(shown);
+  const float stretch = std::max({glm::length(r[0]), glm::length(r[1]), glm::length(r[2]), 1.0f});
+  return stretch * body_sizes(s, shown).aircraft *
+         std::max(model_reach, kNoseTip / kGimbalBody.aircraft);
+}
+
+// What a quaternion or matrix view draws farthest out besides the aircraft (it has no rings and
+// no stage sphere): the body axes' tips, the rotation axis's ends and its angle's arc, v, v' and
+// the arc between them.
+std::vector<glm::vec3> free_points(const DemoState& s, Mode shown) {
+  const BodySizes body = body_sizes(s, shown);
+  const glm::mat3 r = s.orientation_in(shown);
+  std::vector<glm::vec3> out;
+  for (Axis a : {Axis::X, Axis::Y, Axis::Z}) out.push_back(r * axis_vector(a) * body.body_axes);
+  if (const std::optional<AngleArc> a = angle_arc(axis_angle_rotation(s, shown), body)) {
+    out.push_back(a->axis * body.rotation_axis);
+    out.push_back(-a->axis * body.rotation_axis);
+    out.insert(out.end(), a->arc.begin(), a->arc.end());
+  }
+  if (s.vector)
+    for (const glm::vec3& p : vector_arc(*s.vector, s.orientation_quat_in(shown), 16))
+      out.push_back(p);
+  return out;
+}
+
 // What the camera must keep in the free rectangle: the stage (rings, stand, arrows and their
 // letters in any orientation: `radius` from the origin), the letters farther out (the world
-// axes'), the ghosts, and the vector's arrows.
-std::vector<Keep> keep_list(const FrameData& f, const DemoState& s, const FontFace& font,
-                            float label_em, float radius) {
-  const TextMetrics m = font.metrics(label_em);
-  const float margin = 0.5f * m.measure("lost") + 2.0f;
-  const glm::vec4 box(margin, m.em, margin, m.em);
+// axes'), the aircraft and the ghosts (as far as the model reaches: Overlay::model_reach).
+std::vector<Keep> keep_list(const FrameData& f, const DemoState& s, Mode shown,
+                            const FontFace& font, float radius, float model_reach) {
   std::vector<Keep> keep;
+  // The sphere or disc itself, and each label with its own box where it could stand out of
+  // that (a label near the origin stays well inside it).
+  const glm::vec4 box(2.0f);
   if (s.mode == Mode::Complex) {
     // The plane faces the camera: its disc of `radius` spans exactly its four points on Re and
     // Im, where a sphere of that radius would project a fifth larger.
     for (const glm::vec3& p : {glm::vec3(radius, 0, 0), glm::vec3(-radius, 0, 0),
                                glm::vec3(0, radius, 0), glm::vec3(0, -radius, 0)})
       keep.push_back({p, 0.0f, box});
-  } else {
+  } else if (shown == Mode::Euler) {
     keep.push_back({glm::vec3(0.0f), radius, box});
+  } else {
+    for (const glm::vec3& p : free_points(s, shown)) keep.push_back({p, 0.0f, box});
   }
   for (const Label& l : f.labels)
-    if (glm::length(l.world) > radius) keep.push_back({l.world, 0.0f, label_box(l, font)});
-  if (s.mode == Mode::Complex) return keep;
-  for (const Ghost& g : s.ghosts) keep.push_back({g.at, kGhostRadius, glm::vec4(0.0f)});
+    if (glm::length(l.world) > 0.5f * radius) keep.push_back({l.world, 0.0f, label_box(l, font)});
+  if (s.mode == Mode::Complex) {
+    // The figure, scaled by |z|, where it reaches past the disc.
+    keep.push_back(
+        {glm::vec3(0.0f), model_reach * kFigureSize * static_cast<float>(std::abs(s.z)), {}});
+    return keep;
+  }
+  // The aircraft (in the gimbal, inside the stage) and the ghosts, by how far the model reaches
+  // from its centre.
+  if (shown != Mode::Euler)
+    keep.push_back({glm::vec3(0.0f), aircraft_reach(s, shown, model_reach), glm::vec4(0.0f)});
+  for (const Ghost& g : s.ghosts)
+    keep.push_back({g.at, model_reach * kGimbalBody.aircraft, glm::vec4(0.0f)});
   return keep;
 }
 
@@ -81,8 +121,8 @@ struct Disc {
   }
 };
 
-// What labels keep off besides one another: the aircraft's disc, and the arrows' shafts on screen
-// (each but by the label that names it).
+// What labels keep off besides one another: the aircraft's disc, the ghosts' and the arrows'
+// shafts on screen (each but by the label that names it).
 struct KeepOff {
   Disc aircraft;
   struct Shaft {
@@ -90,8 +130,16 @@ struct KeepOff {
     std::string owner;
   };
   std::vector<Shaft> shafts;
+  struct Ghost {
+    Disc disc;
+    std::string owner;
+  };
+  std::vector<Ghost> ghosts;
   bool meets(const Rect& r, const std::string& text) const {
     if (aircraft.meets(r)) return true;
+    if (std::any_of(ghosts.begin(), ghosts.end(),
+                    [&](const Ghost& g) { return g.owner != text && g.disc.meets(r); }))
+      return true;
     return std::any_of(shafts.begin(), shafts.end(), [&](const Shaft& s) {
       return s.owner != text && segment_meets(r, s.a, s.b);
     });
@@ -99,10 +147,11 @@ struct KeepOff {
 };
 
 // Where a label goes: at its point where that is clear of the labels placed before it (and of
-// the `aircraft` disc, where given); else moved away from the stage's centre (or turned up to 90
-// degrees from that) by the least distance, in quarter lines, that clears them and stays in the
-// free rectangle, with a thin line leading back to its point when its box ends a line's height
-// or more from it. False where nothing clears.
+// what `keep` keeps labels off, where given); else moved away from the stage's centre (or turned
+// up to 90 degrees from that, or failing those back towards it: a label at the free rectangle's
+// edge) by the least distance, in quarter lines, that clears them and stays in the free
+// rectangle, with a thin line leading back to its point when its box ends a line's height or
+// more from it. False where nothing clears.
 bool place_clear(Label& l, const glm::vec4& box, const glm::vec2& centre, const Rect& free,
                  const KeepOff* keep, std::vector<Rect>& taken, std::vector<Stroke>& leaders) {
   const auto clear = [&](const Rect& r) {
@@ -127,7 +176,7 @@ bool place_clear(Label& l, const glm::vec4& box, const glm::vec2& centre, const 
   const int steps = static_cast<int>(std::ceil(reach / (0.25f * line)));
   for (int k = 1; k <= steps; ++k) {
     const float d = 0.25f * line * static_cast<float>(k);
-    for (float deg : {0.0f, 30.0f, -30.0f, 60.0f, -60.0f, 90.0f, -90.0f}) {
+    for (float deg : {0.0f, 30.0f, -30.0f, 60.0f, -60.0f, 90.0f, -90.0f, 135.0f, -135.0f, 180.0f}) {
       const glm::vec2 at = anchor + d * turned(deg);
       const Rect r = box_at(at, box);
       if (!r.inside(free) || !clear(r)) continue;
@@ -152,9 +201,10 @@ bool place_clear(Label& l, const glm::vec4& box, const glm::vec2& centre, const 
 // The labels' places on screen, and every item's rectangle.
 class Placer {
  public:
-  Placer(FrameData& f, const std::string& prefix) : f_(f), prefix_(prefix) {}
+  Placer(FrameData& f, const BodySizes& body, const std::string& prefix)
+      : f_(f), body_(body), prefix_(prefix) {}
   void labels(const FontFace& font, const Rect& free, float min_em, bool complex_plane,
-              const std::vector<LabelShaft>& shafts) {
+              const std::vector<LabelShaft>& shafts, const std::vector<Ghost>& ghosts) {
     const glm::mat4 vp = f_.proj * f_.view;
     glm::vec2 centre(0.5f * static_cast<float>(f_.width), 0.5f * static_cast<float>(f_.height));
     to_pixels(vp, f_.width, f_.height, glm::vec3(0.0f), centre);
@@ -162,9 +212,15 @@ class Placer {
     // The aircraft at the origin (none in the complex plane): the disc its core projects to.
     KeepOff keep;
     if (!complex_plane) {
-      const Rect r = bounds(glm::vec3(0.0f), kAircraftCore);
+      const Rect r = bounds(glm::vec3(0.0f), body_.core());
       keep.aircraft = {{0.5f * (r.l + r.r), 0.5f * (r.t + r.b)},
                        0.5f * std::min(r.width(), r.height())};
+    }
+    for (const Ghost& g : ghosts) {
+      const Rect r = bounds(g.at, kGimbalBody.core());
+      keep.ghosts.push_back(
+          {{{0.5f * (r.l + r.r), 0.5f * (r.t + r.b)}, 0.5f * std::min(r.width(), r.height())},
+           g.label});
     }
     for (const LabelShaft& sh : shafts) {
       glm::vec2 a, b;
@@ -204,31 +260,35 @@ class Placer {
     f_.placed.push_back({prefix_ + name, {q.l, q.t, q.r, q.b}});
   }
   void sphere(const std::string& name, const glm::vec3& c, float r) { add(name, bounds(c, r)); }
-  // An arrow from the origin to `tip`: the spheres along it.
+  // An arrow from the origin to `tip`: the outline of its two ends, and its head's width.
   void arrow(const std::string& name, const glm::vec3& tip) {
-    add(name, bounds(tip * 0.25f, 0.3f * glm::length(tip) + 0.06f)
-                  .united(bounds(tip * 0.75f, 0.3f * glm::length(tip) + 0.06f)));
+    add(name, bounds(glm::vec3(0.0f), 0.06f).united(bounds(tip, 0.06f)));
   }
 
  private:
   FrameData& f_;
+  BodySizes body_;
   std::string prefix_;
 };
 
 void place_items(FrameData& f, const DemoState& s, Mode shown, const FontFace& font,
-                 const Rect& free, float min_em, const std::string& prefix) {
-  Placer p(f, prefix);
-  p.labels(font, free, min_em, shown == Mode::Complex, label_shafts(s, shown));
+                 const Rect& free, float min_em, const std::string& prefix, float model_reach) {
+  const BodySizes body = body_sizes(s, shown);
+  Placer p(f, body, prefix);
+  p.labels(font, free, min_em, shown == Mode::Complex, label_shafts(s, shown), s.ghosts);
   if (shown == Mode::Complex) {
     // The plane faces the camera: its disc, not the sphere about it.
     p.add("complex plane",
-          circle_rect(f, complex_plane_radius(s.z), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)));
+          circle_rect(f, kComplexPlaneRadius, glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)));
     // |z| = 1, in the plane of Re (x) and Im (y): the circle the lecture's unit numbers lie on.
     p.add("unit circle", circle_rect(f, 1.0f, glm::vec3(1, 0, 0), glm::vec3(0, 1, 0)));
-    p.sphere("figure", glm::vec3(0.0f), 0.9f * kGhostRadius * static_cast<float>(std::abs(s.z)));
+    p.sphere("figure", glm::vec3(0.0f),
+             model_reach * kFigureSize * static_cast<float>(std::abs(s.z)));
     return;
   }
-  p.sphere("aircraft", glm::vec3(0.0f), kGhostRadius);
+  p.sphere(
+      "aircraft", glm::vec3(0.0f),
+      shown == Mode::Euler ? model_reach * body.aircraft : aircraft_reach(s, shown, model_reach));
   if (shown == Mode::Euler) {
     p.sphere("gimbal", glm::vec3(0.0f), kStageRadius);
     for (int k = 0; k < 3; ++k) p.add(ring_item_name(static_cast<Gimbal>(k)), ring_rect(f, s, k));
@@ -237,11 +297,18 @@ void place_items(FrameData& f, const DemoState& s, Mode shown, const FontFace& f
       p.add("lost arrow",
             p.bounds(lock.lost * 0.7f, 0.72f).united(p.bounds(-lock.lost * 0.7f, 0.72f)));
   } else {
-    p.sphere("body axes", glm::vec3(0.0f), 1.0f);
-    p.sphere("rotation axis", glm::vec3(0.0f), 1.32f);
+    // A straight arrow's outline on screen is that of its two ends (and their thickness).
+    const glm::mat3 r = s.orientation_in(shown);
+    Rect axes = p.bounds(glm::vec3(0.0f), 0.05f);
+    for (Axis a : {Axis::X, Axis::Y, Axis::Z})
+      axes = axes.united(p.bounds(r * axis_vector(a) * body.body_axes, 0.05f));
+    p.add("body axes", axes);
+    if (const std::optional<AngleArc> a = angle_arc(axis_angle_rotation(s, shown), body))
+      p.add("rotation axis", p.bounds(a->axis * body.rotation_axis, 0.03f)
+                                 .united(p.bounds(-a->axis * body.rotation_axis, 0.03f)));
   }
   for (size_t i = 0; i < s.ghosts.size(); ++i)
-    p.sphere("ghost " + std::to_string(i + 1), s.ghosts[i].at, kGhostRadius);
+    p.sphere("ghost " + std::to_string(i + 1), s.ghosts[i].at, model_reach * kGimbalBody.aircraft);
   if (s.vector) {
     const glm::vec3 v = vector_drawn(*s.vector);
     p.arrow("vector v", v);
@@ -250,25 +317,31 @@ void place_items(FrameData& f, const DemoState& s, Mode shown, const FontFace& f
 }
 
 void add_3d_content(FrameData& f, const DemoState& s, Mode shown) {
-  add_world(f);
+  add_world(f, body_sizes(s, shown).world_axes);
   const glm::mat3 orientation = s.orientation_in(shown);
-  // Scaled from a largest extent of 1 to 1.1: a typical aircraft still clears the inner ring.
+  const BodySizes body = body_sizes(s, shown);
   f.items.push_back({MeshId::Model,
-                     glm::mat4(orientation) * glm::scale(glm::mat4(1.0f), glm::vec3(1.1f)),
+                     glm::mat4(orientation) * glm::scale(glm::mat4(1.0f), glm::vec3(body.aircraft)),
                      glm::vec4(1.0f)});
   if (shown == Mode::Euler) {
     add_rings(f, s);
   } else {
-    add_body_axes(f, orientation, shown == Mode::Matrix && !is_rotation(s.matrix.r()));
-    add_axis_angle(f, axis_angle_rotation(s, shown));
+    add_body_axes(f, orientation, body.body_axes,
+                  shown == Mode::Matrix && !is_rotation(s.matrix.r()));
+    add_axis_angle(f, axis_angle_rotation(s, shown), body);
   }
   add_ghosts(f, s);
   const bool euler = shown == Mode::Euler;
-  add_trail(f, euler ? s.trail_stack : s.trail_model,
+  // The trails follow the nose of the aircraft at the gimbal's size: here, of the one drawn.
+  const auto nose = [&](std::vector<glm::vec3> pts) {
+    for (glm::vec3& p : pts) p *= body.aircraft / kGimbalBody.aircraft;
+    return pts;
+  };
+  add_trail(f, nose(euler ? s.trail_stack : s.trail_model),
             euler ? palette::kTrailStack : palette::kTrailModel, 0.016f);
   // Each half of a split view shows the other half's path too, thinner and dimmer.
   if (s.mode == Mode::Split)
-    add_trail(f, euler ? s.trail_model : s.trail_stack,
+    add_trail(f, nose(euler ? s.trail_model : s.trail_stack),
               dim(euler ? palette::kTrailModel : palette::kTrailStack, 0.7f), 0.008f);
   if (s.vector) add_vector(f, *s.vector, s.orientation_quat_in(shown));
   if (s.drag && !s.drag->ring && s.drag->mode == shown) add_drag_arc(f, *s.drag);
@@ -282,7 +355,8 @@ std::vector<LabelShaft> label_shafts(const DemoState& s, Mode shown) {
   if (shown == Mode::Quaternion || shown == Mode::Matrix) {
     const glm::mat3 r = s.orientation_in(shown);
     for (Axis a : {Axis::X, Axis::Y, Axis::Z})
-      out.push_back({glm::vec3(0.0f), r * axis_vector(a) * kBodyAxisLength, body_axis_letter(a)});
+      out.push_back({glm::vec3(0.0f), r * axis_vector(a) * body_sizes(s, shown).body_axes,
+                     body_axis_letter(a)});
   }
   if (s.vector) {
     const glm::vec3 v = vector_drawn(*s.vector);
@@ -301,17 +375,19 @@ glm::mat4 camera_view(const Camera& c, double distance) {
 }
 
 void add_stage(FrameData& f, const DemoState& s, Mode shown, const FontFace& font, float label_em,
-               float min_em, const Rect& free, const std::string& prefix) {
+               float min_em, const Rect& free, const std::string& prefix, float model_reach) {
   // The complex plane is seen from the front, whatever the orbit camera does.
   const bool plane = shown == Mode::Complex;
   const Camera camera = plane ? Camera{0.0, 0.0, kStageFramingDistance} : s.camera;
   float radius = kStageRadius;
   if (plane) {
     add_complex_plane(f, s.z);
-    radius = complex_plane_radius(s.z);
+    radius = kComplexPlaneRadius;
   } else {
     add_3d_content(f, s, shown);
-    if (s.vector) radius = std::max(radius, kVectorDrawn + 0.05f);
+    // A quaternion or matrix view keeps what it draws (keep_list), every label with its box.
+    if (shown != Mode::Euler) radius = 0.0f;
+    if (shown == Mode::Euler && s.vector) radius = std::max(radius, kVectorDrawn + 0.05f);
   }
   // Labels at their size, or at the smallest legible one where that does not fit (a long ghost
   // label at a large HUD size on a small screen).
@@ -320,11 +396,11 @@ void add_stage(FrameData& f, const DemoState& s, Mode shown, const FontFace& fon
   for (float size : {label_em, min_em}) {
     for (Label& l : f.labels) l.size_px = size;
     f.proj = framed_projection(framing, kStageFovDeg, f.width, f.height, free,
-                               keep_list(f, s, font, size, radius), &fits);
+                               keep_list(f, s, shown, font, radius, model_reach), &fits);
     if (fits) break;
   }
   f.view = camera_view(camera, camera.distance);
-  place_items(f, s, shown, font, free, min_em, prefix);
+  place_items(f, s, shown, font, free, min_em, prefix, model_reach);
 }
 
 }  // namespace gd

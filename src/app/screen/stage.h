@@ -37,8 +37,9 @@ struct LabelShaft {
 std::vector<LabelShaft> label_shafts(const DemoState& s, Mode shown);
 
 // Adds the stage of model `shown` to `f` (its width and height set), framed into `free`; labels
-// at `label_em`, or at `min_em` where that does not fit. Item names start with `prefix`.
+// at `label_em`, or at `min_em` where that does not fit. Item names start with `prefix`. The
+// aircraft reaches `model_reach` times its largest extent from the origin (Overlay).
 void add_stage(FrameData& f, const DemoState& s, Mode shown, const FontFace& font, float label_em,
-               float min_em, const Rect& free, const std::string& prefix);
+               float min_em, const Rect& free, const std::string& prefix, float model_reach);
 
 }  // namespace gd
