@@ -573,9 +573,10 @@ TEST(Layout, TheStageTakesFortyPercentOfItsViewAtEveryStep) {
         const auto [what, got] = share(c.state, f);
         if (what.empty()) continue;
         ++checked;
-        const std::string where = c.name + " at " + std::to_string(size.w) + "x" +
-                                  std::to_string(size.h) + ": " + what + " " +
-                                  std::to_string(100.0f * got) + "%";
+        std::string where = c.name + " at " + std::to_string(size.w) + "x" +
+                            std::to_string(size.h) + ": " + what + " " +
+                            std::to_string(100.0f * got) + "%";
+        std::replace(where.begin(), where.end(), '\n', ' ');  // a script given inline
         const float floor = short_of_room(c.state, size.w, size.h);
         if (floor > 0.0f && got < 0.4f) {
           ++short_views;

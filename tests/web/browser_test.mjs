@@ -393,6 +393,7 @@ for (const [key, code] of Object.entries(keyCode)) {
 // 7. A lost WebGL context comes back and draws the same picture.
 {
   await page.evaluate(() => window.gimbal.script('euler 30 20 10\n', 'lost'));
+  await noStatus();  // the picture without an earlier step's message, as after the loss
   await drawn();
   const ref = path.join(outDir, 'before_loss.png');
   await canvasPng(ref);

@@ -55,13 +55,14 @@ HudBlock fitted(const FontFace& font, float size, float min, Fits fits, int vw, 
   };
   HudBlock b = at(size);
   if (fits(rect_of(b)) || size <= min) return b;
-  // Fits at lo (or lo is min), not at hi.
+  // Fits at lo (or lo is min), not at hi: the whole-pixel sizes between them are tried.
   float lo = min, hi = size;
   HudBlock best = at(min);
   if (!fits(rect_of(best))) return best;
-  while (std::floor(hi) - std::ceil(lo) >= 1.0f) {
-    const float mid = std::floor(0.5f * (lo + hi));
-    if (mid <= lo) break;
+  for (;;) {
+    const float first = std::floor(lo) + 1.0f, last = std::ceil(hi) - 1.0f;
+    if (first > last) break;
+    const float mid = std::floor(0.5f * (first + last));
     HudBlock m = at(mid);
     if (fits(rect_of(m))) {
       lo = mid;
