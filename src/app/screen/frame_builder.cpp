@@ -446,11 +446,13 @@ FrameData single_view(Window& w) {
   };
   if (const std::optional<Rect> hud = panel(f, "hud"); hud && first) {
     // Under the HUD, in its column, where it fits there at its text size: the stage then keeps
-    // the view's whole height beside the HUD. The view is placed again around it; should that
-    // pick the other (full or compact) HUD and meet the plot, the plot goes back across.
+    // the view's whole height beside the HUD, and the chart is as tall as beside the stage where
+    // that fits too. The view is placed again around it; should that pick the other (full or
+    // compact) HUD and meet the plot, the plot goes back across.
     const float em = plot_em();
     const FrameData across = w.over;  // the window's panels with the plot across the window
-    const std::optional<Rect> under = replot(0.0f, hud->r);
+    std::optional<Rect> under = replot(0.0f, hud->r, kPlotBeside);
+    if (!under || under->t < hud->b + w.margin || plot_em() != em) under = replot(0.0f, hud->r);
     bool placed = false;
     if (under && under->t >= hud->b + w.margin && plot_em() == em) {
       FrameData g = view();
@@ -472,25 +474,29 @@ FrameData single_view(Window& w) {
         f = view();
       }
     }
-    // In the bottom right corner, beside the stage, where that leaves the stage more room than
-    // the strip does (a wide window: the stage then has the height down to the caption).
+    // In a bottom corner beside the stage, where that leaves the stage more room than the strip
+    // does (the stage then has the height down to the caption): right of the HUD on a wide
+    // window, or under a short HUD and wider than it.
     const float right_of_hud = static_cast<float>(w.width) - hud->r;
-    const FrameData kept = w.over;
     const float em_now = plot_em();
-    const std::optional<Rect> corner =
-        replot(hud->r + (1.0f - kPlotCornerShare) * right_of_hud, -1.0f, kPlotBeside);
-    bool moved = false;
-    if (corner && plot_em() == em_now && plot_readable(w.over, *corner, w.font)) {
+    const FrameData strip = w.over;
+    FrameData best = w.over;
+    for (const auto& [left, right] :
+         {std::pair{hud->r + (1.0f - kPlotCornerShare) * right_of_hud, -1.0f},
+          std::pair{0.0f, kPlotCornerShare * static_cast<float>(w.width)}}) {
+      w.over = strip;
+      const std::optional<Rect> corner = replot(left, right, kPlotBeside);
+      if (!corner || plot_em() != em_now || !plot_readable(w.over, *corner, w.font)) continue;
       FrameData g = view();
       // The same HUD (full or compact) as with the plot under it: only the plot moves.
       const std::optional<Rect> h = panel(g, "hud"), before = panel(f, "hud");
       if (h && before && h->height() == before->height() && !h->meets(*corner) &&
           stage_scale(g) > stage_scale(f)) {
         f = std::move(g);
-        moved = true;
+        best = w.over;
       }
     }
-    if (!moved) w.over = kept;
+    w.over = best;
   }
   if (!w.overlay.status.empty() || w.s.forms || w.s.vector) {
     float left = 0.0f;
