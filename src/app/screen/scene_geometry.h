@@ -15,15 +15,12 @@ namespace gd {
 // Everything the rings, axles, stand, lock arrow and their letters take lies within this radius
 // of the origin, in any orientation: the stage the camera frames.
 constexpr float kStageRadius = 1.46f;
-// A ghost (the aircraft at the gimbal's size, BodySizes) lies within this radius of its place:
-// the corners of its box.
-constexpr float kGhostRadius = 0.96f;
 // The sizes in world units of the aircraft and what is drawn about it. In the gimbal the aircraft
 // (the model's largest extent of 1, times `aircraft`) sits inside the inner ring, and every ghost
 // has that size. The quaternion and matrix views have no rings to clear: there the aircraft is
-// the subject and drawn twice as large, its body axes, rotation axis and the angle's arc outside
-// it. Where a vector is shown, v and v' are the subject, and where ghosts are, the aircraft stands
-// beside them: everything keeps the gimbal's sizes.
+// the subject and drawn 2.45 times as large, its body axes, rotation axis and the angle's arc
+// outside it. Where a vector is shown, v and v' are the subject, and where ghosts are, the
+// aircraft stands beside them: everything keeps the gimbal's sizes.
 struct BodySizes {
   float aircraft;       // largest extent
   float body_axes;      // the body axes' arrows: a unit column's length
