@@ -273,9 +273,9 @@ FrameData build_view(const DemoState& s, float model_reach, Mode shown, const Fo
     const auto side = [](const Rect& r) { return std::min(r.width(), r.height()); };
     HudBlock b = main_block(s, shown, s.hud_compact, font, t, width, height, bottom_reserve);
     free = room_with(b);
-    const float least = shown == Mode::Euler || body_sizes(s, shown).aircraft < kFreeBody.aircraft
-                            ? 0.5f * static_cast<float>(height)
-                            : 0.62f * static_cast<float>(std::min(width, height));
+    const float least = aircraft_alone(s, shown)
+                            ? 0.62f * static_cast<float>(std::min(width, height))
+                            : 0.5f * static_cast<float>(height);
     if (!s.hud_compact && side(free) < least) {
       const HudBlock c = main_block(s, shown, true, font, t, width, height, bottom_reserve);
       const Rect compact_free = room_with(c);

@@ -16,8 +16,6 @@ bool plot_shown(const DemoState& s) { return s.plot != PlotKind::Off && s.hud &&
 namespace {
 
 constexpr const char* kDegree = "\xc2\xb0";
-// The chart's share of the frame's height, and the most the whole panel takes of the height
-// above it: the stage keeps the rest.
 const glm::vec4 kPanelColour{0.0f, 0.0f, 0.0f, 0.55f};
 const glm::vec4 kAreaColour{0.0f, 0.0f, 0.0f, 0.35f};
 const glm::vec4 kBandColour{palette::kLock.r, palette::kLock.g, palette::kLock.b, 0.2f};

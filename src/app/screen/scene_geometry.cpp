@@ -127,8 +127,12 @@ void add_drag_arc(FrameData& f, const Drag& d) {
   f.items.push_back(ball(glm::mat4(1.0f), glm::vec3(d.p1 * kArcballRadius), 0.04f, palette::kArc));
 }
 
+bool aircraft_alone(const DemoState& s, Mode shown) {
+  return shown != Mode::Euler && !s.vector && s.ghosts.empty();
+}
+
 BodySizes body_sizes(const DemoState& s, Mode shown) {
-  return shown == Mode::Euler || s.vector || !s.ghosts.empty() ? kGimbalBody : kFreeBody;
+  return aircraft_alone(s, shown) ? kFreeBody : kGimbalBody;
 }
 
 std::string body_axis_letter(Axis a) {

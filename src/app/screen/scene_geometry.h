@@ -33,6 +33,9 @@ struct BodySizes {
 };
 constexpr BodySizes kGimbalBody{1.1f, 0.95f, 1.3f, 0.55f, 1.52f};
 constexpr BodySizes kFreeBody{2.7f, 1.6f, 1.7f, 1.45f, 1.75f};
+// Whether view `shown` has its subject alone, without rings, vector or ghosts: the quaternion and
+// matrix views' aircraft (the free sizes), the complex plane's figure.
+bool aircraft_alone(const DemoState& s, Mode shown);
 BodySizes body_sizes(const DemoState& s, Mode shown);
 
 // The world axes, `length` out each way with their letters just beyond, and the ground grid.

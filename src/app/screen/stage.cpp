@@ -16,6 +16,12 @@ namespace gd {
 
 namespace {
 
+// Where body axis `a`'s arrow ends: the orientation's column (a drifted matrix's is longer or
+// shorter than 1) at the view's body axis length.
+glm::vec3 body_axis_tip(const DemoState& s, Mode shown, Axis a) {
+  return s.orientation_in(shown) * axis_vector(a) * body_sizes(s, shown).body_axes;
+}
+
 // How far from the origin the aircraft of a quaternion or matrix view reaches: the model, and the
 // nose trail just ahead of it, grown by a drifted matrix's longest column.
 float aircraft_reach(const DemoState& s, Mode shown, float model_reach) {
@@ -30,17 +36,17 @@ float aircraft_reach(const DemoState& s, Mode shown, float model_reach) {
 // the arc between them.
 std::vector<glm::vec3> free_points(const DemoState& s, Mode shown) {
   const BodySizes body = body_sizes(s, shown);
-  const glm::mat3 r = s.orientation_in(shown);
   std::vector<glm::vec3> out;
-  for (Axis a : {Axis::X, Axis::Y, Axis::Z}) out.push_back(r * axis_vector(a) * body.body_axes);
+  for (Axis a : {Axis::X, Axis::Y, Axis::Z}) out.push_back(body_axis_tip(s, shown, a));
   if (const std::optional<AngleArc> a = angle_arc(axis_angle_rotation(s, shown), body)) {
     out.push_back(a->axis * body.rotation_axis);
     out.push_back(-a->axis * body.rotation_axis);
     out.insert(out.end(), a->arc.begin(), a->arc.end());
   }
-  if (s.vector)
-    for (const glm::vec3& p : vector_arc(*s.vector, s.orientation_quat_in(shown), 16))
-      out.push_back(p);
+  if (s.vector) {
+    const std::vector<glm::vec3> arc = vector_arc(*s.vector, s.orientation_quat_in(shown), 16);
+    out.insert(out.end(), arc.begin(), arc.end());
+  }
   return out;
 }
 
@@ -111,10 +117,14 @@ Rect ring_rect(const FrameData& f, const DemoState& s, int k) {
   return r.inset(-tube);
 }
 
-// A disc on screen that labels keep off: the aircraft's.
+// A disc on screen that labels keep off: the aircraft's, a ghost's.
 struct Disc {
   glm::vec2 centre{0.0f};
   float radius = 0.0f;
+  // The disc inside a sphere's outline on screen.
+  static Disc in(const Rect& r) {
+    return {{0.5f * (r.l + r.r), 0.5f * (r.t + r.b)}, 0.5f * std::min(r.width(), r.height())};
+  }
   bool meets(const Rect& r) const {
     const glm::vec2 near = glm::clamp(centre, glm::vec2(r.l, r.t), glm::vec2(r.r, r.b));
     return glm::length(near - centre) < radius;
@@ -211,17 +221,9 @@ class Placer {
     std::vector<Rect> taken;
     // The aircraft at the origin (none in the complex plane): the disc its core projects to.
     KeepOff keep;
-    if (!complex_plane) {
-      const Rect r = bounds(glm::vec3(0.0f), body_.core());
-      keep.aircraft = {{0.5f * (r.l + r.r), 0.5f * (r.t + r.b)},
-                       0.5f * std::min(r.width(), r.height())};
-    }
-    for (const Ghost& g : ghosts) {
-      const Rect r = bounds(g.at, kGimbalBody.core());
-      keep.ghosts.push_back(
-          {{{0.5f * (r.l + r.r), 0.5f * (r.t + r.b)}, 0.5f * std::min(r.width(), r.height())},
-           g.label});
-    }
+    if (!complex_plane) keep.aircraft = Disc::in(bounds(glm::vec3(0.0f), body_.core()));
+    for (const Ghost& g : ghosts)
+      keep.ghosts.push_back({Disc::in(bounds(g.at, kGimbalBody.core())), g.label});
     for (const LabelShaft& sh : shafts) {
       glm::vec2 a, b;
       if (to_pixels(vp, f_.width, f_.height, sh.from, a) &&
@@ -298,10 +300,9 @@ void place_items(FrameData& f, const DemoState& s, Mode shown, const FontFace& f
             p.bounds(lock.lost * 0.7f, 0.72f).united(p.bounds(-lock.lost * 0.7f, 0.72f)));
   } else {
     // A straight arrow's outline on screen is that of its two ends (and their thickness).
-    const glm::mat3 r = s.orientation_in(shown);
     Rect axes = p.bounds(glm::vec3(0.0f), 0.05f);
     for (Axis a : {Axis::X, Axis::Y, Axis::Z})
-      axes = axes.united(p.bounds(r * axis_vector(a) * body.body_axes, 0.05f));
+      axes = axes.united(p.bounds(body_axis_tip(s, shown, a), 0.05f));
     p.add("body axes", axes);
     if (const std::optional<AngleArc> a = angle_arc(axis_angle_rotation(s, shown), body))
       p.add("rotation axis", p.bounds(a->axis * body.rotation_axis, 0.03f)
@@ -317,9 +318,9 @@ void place_items(FrameData& f, const DemoState& s, Mode shown, const FontFace& f
 }
 
 void add_3d_content(FrameData& f, const DemoState& s, Mode shown) {
-  add_world(f, body_sizes(s, shown).world_axes);
-  const glm::mat3 orientation = s.orientation_in(shown);
   const BodySizes body = body_sizes(s, shown);
+  add_world(f, body.world_axes);
+  const glm::mat3 orientation = s.orientation_in(shown);
   f.items.push_back({MeshId::Model,
                      glm::mat4(orientation) * glm::scale(glm::mat4(1.0f), glm::vec3(body.aircraft)),
                      glm::vec4(1.0f)});
@@ -352,12 +353,9 @@ void add_3d_content(FrameData& f, const DemoState& s, Mode shown) {
 std::vector<LabelShaft> label_shafts(const DemoState& s, Mode shown) {
   std::vector<LabelShaft> out;
   if (shown == Mode::Complex) return out;
-  if (shown == Mode::Quaternion || shown == Mode::Matrix) {
-    const glm::mat3 r = s.orientation_in(shown);
+  if (shown == Mode::Quaternion || shown == Mode::Matrix)
     for (Axis a : {Axis::X, Axis::Y, Axis::Z})
-      out.push_back({glm::vec3(0.0f), r * axis_vector(a) * body_sizes(s, shown).body_axes,
-                     body_axis_letter(a)});
-  }
+      out.push_back({glm::vec3(0.0f), body_axis_tip(s, shown, a), body_axis_letter(a)});
   if (s.vector) {
     const glm::vec3 v = vector_drawn(*s.vector);
     out.push_back({glm::vec3(0.0f), v, "v"});
