@@ -136,6 +136,7 @@ EMSCRIPTEN_KEEPALIVE const char* gimbal_scene_titles() {
   for (const std::string& title : app->scene_titles()) t += title + "\n";
   return hand(t);
 }
+EMSCRIPTEN_KEEPALIVE const char* gimbal_message() { return hand(app->message()); }
 EMSCRIPTEN_KEEPALIVE double gimbal_frames() { return static_cast<double>(app->frames()); }
 // Page events: event 0 press, 1 repeat, 2 release; mods 1 Shift, 2 Ctrl, 4 Alt.
 EMSCRIPTEN_KEEPALIVE void gimbal_key(const char* code, int modbits, int event) {

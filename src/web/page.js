@@ -65,6 +65,7 @@
     state: () => call('gimbal_state', 'string', [], []),
     layout: () => call('gimbal_layout', 'string', [], []),
     frames: () => Module._gimbal_frames(),
+    message: () => call('gimbal_message', 'string', [], []),
     hold: (on) => Module._gimbal_hold(on ? 1 : 0),
   };
 

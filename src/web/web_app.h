@@ -56,6 +56,9 @@ class WebApp {
   std::string layout_json(int width, int height) const;
   // "scene=6&step=3" while a lecture scene plays, else "".
   std::string address() const;
+  // The passing message on the canvas now (a loader's error, a key's note), "" once it has gone:
+  // at the first frame 4 s after it came (a note: 2 s).
+  const std::string& message() const { return message_; }
 
   // The GL objects were lost with the context: made again from the kept model.
   void context_restored();

@@ -15,9 +15,9 @@ command -v ffprobe >/dev/null && command -v ffmpeg >/dev/null ||
   skip "ffprobe/ffmpeg not installed (apt-get install ffmpeg)"
 rm -rf "$work" && mkdir -p "$work/out" && cd "$work" || fail "cannot make $work"
 
-# 640x360 keeps the test short (about 9 s on a busy 2-core machine); 24 fps is not a divisor of the 60 ticks a
-# second, so the frame times are sampled, not copied.
-w=640 h=360 fps=24 hold=1
+# 640x360 at 8 fps keeps the test short (256 frames, 3.3 s here; 24 fps took 9.7 s); 8 is not a
+# divisor of the 60 ticks a second, so the frame times are sampled, not copied.
+w=640 h=360 fps=8 hold=1
 "$demo" --headless --script "$scene" --size ${w}x$h --fps $fps --step-hold $hold \
   --record out/scene.mp4 2>err.txt
 rc=$?
@@ -55,10 +55,10 @@ ffmpeg -v error -i out/scene.mp4 -vf "select=eq(n\,$((frames - 1)))+eq(n\,0)" -v
 # keeps one colour sample per 2x2 pixels, so coloured one-pixel edges (rings, axes, HUD text)
 # lose up to half their colour. That alone (final.png to yuv420p and back, no codec) gives a mean
 # absolute error of 1.17 levels, 0.32% of pixels beyond 48 levels and a worst channel off by
-# 147; with x264 the last frame measured 1.57, 0.38%, 146. Bounds: 48 levels, 1% of pixels
-# beyond them, mean 2.5. They still tell one frame of motion apart: the frame before the final
-# hold (3 ticks earlier) measured 1.75% beyond 48 and mean 2.95, and fails; the first frame
-# measured 17.6% and 14.8.
+# 147; with x264 at 8 fps the last frame measured mean 1.39, 0.54%, 154 (1.57, 0.38%, 146 at 24
+# fps). Bounds: 48 levels, 1% of pixels beyond them, mean 2.5. They still tell one frame of
+# motion apart: the frame before the final hold (1/8 s earlier) measured 2.57% beyond 48 and
+# mean 3.34, and fails; the first frame measured 14.3% and 14.0.
 tolerance=48 max_share=0.01 max_mean=2.5
 "$compare" frame2.png final.png diff_last.png --tolerance $tolerance --max-share $max_share \
   --max-mean $max_mean || fail "the last frame does not match the --out image"

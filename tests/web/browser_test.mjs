@@ -1,7 +1,7 @@
 // The web build in headless Chromium against the native program (tests/web/CMakeLists.txt):
 //   node browser_test.mjs NATIVE_PROGRAM PAGE.html SCENES_DIR OUT_DIR
 // Exit 77 (skipped) only where chromium, puppeteer-core or the page is missing.
-import { execFileSync } from 'node:child_process';
+import { execFileSync, spawn } from 'node:child_process';
 import { existsSync, mkdirSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import path from 'node:path';
@@ -74,6 +74,35 @@ function upToStep(text, n) {
 }
 const stepsOf = (text) => text.split('\n').filter((l) => /^\s*step\b/.test(l)).length;
 
+// Section 1's native side in one process (--batch) while the browser starts: every scene's script
+// up to each of its steps (and all of it), its 640x360 image and its --print-state JSON. A batch
+// image is the one-shot image of the same script (batch.oneshot_identical checks that).
+const scenes = readdirSync(scenesDir).filter((f) => f.endsWith('.txt')).sort();
+const nativeDir = path.join(outDir, 'native');
+rmSync(nativeDir, { recursive: true, force: true });
+mkdirSync(nativeDir, { recursive: true });
+const cases = [];
+for (let n = 1; n <= scenes.length; n++) {
+  const text = readFileSync(path.join(scenesDir, scenes[n - 1]), 'utf8');
+  const steps = stepsOf(text);
+  for (let k = 1; k <= steps + 1; k++) {
+    const base = path.join(nativeDir, `native_${n}_${k}`);
+    writeFileSync(base + '.txt', upToStep(text, k));
+    cases.push({ n, k, steps, base });
+  }
+}
+writeFileSync(path.join(nativeDir, 'list.txt'),
+              cases.map((c) => `${c.base}.txt ${c.base}.png ${W}x${H}\n`).join(''));
+const nativeBatch = new Promise((resolve) => {
+  const p = spawn(native, ['--headless', '--batch', path.join(nativeDir, 'list.txt'), '--print-state'],
+                  { stdio: ['ignore', 'pipe', 'pipe'] });
+  let said = '';
+  p.stdout.on('data', (d) => { said += d; });
+  p.stderr.on('data', (d) => { said += d; });
+  p.on('error', (e) => resolve({ code: -1, said: String(e) }));
+  p.on('close', (code) => resolve({ code, said }));
+});
+
 const browser = await puppeteer.launch({
   executablePath: chromium,
   headless: true,
@@ -128,10 +157,11 @@ async function drawn() {
 }
 const state = async () => JSON.parse(await page.evaluate(() => window.gimbal.state()));
 const layout = async () => JSON.parse(await page.evaluate(() => window.gimbal.layout()));
-// A passing message (a key's "mode: quaternion", a loader's error) shows for 4 s; where it meets
-// the stage the stage is placed around it. gimbal.layout() is --print-layout's, without the
-// page's messages: wait them out.
-const noStatus = () => new Promise((r) => setTimeout(r, 4500));
+// A passing message (a loader's error 4 s, a key's note such as "mode: quaternion" 2 s); where it
+// meets the stage the stage is placed around it. gimbal.layout() is --print-layout's, without the
+// page's messages: wait until none shows.
+const noMessage = () => page.waitForFunction(() => window.gimbal.message() === '',
+                                             { timeout: 10000, polling: 50 });
 
 // The canvas against a PNG file, compared in the page (its 2D canvas decodes both).
 async function compareCanvas(pngFile) {
@@ -175,35 +205,31 @@ await page.evaluate(() => window.gimbal.hold(true));
 
 // 1. Every scene at every step: the deep link's state equals --print-state of the script up to
 // that step; the canvas equals the native render of the same script.
-const scenes = readdirSync(scenesDir).filter((f) => f.endsWith('.txt')).sort();
 let worst = { share: 0, mean: 0, max: 0 };
-for (let n = 1; n <= scenes.length; n++) {
-  const text = readFileSync(path.join(scenesDir, scenes[n - 1]), 'utf8');
-  const steps = stepsOf(text);
-  for (let k = 1; k <= steps + 1; k++) {
-    const script = upToStep(text, k);
-    const name = `scene ${n} step ${k <= steps ? k : 'end'}`;
-    const m = await page.evaluate((n, k) => window.gimbal.open(n, k), n, k);
-    if (m) { fail(`${name}: ${m}`); continue; }
-    const d = differ(await state(), nativeState(script));
-    if (d) fail(`${name}: state differs at ${d}`);
-    const e = await page.evaluate((s) => window.gimbal.script(s, 'scene'), script);
-    if (e) { fail(`${name}: gimbal.script: ${e}`); continue; }
-    await drawn();
-    const ref = path.join(outDir, `native_${n}_${k}.png`);
-    run(['--headless', '--size', `${W}x${H}`, '--script', '-', '--out', ref], script);
-    const c = await compareCanvas(ref);
-    if (c.error) { fail(`${name}: canvas ${c.error}`); continue; }
-    worst = { share: Math.max(worst.share, c.share), mean: Math.max(worst.mean, c.mean),
-              max: Math.max(worst.max, c.max) };
-    if (c.share > TOLERANCE.share || c.mean > TOLERANCE.mean) {
-      const actual = path.join(outDir, `web_${n}_${k}.png`);
-      await canvasPng(actual);
-      fail(`${name}: canvas differs: ${(c.share * 100).toFixed(2)}% of pixels beyond ` +
-           `${TOLERANCE.level} levels, mean ${c.mean.toFixed(3)}; ${actual} vs ${ref}`);
-    }
+const batch = await nativeBatch;
+if (batch.code !== 0) fail(`the native batch of the scenes' steps: exit ${batch.code}: ${batch.said.trim()}`);
+for (const { n, k, steps, base } of cases) {
+  const name = `scene ${n} step ${k <= steps ? k : 'end'}`;
+  const ref = base + '.png';
+  if (!existsSync(ref) || !existsSync(base + '.json')) { fail(`${name}: no native render`); continue; }
+  const m = await page.evaluate((n, k) => window.gimbal.open(n, k), n, k);
+  if (m) { fail(`${name}: ${m}`); continue; }
+  const d = differ(await state(), JSON.parse(readFileSync(base + '.json', 'utf8')));
+  if (d) fail(`${name}: state differs at ${d}`);
+  const e = await page.evaluate((s) => window.gimbal.script(s, 'scene'), readFileSync(base + '.txt', 'utf8'));
+  if (e) { fail(`${name}: gimbal.script: ${e}`); continue; }
+  await drawn();
+  const c = await compareCanvas(ref);
+  if (c.error) { fail(`${name}: canvas ${c.error}`); continue; }
+  worst = { share: Math.max(worst.share, c.share), mean: Math.max(worst.mean, c.mean),
+            max: Math.max(worst.max, c.max) };
+  if (c.share > TOLERANCE.share || c.mean > TOLERANCE.mean) {
+    const actual = path.join(outDir, `web_${n}_${k}.png`);
+    await canvasPng(actual);
+    fail(`${name}: canvas differs: ${(c.share * 100).toFixed(2)}% of pixels beyond ` +
+         `${TOLERANCE.level} levels, mean ${c.mean.toFixed(3)}; ${actual} vs ${ref}`);
   }
-  ok(`scene ${n}: ${steps} steps and the end, state and canvas`);
+  if (k === steps + 1) ok(`scene ${n}: ${steps} steps and the end, state and canvas`);
 }
 console.log(`canvas vs native, worst over all steps: ${(worst.share * 100).toFixed(3)}% of pixels ` +
             `beyond ${TOLERANCE.level} levels, mean absolute error ${worst.mean.toFixed(3)}, ` +
@@ -317,7 +343,7 @@ for (const [key, code] of Object.entries(keyCode)) {
   await page.evaluate(() => window.gimbal.script('euler 30 20 10\n', 'drop'));
   // An earlier step's message may still show: the picture before the drop is taken without one,
   // as the one after.
-  await noStatus();
+  await noMessage();
   await drawn();
   const ref = path.join(outDir, 'before_drop.png');
   await canvasPng(ref);
@@ -332,18 +358,19 @@ for (const [key, code] of Object.entries(keyCode)) {
   }, bad);
   await page.waitForFunction(() => document.getElementById('reply').textContent !== '',
                              { timeout: 10000 });
-  const said = await page.evaluate(() => document.getElementById('reply').textContent);
+  const [said, onCanvas] = await page.evaluate(() => [document.getElementById('reply').textContent,
+                                                      window.gimbal.message()]);
   const native = (() => {
     try { run(['--headless', '--model', path.join(outDir, 'bad.glb'), '--out', path.join(outDir, 'x.png')]); }
     catch (e) { return String(e.stderr); }
     return '';
   })();
   // The loader's message shows on the canvas too, for 4 s; then the picture is the old one.
-  await noStatus();
+  await noMessage();
   await drawn();
   const c = await compareCanvas(ref);
-  if (!said.startsWith('bad.glb: ') || c.share > TOLERANCE.share)
-    fail(`bad model: page says "${said}", ${(c.share * 100).toFixed(2)}% of pixels changed`);
+  if (!said.startsWith('bad.glb: ') || !onCanvas.includes('truncated GLB') || c.share > TOLERANCE.share)
+    fail(`bad model: page says "${said}", canvas "${onCanvas}", ${(c.share * 100).toFixed(2)}% of pixels changed`);
   else ok(`bad model: "${said}" (native: ${native.trim()}); the old model stays`);
 }
 
@@ -393,7 +420,7 @@ for (const [key, code] of Object.entries(keyCode)) {
 // 7. A lost WebGL context comes back and draws the same picture.
 {
   await page.evaluate(() => window.gimbal.script('euler 30 20 10\n', 'lost'));
-  await noStatus();  // the picture without an earlier step's message, as after the loss
+  await noMessage();  // the picture without an earlier step's message, as after the loss
   await drawn();
   const ref = path.join(outDir, 'before_loss.png');
   await canvasPng(ref);

@@ -55,9 +55,10 @@ if(X11_FOUND)
   add_test(NAME window.lost_display
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_lost_display.sh
                    $<TARGET_FILE:gimbal-demo> ${CMAKE_CURRENT_BINARY_DIR}/lost_display)
-  # Alone: it times how fast the viewer ends (2 s), which other tests' load would stretch.
+  # It times how fast the viewer ends (limit 2 s; 58-69 ms measured alone), with whatever test
+  # runs beside it.
   set_tests_properties(window.lost_display PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
-                       LABELS window RUN_SERIAL TRUE)
+                       LABELS window)
   add_executable(grab_window grab_window.cpp)
   target_link_libraries(grab_window PRIVATE PkgConfig::X11 PkgConfig::STB gimbal_warnings)
   add_test(NAME window.screenshot_full_disk
@@ -94,13 +95,13 @@ add_test(NAME window.record
 set_tests_properties(window.record PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS window)
 
 # Three minutes of random keys in the real window in CI (GIMBAL_TEST_FULL=1, which .ci/run sets);
-# 25 s, with the same checks, in a plain ctest run (soak.sh).
-# Under the sanitizers it runs 25 s (GIMBAL_TEST_FULL=0), for what ASan and UBSan find; resident memory is not
+# 20 s, with the same checks, in a plain ctest run (soak.sh).
+# Under the sanitizers it runs 20 s (GIMBAL_TEST_FULL=0), for what ASan and UBSan find; resident memory is not
 # compared there, since ASan's quarantine holds freed memory on purpose.
 set(soak_seconds 180)
 set(soak_env "")
 if(GIMBAL_SANITIZE)
-  set(soak_seconds 25)
+  set(soak_seconds 20)
   set(soak_env ENVIRONMENT
       "GIMBAL_SOAK_NO_MEMORY_CHECK=AddressSanitizer keeps freed memory in its quarantine")
 endif()

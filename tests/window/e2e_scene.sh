@@ -27,32 +27,20 @@ expect() {
   awk -v n="$1" '/^step$/ { if (++s == n) exit } { print }' scene.txt > "upto$1.txt"
   "$demo" --headless --size 640x360 --script "upto$1.txt" --out "$2" || fail "headless render of step $1"
 }
-shots=0 shot=''
-shoot() {  # P, then wait for the numbered file; sets $shot to its name
-  shots=$((shots + 1))
-  shot=$(printf 'gimbal-demo-%04d.png' "$shots")
-  xdotool key --window "$wid" p || fail "xdotool p"
-  for _ in $(seq 200); do [ -e "$shot" ] && break; sleep 0.05; done
-  [ -e "$shot" ] || fail "no $shot"
-}
-same() {  # same ACTUAL EXPECTED WHAT [extra compare_png options]
-  "$compare" "$1" "$2" "diff-$1" --tolerance "$tolerance" --max-share "$max_share" \
-    --max-mean "$max_mean" "${@:4}" >/dev/null || fail "$3: $1 differs from $2 (diff-$1)"
-}
 
-start_demo --size 640x360 --script scene.txt
-sleep 0.5
+# GIMBAL_FRAME_STATS=1: at_rest (lib.sh) waits until an animation has played out.
+GIMBAL_FRAME_STATS=1 start_demo --size 640x360 --script scene.txt
 expect 1 step1.png
 expect 2 step2.png
 shoot; a1=$shot; same "$a1" step1.png "step 1"
-xdotool key --window "$wid" space; sleep 1.2
+xdotool key --window "$wid" space; at_rest 1
 shoot; b1=$shot; same "$b1" step2.png "step 2 after Space"
 # PgUp: exactly step 1's picture.
-xdotool key --window "$wid" Prior; sleep 0.3
+xdotool key --window "$wid" Prior  # P, an event after it, shows its result
 shoot; a2=$shot; same "$a2" step1.png "step 1 after PgUp"
 # Stray keys, then PgDn: step 2's picture all the same.
-xdotool key --window "$wid" --delay 30 w w a o shift+e; sleep 0.2
-xdotool key --window "$wid" Next; sleep 1.2
+xdotool key --window "$wid" --delay 30 w w a o shift+e
+xdotool key --window "$wid" Next; at_rest 2
 shoot; b2=$shot; same "$b2" step2.png "step 2 after stray keys and PgDn"
 # The file edited: it reloads at step 2 (the viewer looks four times a second).
 write_scene "Step two, edited: a = 50"

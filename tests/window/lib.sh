@@ -61,6 +61,20 @@ wait_for_line() {
   grep -qF -- "$2" "$1"
 }
 
+# at_rest N: the viewer (started with GIMBAL_FRAME_STATS=1) has printed N "frames ..." lines,
+# one each time a run of animation or waiting ends: the scene rests at a step, whatever this
+# machine's speed. Fails after 30 s.
+at_rest() {
+  local n=0
+  for _ in $(seq 600); do
+    n=$(grep -c '^gimbal-demo: frames ' "$work/demo.out")
+    [ "$n" -ge "$1" ] && return 0
+    alive || break
+    sleep 0.05
+  done
+  fail "the scene did not come to rest for the ${1}th time within 30 s (rests seen: $n)"
+}
+
 # png_size FILE: "WIDTHxHEIGHT" from the IHDR chunk.
 png_size() {
   od -An -tu1 -j16 -N8 "$1" |

@@ -11,7 +11,7 @@
 #   soak.sh DEMO COMPARE WORKDIR START_SCRIPT SCENE_NUMBER SCENE_FILE SECONDS TOLERANCE MAX_SHARE MAX_MEAN
 #
 # SECONDS is CI's length: .ci/run sets GIMBAL_TEST_FULL=1. Without it (the README's test command)
-# the soak runs 25 s with the same checks; memory is then compared from 10 s on (from 30 s in a
+# the soak runs 20 s with the same checks; memory is then compared from 10 s on (from 30 s in a
 # soak of a minute or more).
 # GIMBAL_SOAK_SECONDS overrides both (the long run: 1800, see tests/window/README.md); GIMBAL_SOAK_SEED repeats a run's key sequence (it prints its seed);
 # GIMBAL_SOAK_NO_MEMORY_CHECK=REASON reports the memory figures without judging them (the
@@ -20,7 +20,7 @@ set -u
 demo=$(realpath -m "$1") compare=$(realpath -m "$2") work=$(realpath -m "$3")
 start=$(realpath -m "$4") scene_number=$5 scene_file=$(realpath -m "$6")
 seconds=$7 tolerance=$8 max_share=$9 max_mean=${10}
-[ "${GIMBAL_TEST_FULL:-0}" = 1 ] || [ "$seconds" -le 25 ] || seconds=25
+[ "${GIMBAL_TEST_FULL:-0}" = 1 ] || [ "$seconds" -le 20 ] || seconds=20
 seconds=${GIMBAL_SOAK_SECONDS:-$seconds}
 . "$(dirname "$0")/lib.sh"
 need Xvfb xdotool

@@ -34,18 +34,26 @@ grab_stable() {
 files_left() { ls -A full | grep -vx filler; }
 
 start_xvfb 1280x800x24
-printf 'caption A full disk\nwait 1\nscreenshot scripted.png\n' >script.txt
-cd full || fail "cannot enter full/"
-start_demo --size 640x360 --script ../script.txt
-cd .. || fail "cannot leave full/"
+# in_full ARGS...: the viewer started in the full folder.
+in_full() {
+  cd full || fail "cannot enter full/"
+  start_demo --size 640x360 "$@"
+  cd .. || fail "cannot leave full/"
+}
 
-# 1. The script's screenshot line.
+# 1. The script's screenshot line (a viewer of its own: part 2 starts with no message on screen).
+printf 'caption A full disk\nwait 1\nscreenshot scripted.png\n' >script.txt
+in_full --script ../script.txt
 wait_for_line demo.err "gimbal-demo: scripted.png: cannot write (No space left on device)" 20 ||
   fail "no message for the script's screenshot on a full disk"
 echo "ok: script screenshot on a full disk: $(tail -n1 demo.err)"
+quit_demo
+[ "$(wc -l <demo.err)" -eq 1 ] || fail "stderr should hold exactly the script's message"
+[ -z "$(files_left)" ] || fail "left behind on the full disk: $(files_left)"
 
 # 2. The P key: stderr and the screen (top right), then the message goes after 4 s.
-sleep 4.5
+printf 'caption A full disk\n' >still.txt
+in_full --script ../still.txt
 grab_stable before.png
 press p
 wait_for_line demo.err "gimbal-demo: gimbal-demo-0001.png: cannot write (No space left on device)" 20 ||
@@ -72,5 +80,5 @@ wait_for_line demo.err "gimbal-demo: gimbal-demo-0001.png: cannot write (Read-on
   fail "no message for the P key in a read-only folder"
 echo "ok: P in a read-only folder: $(tail -n1 demo.err)"
 quit_demo
-[ "$(wc -l <demo.err)" -eq 3 ] || fail "stderr should hold exactly the three messages"
+[ "$(wc -l <demo.err)" -eq 2 ] || fail "stderr should hold exactly the two P messages"
 exit 0

@@ -47,7 +47,8 @@ differs() {  # differs ACTUAL OTHER WHAT
   return 0
 }
 # drag_window X0 Y0 X1 Y1: press at (X0, Y0), four moves to (X1, Y1), release, then the cursor
-# off the stage (bottom left corner), so that no ring is highlighted under it.
+# off the stage (bottom left corner), so that no ring is highlighted under it. The screenshot
+# key that follows is an event after these, so its frame shows their end.
 drag_window() {
   local steps=() k
   for k in 1 2 3 4; do
@@ -57,7 +58,6 @@ drag_window() {
   xdotool mousemove --window "$wid" "$1" "$2" sleep 0.2 mousedown 1 sleep 0.1 "${steps[@]}" \
     mouseup 1 sleep 0.2 mousemove --window "$wid" 3 357 2>"$work/xdotool.err" ||
     fail "xdotool could not drag in $wid: $(cat "$work/xdotool.err")"
-  sleep 1
 }
 
 # 1. Euler mode (the default YXZ at rest): the middle ring (X, orange, drawn flat) at the bottom

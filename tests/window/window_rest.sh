@@ -22,20 +22,9 @@ expect() {
 
 expect 4 step4.png
 expect 5 end.png
-# GIMBAL_FRAME_STATS=1: the viewer prints a "frames ..." line each time the scene comes to rest
-# at a step (its waits and animations played out), so each PgDn is pressed at a resting step
-# however fast this machine runs.
+# GIMBAL_FRAME_STATS=1 (at_rest, lib.sh): each PgDn is pressed at a resting step however fast
+# this machine runs.
 GIMBAL_FRAME_STATS=1 start_demo --size 640x360 --scene 6
-at_rest() {
-  local n=0
-  for _ in $(seq 600); do
-    n=$(grep -c '^gimbal-demo: frames ' "$work/demo.out")
-    [ "$n" -ge "$1" ] && return 0
-    alive || break
-    sleep 0.05
-  done
-  fail "the scene did not come to rest at step $1 within 30 s (rests seen: $n)"
-}
 at_rest 1
 press Next; at_rest 2
 press Next; at_rest 3
@@ -59,10 +48,16 @@ press b; sleep 0.5
 "$grab" grab "$wid" blank.png || fail "cannot grab the window"
 read -r n _ <<<"$("$grab" changed rest-b.png blank.png)"
 [ "$n" -gt 1000 ] || fail "B did not blank the screen ($n pixels changed)"
-press Next; sleep 3  # a note B may have shown goes too (2.5 s)
-"$grab" grab "$wid" back.png || fail "cannot grab the window"
+# A note B may have shown goes too (2.5 s): the window must be step 4's again within 5 s (the
+# next step, or the blank, never is).
+press Next
+for _ in $(seq 25); do
+  sleep 0.2
+  "$grab" grab "$wid" back.png || fail "cannot grab the window"
+  [ "$("$grab" changed rest-b.png back.png)" = 0 ] && break
+done
 [ "$("$grab" changed rest-b.png back.png)" = 0 ] ||
-  fail "after blank and PgDn the window is not step 4's: $("$grab" changed rest-b.png back.png)"
+  fail "5 s after blank and PgDn the window is not step 4's: $("$grab" changed rest-b.png back.png)"
 # The screenshots leave out the viewer's own lines ("wrote ..."), so the second needs no wait.
 shoot; same "$shot" step4.png "scene 6 at step 4, after the wait, blank and PgDn"
 echo "ok: $shot is the headless step 4; blank + PgDn showed step 4 again"
