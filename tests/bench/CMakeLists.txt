@@ -12,6 +12,12 @@ target_link_libraries(frame_bench PRIVATE gimbal_app gimbal_asset gimbal_platfor
                       gimbal_warnings)
 target_compile_definitions(frame_bench PRIVATE ${bench_asset_dir})
 
+# The batch's baseline: each script's own steady frame + its PNG (run_benchmarks.sh, section 5).
+add_executable(batch_baseline batch_baseline.cpp)
+target_link_libraries(batch_baseline PRIVATE gimbal_app gimbal_asset gimbal_platform gimbal_render
+                      gimbal_warnings)
+target_compile_definitions(batch_baseline PRIVATE ${bench_asset_dir})
+
 # The floor process for a one-shot render: context + clear + readback + PNG.
 add_executable(bench_floor_process floor_process.cpp)
 target_link_libraries(bench_floor_process PRIVATE gimbal_platform gimbal_warnings)
@@ -49,7 +55,8 @@ add_test(NAME bench.smoke
                  -DFLOOR=$<TARGET_FILE:bench_floor_process> -DSPAWN=$<TARGET_FILE:bench_spawn>
                  -DACCUMULATE=$<TARGET_FILE:accumulate_bench> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
                  -DSPHERE=$<TARGET_FILE:bench_make_sphere> -DSCALE=$<TARGET_FILE:scale_bench>
-                 -DMOTION=$<TARGET_FILE:motion_bench>
+                 -DMOTION=$<TARGET_FILE:motion_bench> -DBASELINE=$<TARGET_FILE:batch_baseline>
+                 -DSCENE=${CMAKE_SOURCE_DIR}/tests/golden/scenes/lock_yxz.txt
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke.cmake)
 set_tests_properties(bench.smoke PROPERTIES LABELS bench-smoke SKIP_REGULAR_EXPRESSION "SKIPPED:"
                      TIMEOUT 60)

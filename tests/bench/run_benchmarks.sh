@@ -28,7 +28,7 @@ DEMO=$BUILD/src/gimbal-demo
 BENCH=$BUILD/tests/bench
 for exe in "$DEMO" "$BENCH/frame_bench" "$BENCH/bench_floor_process" "$BENCH/bench_spawn" \
            "$BENCH/accumulate_bench" "$BENCH/scale_bench" "$BENCH/bench_make_sphere" \
-           "$BENCH/motion_bench"; do
+           "$BENCH/motion_bench" "$BENCH/batch_baseline"; do
   if [[ ! -x $exe ]]; then
     echo "$0: $exe is missing: build first (cmake --build $BUILD)" >&2
     exit 1
@@ -193,7 +193,9 @@ fi
 
 # ---------------------------------------------------------------------------------------------
 # --batch: 60 scripts (the golden scenes, twice) at $ONESHOT in one process, against what each image
-# needs at the least: a steady frame (frame_bench, same size, the default scene) and its PNG.
+# needs at the least: its own steady frame and its PNG (batch_baseline: each script's final state
+# drawn warm, as the batch draws it, and its PNG written); the default scene's frame (frame_bench)
+# and its PNG beside it, for reference.
 section "batch of 60 scripts at $ONESHOT (bench_spawn, one process each run)"
 : >"$TMP/batch60.txt"
 for rep in 1 2; do
@@ -212,6 +214,13 @@ done
 if [[ ${#bcmds[@]} -gt 0 ]]; then
   "$BENCH/bench_spawn" --reps 3 --warmup 1 "${bcmds[@]}" | tee "$TMP/batch_spawn.txt"
 fi
+# The baseline over each golden once (the list's second half repeats the first).
+grep -- '-1\.png ' "$TMP/batch60.txt" >"$TMP/batch_once.txt"
+: >"$TMP/batch_baseline.txt"
+for b in $backends; do
+  "$BENCH/batch_baseline" --backend "$b" "$TMP/batch_once.txt" | sed "s/^@\(baseline[a-z_]*\)/@\1 $b/" \
+    >>"$TMP/batch_baseline.txt" || echo "   batch_baseline $b failed"
+done
 
 # ---------------------------------------------------------------------------------------------
 section "golden suite (ctest -L golden -j2, $GOLDEN_REPS runs)"
@@ -385,21 +394,25 @@ echo "5. Golden suite: ctest -L golden -j2, $golden_tests tests, median of $GOLD
 printf '   %.2f s wall   target <= 4 s on 2 cores: %s\n' "$GOLDEN_MED" "$(verdict "$GOLDEN_MED" "<=" 4)"
 printf '   %.2f s CPU (user + system, all processes): %.2f s of work per core; wall above that is waiting for a core\n' \
   "$GOLDEN_CPU_MED" "$(awk -v c="$GOLDEN_CPU_MED" -v n="$NPROC" 'BEGIN {print c / (n < 2 ? n : 2)}')"
-echo "   batch (--batch, $BATCH_COUNT scripts at $ONESHOT, one process, median of 3): per image against a steady frame of"
-echo "   the default scene + its write_png (frame_bench, same run); the scripts' own work (drift, repeats) is inside"
+echo "   batch (--batch, $BATCH_COUNT scripts at $ONESHOT, one process, median of 3): per image against each image's own"
+echo "   steady frame + its PNG (batch_baseline: the script's final state drawn warm, median of 5, mean over the"
+echo "   scripts); the scripts' own work (drift, repeats) and the process's start are inside the batch's figure."
+echo "   For reference, the default scene's steady frame + its PNG (frame_bench, same run) and the ratio to it"
 for b in $backends; do
   bt=$(spawn_field "$TMP/batch_spawn.txt" "batch-$b" 2)
+  own=$(awk -v b="$b" '$1 == "@baseline_mean" && $2 == b {print $4; exit}' "$TMP/batch_baseline.txt")
   fr=$(awk -v b="$b" -v s="$ONESHOT" '$1 == "@frame" && $2 == b && $3 == s && $4 == "default" {print $5; exit}' "$TMP/frame.txt")
   png=$(awk -v b="$b" -v s="$ONESHOT" '$1 == "@phase" && $2 == b && $3 == s {for (i = 4; i <= NF; ++i) if ($i ~ /^png=/) {split(substr($i, 5), v, "/"); print v[1]}}' "$TMP/frame.txt")
-  if [[ -z $bt || -z $fr || -z $png ]]; then
-    echo "   $b: no figures (batch '$bt', frame '$fr', png '$png')"
+  if [[ -z $bt || -z $own || -z $fr || -z $png ]]; then
+    echo "   $b: no figures (batch '$bt', own frames '$own', frame '$fr', png '$png')"
     continue
   fi
   per=$(awk -v t="$bt" -v n="$BATCH_COUNT" 'BEGIN {printf "%.1f", t / n}')
   base=$(awk -v a="$fr" -v p="$png" 'BEGIN {printf "%.1f", a + p}')
-  r=$(div "$per" "$base")
-  printf '   %-7s %.0f ms in all, %s ms an image; frame %s + PNG %s = %s ms; ratio %s  target <= 1.3x: %s\n' \
-    "$b" "$bt" "$per" "$fr" "$png" "$base" "$r" "$(verdict "$r" "<=" 1.3)"
+  r=$(div "$per" "$own")
+  printf '   %-7s %.0f ms in all, %s ms an image; own frame + PNG %.1f ms; ratio %s  target <= 1.3x: %s\n' \
+    "$b" "$bt" "$per" "$own" "$r" "$(verdict "$r" "<=" 1.3)"
+  printf '           (default scene: frame %s + PNG %s = %s ms, ratio %s)\n' "$fr" "$png" "$base" "$(div "$per" "$base")"
 done
 echo
 echo "6. Accumulation, per step (Google Benchmark, median of 5; 'Step' = rotate(dq, frame), 'Axis' = rotate(axis, degrees, frame))"

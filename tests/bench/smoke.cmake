@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 # bench.smoke: every benchmark program runs once, for one iteration, and exits 0. No figures.
 #   cmake -DFRAME_BENCH=... -DFLOOR=... -DSPAWN=... -DACCUMULATE=... -DSPHERE=... -DSCALE=...
-#         -DMOTION=... -DWORK=dir -P smoke.cmake
+#         -DMOTION=... -DBASELINE=... -DSCENE=script.txt -DWORK=dir -P smoke.cmake
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   set(rc ${rc} PARENT_SCOPE)
@@ -22,4 +22,6 @@ if(rc EQUAL 0)  # the floor process and the scale phases need a context too
       "floor=${FLOOR} --backend auto --size 64x36 --out ${WORK}/smoke_floor.png"
       "nopng=${FLOOR} --backend auto --size 64x36 --no-png")
   run(${SCALE} --model ${WORK}/smoke_sphere.glb --backend egl --size 64x36 --frames 1)
+  file(WRITE ${WORK}/smoke_batch.txt "${SCENE} smoke_batch.png 64x36\n")
+  run(${BASELINE} --backend egl --frames 1 ${WORK}/smoke_batch.txt)
 endif()
