@@ -6,6 +6,7 @@
 //
 //   batch_baseline [--backend egl|osmesa] [--frames N] LIST
 //
+// Exit: 0, 1 on any error, 77 when the backend makes no context here.
 // Each script's frame is drawn `warmup` times (llvmpipe compiles what it has not seen), then
 // timed over `frames` frames (the median); its PNG is written `frames` times to a temporary file
 // (the median).
@@ -88,6 +89,10 @@ struct Drawer {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The scene titles (the help's list) come from the bundled data, as the batch's do; this
+  // program does not sit beside gimbal-demo, where the data folder is found by default.
+  setenv("GIMBAL_ASSET_DIR", GIMBAL_ASSET_DIR, 0);
+  std::string png;
   try {
     const Args args = parse_args(argc, argv);
     const std::vector<gd::BatchEntry> entries = gd::read_batch_list(args.list, {});
@@ -95,9 +100,8 @@ int main(int argc, char** argv) {
     const std::shared_ptr<const gd::FontFace> font = gd::hud_font();
     const std::vector<std::string> titles = gd::scene_titles();
     std::map<std::string, Drawer> drawers;
-    const std::string png =
-        (std::getenv("TMPDIR") ? std::string(std::getenv("TMPDIR")) : std::string("/tmp")) +
-        "/batch_baseline-" + std::to_string(::getpid()) + ".png";
+    png = (std::getenv("TMPDIR") ? std::string(std::getenv("TMPDIR")) : std::string("/tmp")) +
+          "/batch_baseline-" + std::to_string(::getpid()) + ".png";
     std::vector<double> per_image;
     for (const gd::BatchEntry& e : entries) {
       if (!e.problem.empty()) throw std::runtime_error(e.where + ": " + e.problem);
@@ -152,7 +156,11 @@ int main(int argc, char** argv) {
     std::printf("@baseline_mean %zu %.3f\n", per_image.size(),
                 per_image.empty() ? 0.0 : sum / static_cast<double>(per_image.size()));
     return 0;
+  } catch (const gd::ContextError& e) {
+    std::printf("SKIPPED: %s\n", e.what());
+    return 77;
   } catch (const std::exception& e) {
+    if (!png.empty()) std::remove(png.c_str());
     std::fprintf(stderr, "batch_baseline: %s\n", e.what());
     return 1;
   }

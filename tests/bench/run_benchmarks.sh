@@ -192,11 +192,11 @@ else
 fi
 
 # ---------------------------------------------------------------------------------------------
-# --batch: 60 scripts (the golden scenes, twice) at $ONESHOT in one process, against what each image
+# --batch: the golden scenes, twice (66 scripts today), at $ONESHOT in one process, against what each image
 # needs at the least: its own steady frame and its PNG (batch_baseline: each script's final state
 # drawn warm, as the batch draws it, and its PNG written); the default scene's frame (frame_bench)
 # and its PNG beside it, for reference.
-section "batch of 60 scripts at $ONESHOT (bench_spawn, one process each run)"
+section "batch of the golden scenes, twice, at $ONESHOT (bench_spawn, one process each run)"
 : >"$TMP/batch60.txt"
 for rep in 1 2; do
   for f in "$SRC"/tests/golden/scenes/*.txt; do

@@ -13,6 +13,6 @@ else()
   add_test(NAME web.browser
            COMMAND sh -c "echo 'SKIPPED: node not found (apt-get install nodejs)'; exit 77")
 endif()
-# COST (tests/window/CMakeLists.txt says why): about 50 s.
-set_tests_properties(web.browser PROPERTIES SKIP_RETURN_CODE 77 LABELS web TIMEOUT 900 COST 50
+# COST (tests/window/CMakeLists.txt says why): 34-42 s here.
+set_tests_properties(web.browser PROPERTIES SKIP_RETURN_CODE 77 LABELS web TIMEOUT 900 COST 40
                      ENVIRONMENT "GIMBAL_NODE_TOOLS=${CMAKE_SOURCE_DIR}/build-tools")

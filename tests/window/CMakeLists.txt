@@ -116,12 +116,13 @@ set_tests_properties(window.soak PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400 LABE
 
 # COST: ctest -j starts the costliest first. A fresh tree (CI) has no timings of earlier runs,
 # and in test order the long ones would start last and run alone at the end. Seconds measured
-# here (ctest's own figures after a run replace these).
+# here in a plain ctest run, 2026-12-22 (ctest's own figures after a run replace these); the
+# soak's is CI's 3 minutes, and it starts first in both.
 set_tests_properties(window.soak PROPERTIES COST 180)
 if(TARGET grab_window)
-  set_tests_properties(window.rest PROPERTIES COST 30)
-  set_tests_properties(window.mouse PROPERTIES COST 25)
-  set_tests_properties(window.screenshot_full_disk PROPERTIES COST 12)
+  set_tests_properties(window.rest PROPERTIES COST 18)
+  set_tests_properties(window.mouse PROPERTIES COST 14)
+  set_tests_properties(window.screenshot_full_disk PROPERTIES COST 9)
 endif()
-set_tests_properties(window.sizes PROPERTIES COST 20)
-set_tests_properties(window.e2e_scene PROPERTIES COST 10)
+set_tests_properties(window.sizes PROPERTIES COST 9)
+set_tests_properties(window.e2e_scene PROPERTIES COST 6)

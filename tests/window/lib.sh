@@ -62,8 +62,9 @@ wait_for_line() {
 }
 
 # at_rest N: the viewer (started with GIMBAL_FRAME_STATS=1) has printed N "frames ..." lines,
-# one each time a run of animation or waiting ends: the scene rests at a step, whatever this
-# machine's speed. Fails after 30 s.
+# one each time scene time stops passing after two frames or more were drawn in it (an
+# animation, a plot that moves while a scene waits): the scene rests at a step, whatever this
+# machine's speed. A wait over a still picture draws one frame and prints none. Fails after 30 s.
 at_rest() {
   local n=0
   for _ in $(seq 600); do
@@ -72,7 +73,7 @@ at_rest() {
     alive || break
     sleep 0.05
   done
-  fail "the scene did not come to rest for the ${1}th time within 30 s (rests seen: $n)"
+  fail "the scene did not come to rest $1 time(s) within 30 s (rests seen: $n)"
 }
 
 # png_size FILE: "WIDTHxHEIGHT" from the IHDR chunk.
