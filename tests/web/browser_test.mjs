@@ -27,8 +27,9 @@ mkdirSync(outDir, { recursive: true });
 // edges and in the text's blending: the measured worst over all scenes and steps is printed, and
 // these bounds sit above it.
 const W = 640, H = 360;
-// Measured (2026-12, Chromium 156, Mesa 22.3.6): at most 0.351% of pixels beyond 24 levels, mean
-// absolute error at most 0.125 (scene 6's plots, thin lines at the curve's steep rise).
+// Measured (2026-12-22, Chromium 156, Mesa 22.3.6): at most 0.220% of pixels beyond 24 levels, mean
+// absolute error at most 0.145 (earlier in December 0.351% and 0.125, in scene 6's plots: thin
+// lines at the curve's steep rise).
 const TOLERANCE = { level: 24, share: 0.01, mean: 0.5 };
 // State and layout numbers: the same float code on both sides, within a few float ulps of each
 // other (WebAssembly and x86-64 may contract and order float operations differently), so 1e-5 of
@@ -336,6 +337,22 @@ for (const [key, code] of Object.entries(keyCode)) {
   d = differ(await state(), s0);
   if (d || c.share < 0.01) fail(`two-finger pinch: state ${d || 'same'}, ${(c.share * 100).toFixed(2)}% of pixels changed`);
   else ok(`two fingers pinch: ${(c.share * 100).toFixed(1)}% of pixels changed, state the same`);
+  // The wheel zooms: three notches out (deltaY > 0; the pinch left the camera near its closest),
+  // then as many in give the picture back. The pointer rests first: a ring under it is lit.
+  await page.mouse.move(cx + 320, cy + 180);
+  await drawn();
+  await canvasPng(ref);
+  for (let k = 0; k < 3; k++) await page.mouse.wheel({ deltaY: 100 });
+  await drawn();
+  c = await compareCanvas(ref);
+  d = differ(await state(), s0);
+  for (let k = 0; k < 3; k++) await page.mouse.wheel({ deltaY: -100 });
+  await drawn();
+  const back = await compareCanvas(ref);
+  if (d || c.share < 0.01 || back.share > TOLERANCE.share)
+    fail(`wheel: state ${d || 'same'}, ${(c.share * 100).toFixed(2)}% of pixels changed in, ` +
+         `${(back.share * 100).toFixed(2)}% differ after as many notches in`);
+  else ok(`wheel: ${(c.share * 100).toFixed(1)}% of pixels changed, state the same, as many notches back the same picture`);
 }
 
 // 4. A dropped bad model: the loader's message on the page, the old model still drawn.
