@@ -76,11 +76,6 @@ Args parse_args(int argc, char** argv) {
   return a;
 }
 
-std::string asset_path() {
-  const char* dir = std::getenv("GIMBAL_ASSET_DIR");
-  return std::string(dir && *dir ? dir : GIMBAL_ASSET_DIR) + "/aircraft.glb";
-}
-
 struct Drawer {
   std::unique_ptr<gd::Renderer> renderer;
   float reach;
@@ -89,8 +84,8 @@ struct Drawer {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // The scene titles (the help's list) come from the bundled data, as the batch's do; this
-  // program does not sit beside gimbal-demo, where the data folder is found by default.
+  // The bundled data (the aircraft, the scene titles of the help's list), as the batch finds it
+  // (data_paths.h); this program does not sit beside gimbal-demo, where it is found by default.
   setenv("GIMBAL_ASSET_DIR", GIMBAL_ASSET_DIR, 0);
   std::string png;
   try {
@@ -105,7 +100,7 @@ int main(int argc, char** argv) {
     std::vector<double> per_image;
     for (const gd::BatchEntry& e : entries) {
       if (!e.problem.empty()) throw std::runtime_error(e.where + ": " + e.problem);
-      const std::string model_file = e.model.empty() ? asset_path() : e.model;
+      const std::string model_file = e.model.empty() ? gd::model_path(gd::Options{}) : e.model;
       auto it = drawers.find(model_file);
       if (it == drawers.end()) {
         const gd::Model model = gd::load_model(model_file);
