@@ -559,7 +559,7 @@ TEST(Layout, TheStageTakesFortyPercentOfItsViewAtEveryStep) {
   // listed, with its figure.
   const auto short_of_room = [](const DemoState& s, int w, int h) -> float {
     const float aspect = static_cast<float>(w) / static_cast<float>(h);
-    if (plot_shown(s) && s.mode == Mode::Split) return 0.12f;
+    if (plot_shown(s) && s.mode == Mode::Split) return 0.3f;  // the aircraft above the plot
     if (plot_shown(s) && aspect < 1.6f) return 0.3f;
     if (aspect < 1.3f) return 0.33f;
     return 0.0f;

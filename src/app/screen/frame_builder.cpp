@@ -344,6 +344,23 @@ struct Window {
     for (const NamedRect& p : over.panels) r.push_back(Rect::of(p.rect).moved(-dx, 0.0f));
     return r;
   }
+  // The plot taken out of the window's panels and laid out again from `left` to `right` (as
+  // add_plot takes them), its bottom above the caption. Returns its panel, if it shows; the
+  // bottom reserve stays the strip's.
+  std::optional<Rect> replot(float left, float right, const PlotShares& shares = kPlotStrip) {
+    const auto is_plot = [](const NamedRect& x) { return x.name == "plot"; };
+    over.panels.erase(std::remove_if(over.panels.begin(), over.panels.end(), is_plot),
+                      over.panels.end());
+    over.hud.erase(std::remove_if(over.hud.begin(), over.hud.end(),
+                                  [](const HudBlock& b) { return b.layout_name == "plot"; }),
+                   over.hud.end());
+    over.fills.clear();  // the plot's own: no other window-wide panel has fills or strokes
+    over.strokes.clear();
+    add_plot(over, s, font, t, width, height, caption_reserve, left, right, shares);
+    for (const NamedRect& p : over.panels)
+      if (is_plot(p)) return Rect::of(p.rect);
+    return std::nullopt;
+  }
   // From the top down to the caption's band, or (split) from above it up to the top.
   void add_side_panels(float left, float edge, bool from_bottom) {
     const float end = static_cast<float>(height) - (from_bottom ? 0.0f : bottom_reserve);
@@ -430,19 +447,8 @@ FrameData single_view(Window& w) {
     return 0.0f;
   };
   const std::optional<Rect> first = panel(w.over, "plot");
-  const float caption_band = first ? static_cast<float>(w.height) - first->b : 0.0f;
-  // The plot taken out of the window's panels and laid out again from `left` to `right`.
   const auto replot = [&](float left, float right, const PlotShares& shares = kPlotStrip) {
-    const auto is_plot = [](const auto& x) { return x.name == "plot"; };
-    w.over.panels.erase(std::remove_if(w.over.panels.begin(), w.over.panels.end(), is_plot),
-                        w.over.panels.end());
-    w.over.hud.erase(std::remove_if(w.over.hud.begin(), w.over.hud.end(),
-                                    [](const HudBlock& b) { return b.layout_name == "plot"; }),
-                     w.over.hud.end());
-    w.over.fills.clear();  // the plot's own: no other window-wide panel has fills or strokes
-    w.over.strokes.clear();
-    add_plot(w.over, w.s, w.font, w.t, w.width, w.height, caption_band, left, right, shares);
-    return panel(w.over, "plot");
+    return w.replot(left, right, shares);
   };
   if (const std::optional<Rect> hud = panel(f, "hud"); hud && first) {
     // Under the HUD, in its column, where it fits there at its text size: the stage then keeps
@@ -536,10 +542,17 @@ FrameData single_view(Window& w) {
   return f;
 }
 
-// Split: a dark background shows as a two-pixel divider between the halves; the status and the
-// side panels go at the bottom, above the caption (the top belongs to the halves' HUDs).
+// Split: a dark background shows as a two-pixel divider between the halves; the plot, the status
+// and the side panels go at the bottom of the right half, above the caption (the top belongs to
+// the halves' HUDs). The right half draws the aircraft alone, which needs the least room; the
+// gimbal keeps its half's height down to the caption (a plot across both halves left it 17-32%
+// of the height).
 std::vector<FrameData> split_views(Window& w) {
   const float half = 0.5f * static_cast<float>(w.width);
+  const int left_w = std::max(1, w.width / 2 - 1);
+  const int right_x = std::min(w.width - 1, w.width / 2 + 1);
+  if (const std::optional<Rect> plot = w.replot(static_cast<float>(right_x), -1.0f, kPlotHalf))
+    w.bottom_reserve = static_cast<float>(w.height) - plot->t + w.margin;
   if (!w.overlay.status.empty()) {
     HudBlock b = status_block(w.overlay, w.font, w.t, w.width, w.height, half);
     b.anchor = Anchor::BottomLeft;
@@ -552,18 +565,16 @@ std::vector<FrameData> split_views(Window& w) {
   frames[0].width = w.width;
   frames[0].height = w.height;
   frames[0].clear = {0.04f, 0.04f, 0.05f, 1.0f};
-  const int left_w = std::max(1, w.width / 2 - 1);
-  const int right_x = std::min(w.width - 1, w.width / 2 + 1);
   const struct {
     Mode mode;
     int x, w;
   } halves[] = {{Mode::Euler, 0, left_w}, {Mode::Quaternion, right_x, w.width - right_x}};
   for (const auto& h : halves) {
     const std::string name = mode_name(h.mode);
-    // The half's HUD ends above the status and side panels at the bottom of its column.
-    float reserve = w.bottom_reserve;
+    // The half's HUD ends above the plot, status and side panels at the bottom of its column.
+    float reserve = w.caption_reserve;
     for (const NamedRect& p : w.over.panels)
-      if (p.name != "plot" && p.name != "caption" && p.rect.x < static_cast<float>(h.x + h.w) &&
+      if (p.name != "caption" && p.rect.x < static_cast<float>(h.x + h.w) &&
           p.rect.z > static_cast<float>(h.x))
         reserve = std::max(reserve, static_cast<float>(w.height) - p.rect.y + w.margin);
     frames.push_back(build_view(w.s, w.overlay.model_reach, h.mode, w.font, w.t, h.x, h.w, w.height,

@@ -28,8 +28,9 @@ bool plot_shown(const DemoState& s);
 struct PlotShares {
   float chart = 0.18f, most = 0.36f;
 };
-// A strip across the window, under the stage; a panel in a corner beside the stage is taller.
-constexpr PlotShares kPlotStrip{}, kPlotBeside{0.3f, 0.6f};
+// A strip across the window, under the stage; a panel in a corner beside the stage is taller;
+// under split view's right half, shorter (the aircraft above it has only that half's width).
+constexpr PlotShares kPlotStrip{}, kPlotBeside{0.3f, 0.6f}, kPlotHalf{0.12f, 0.36f};
 
 // The panel across a frame of width x height, from `margin` to the right edge less it, its
 // bottom at `bottom` (pixels from the top: above the caption). Its text is at `em`, or smaller
