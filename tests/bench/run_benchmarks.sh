@@ -316,6 +316,18 @@ for b in $backends; do
     "$( [[ -n $F3D_RSS ]] && div "$orss" "$F3D_RSS" || echo n/a)"
 done
 echo "   targets: cold <= 150 ms wall; warm <= 1.6 x the no-PNG floor (same backend, same run)"
+# Issue 21's: cold <= 2x the cold floor process, warm <= 0.2x f3d's wall on the same model and size.
+for b in $backends; do
+  c=$(spawn_field "$TMP/spawn.txt" "cold-$b" 2)
+  npc=$(spawn_field "$TMP/spawn.txt" "nopngcold-$b" 2)
+  rc=$(div "$c" "$npc")
+  line="   $b: cold / cold no-PNG floor $rc (<= 2x: $(verdict "$rc" "<=" 2))"
+  if [[ -n $F3D_MS ]]; then
+    rf=$(div "$(spawn_field "$TMP/spawn.txt" "ours-$b" 2)" "$F3D_MS")
+    line+="; warm / f3d $rf (<= 0.2x: $(verdict "$rf" "<=" 0.2))"
+  fi
+  echo "$line"
+done
 echo "   f3d: ${F3D_MS:-n/a} ms wall for the same asset and size ($F3D_NOTE)"
 if [[ -f $TMP/spawn_xvfb.txt ]]; then
   XR=$(spawn_field "$TMP/spawn_xvfb.txt" f3d-xvfb-run 2)

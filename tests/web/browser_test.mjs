@@ -322,8 +322,17 @@ for (const [key, code] of Object.entries(keyCode)) {
   let d = differ(await state(), s0);
   if (d || c.share < 0.01) fail(`right drag: state ${d || 'same'}, ${(c.share * 100).toFixed(2)}% of pixels changed`);
   else ok(`right drag orbits: ${(c.share * 100).toFixed(1)}% of pixels changed, state the same`);
-  // Two fingers apart: a pinch (zoom) and no grab; the state stays.
+  // Two fingers apart: a pinch (zoom) and no grab; the state stays. Puppeteer's input calls can
+  // return before the page has handled their events (the pointer's move below did, under load):
+  // a listener added after the page's own counts the fingers lifted, and the check waits for
+  // both (pointer events come in order, so every move was handled before).
   await canvasPng(ref);
+  await page.evaluate(() => {
+    window.fingersUp = 0;
+    document.getElementById('canvas').addEventListener('pointerup', (e) => {
+      if (e.pointerType === 'touch') window.fingersUp += 1;
+    });
+  });
   const f1 = await page.touchscreen.touchStart(cx + 280, cy + 180);
   const f2 = await page.touchscreen.touchStart(cx + 360, cy + 180);
   for (let k = 1; k <= 4; k++) {
@@ -332,6 +341,7 @@ for (const [key, code] of Object.entries(keyCode)) {
   }
   await f1.end();
   await f2.end();
+  await page.waitForFunction(() => window.fingersUp === 2, { timeout: 10000, polling: 50 });
   await drawn();
   c = await compareCanvas(ref);
   d = differ(await state(), s0);
@@ -339,19 +349,53 @@ for (const [key, code] of Object.entries(keyCode)) {
   else ok(`two fingers pinch: ${(c.share * 100).toFixed(1)}% of pixels changed, state the same`);
   // The wheel zooms: three notches out (deltaY > 0; the pinch left the camera near its closest),
   // then as many in give the picture back. The pointer rests first: a ring under it is lit.
+  // The same for the wheel: a listener added after the page's own sums the deltas it is given,
+  // and each turn waits until it has them all (Chromium may merge notches into one event), so the
+  // page has zoomed by all of them.
+  await page.evaluate(() => {
+    window.wheelSeen = 0;
+    document.getElementById('canvas').addEventListener('wheel', (e) => {
+      window.wheelSeen += e.deltaY;
+    });
+  });
+  const notches = async (deltaY) => {
+    const goal = (await page.evaluate(() => window.wheelSeen)) + 3 * deltaY;
+    for (let k = 0; k < 3; k++) await page.mouse.wheel({ deltaY });
+    await page.waitForFunction((g) => window.wheelSeen === g, { timeout: 10000, polling: 50 },
+                               goal);
+    await drawn();
+  };
+  // The gimbal's rectangle in the layout at each stage, for the failure's message.
+  const gimbalRect = async () =>
+    JSON.stringify((await layout()).items.find((i) => i.name === 'gimbal').rect);
+  // And for the pointer's move: the ring it lights must be lit in the reference picture. Under
+  // load (ctest -j3) it lit only after the reference was taken, and with the camera this close
+  // that was a third of the canvas: the check failed in 5 of 17 runs, with the gimbal's rectangle
+  // the same before and after the wheel.
+  await page.evaluate(() => {
+    window.mouseAt = null;
+    document.getElementById('canvas').addEventListener('pointermove', (e) => {
+      if (e.pointerType === 'mouse') window.mouseAt = [e.clientX, e.clientY];
+    });
+  });
   await page.mouse.move(cx + 320, cy + 180);
+  await page.waitForFunction((x, y) => window.mouseAt && Math.abs(window.mouseAt[0] - x) < 1 &&
+                                       Math.abs(window.mouseAt[1] - y) < 1,
+                             { timeout: 10000, polling: 50 }, cx + 320, cy + 180);
   await drawn();
   await canvasPng(ref);
-  for (let k = 0; k < 3; k++) await page.mouse.wheel({ deltaY: 100 });
-  await drawn();
+  const rects = [await gimbalRect()];
+  await notches(100);
   c = await compareCanvas(ref);
   d = differ(await state(), s0);
-  for (let k = 0; k < 3; k++) await page.mouse.wheel({ deltaY: -100 });
-  await drawn();
+  rects.push(await gimbalRect());
+  await notches(-100);
   const back = await compareCanvas(ref);
+  rects.push(await gimbalRect());
   if (d || c.share < 0.01 || back.share > TOLERANCE.share)
     fail(`wheel: state ${d || 'same'}, ${(c.share * 100).toFixed(2)}% of pixels changed in, ` +
-         `${(back.share * 100).toFixed(2)}% differ after as many notches in`);
+         `${(back.share * 100).toFixed(2)}% differ after as many notches in; the gimbal at ` +
+         `${rects.join(', ')}`);
   else ok(`wheel: ${(c.share * 100).toFixed(1)}% of pixels changed, state the same, as many notches back the same picture`);
 }
 
@@ -545,7 +589,9 @@ for (const [key, code] of Object.entries(keyCode)) {
 
 // The page as a student sees it (README, "In a browser").
 await open('#scene=1&step=3');
-await page.setViewport({ width: 1280, height: 720, deviceScaleFactor: 1 });
+// hasTouch as everywhere in this test: Puppeteer reloads the page when it changes, and a frame
+// asked for before the reloaded page's WebAssembly was up failed (2 of 17 runs under ctest -j3).
+await page.setViewport({ width: 1280, height: 720, deviceScaleFactor: 1, hasTouch: true });
 await drawn();
 await page.screenshot({ path: path.join(outDir, 'web_page.png') });
 console.log('screenshot: ' + path.join(outDir, 'web_page.png'));
