@@ -24,6 +24,10 @@ FontAtlas::FontAtlas(const FontFace& face, float em_px)
   const int count = static_cast<int>(code_points.size());
   const int cell = static_cast<int>(std::ceil(em * 1.3f)) + 2;
   width_ = ((cell * kColumns + 63) / 64) * 64;
+  // Never a power of two (the height, packed rows + kSolidRows, is none either): llvmpipe
+  // compiles the text shader again for each power-of-two class of texture it samples, and the
+  // labels' and the HUD's atlases differ in size.
+  if ((width_ & (width_ - 1)) == 0) width_ += 64;
   packed_height_ = ((cell * ((count + kColumns - 1) / kColumns) + 63) / 64) * 64;
   height_ = packed_height_ + kSolidRows;
   pixels_.assign(static_cast<size_t>(width_) * static_cast<size_t>(height_), 0);
