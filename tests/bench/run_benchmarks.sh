@@ -265,8 +265,9 @@ LOAD_END=$(cut -d' ' -f1-3 /proc/loadavg)
 
 # ---------------------------------------------------------------------------------------------
 # The table.
-verdict() {  # value op limit -> "ok" / "MISS"
+verdict() {  # value op limit -> "ok" / "MISS" ("n/a" without a value)
   awk -v v="$1" -v l="$3" -v op="$2" 'BEGIN {
+    if (v == "" || v == "n/a") { print "n/a"; exit }
     ok = (op == "<=") ? (v <= l) : (v < l); print ok ? "ok" : "MISS" }'
 }
 spawn_field() {  # file name field(2=median ms, 5=median rss kb)

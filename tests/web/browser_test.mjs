@@ -313,6 +313,10 @@ for (const [key, code] of Object.entries(keyCode)) {
   }
   // The right button orbits: the picture turns, the orientation does not.
   await page.evaluate(() => window.gimbal.script('euler 30 20 10\n', 'orbit'));
+  // The pictures below are compared with one another: none may hold a passing message (a key's
+  // note, 2 s) that a later one does not. The stage is framed around a message it meets, so one
+  // that goes changes much of the picture (gimbal.layout() leaves the messages out).
+  await noMessage();
   await drawn();
   const ref = path.join(outDir, 'before_orbit.png');
   await canvasPng(ref);
@@ -323,15 +327,18 @@ for (const [key, code] of Object.entries(keyCode)) {
   if (d || c.share < 0.01) fail(`right drag: state ${d || 'same'}, ${(c.share * 100).toFixed(2)}% of pixels changed`);
   else ok(`right drag orbits: ${(c.share * 100).toFixed(1)}% of pixels changed, state the same`);
   // Two fingers apart: a pinch (zoom) and no grab; the state stays. Puppeteer's input calls can
-  // return before the page has handled their events (the pointer's move below did, under load):
-  // a listener added after the page's own counts the fingers lifted, and the check waits for
-  // both (pointer events come in order, so every move was handled before).
+  // return before the page has handled their events: a listener added after the page's own
+  // counts the fingers lifted, and the check waits for both (pointer events come in order, so
+  // every move was handled before).
   await canvasPng(ref);
   await page.evaluate(() => {
     window.fingersUp = 0;
-    document.getElementById('canvas').addEventListener('pointerup', (e) => {
-      if (e.pointerType === 'touch') window.fingersUp += 1;
-    });
+    // Up or cancelled: the page ends a finger's touch on either (page.js).
+    for (const type of ['pointerup', 'pointercancel']) {
+      document.getElementById('canvas').addEventListener(type, (e) => {
+        if (e.pointerType === 'touch') window.fingersUp += 1;
+      });
+    }
   });
   const f1 = await page.touchscreen.touchStart(cx + 280, cy + 180);
   const f2 = await page.touchscreen.touchStart(cx + 360, cy + 180);
@@ -368,10 +375,10 @@ for (const [key, code] of Object.entries(keyCode)) {
   // The gimbal's rectangle in the layout at each stage, for the failure's message.
   const gimbalRect = async () =>
     JSON.stringify((await layout()).items.find((i) => i.name === 'gimbal').rect);
-  // And for the pointer's move: the ring it lights must be lit in the reference picture. Under
-  // load (ctest -j3) it lit only after the reference was taken, and with the camera this close
-  // that was a third of the canvas: the check failed in 5 of 17 runs, with the gimbal's rectangle
-  // the same before and after the wheel.
+  // And for the pointer's move: the ring it lights must be lit in the reference picture. The
+  // reference is also taken without a message: under load the key checks' "mode: quaternion"
+  // still showed in it, and the picture after the wheel differed by a third (5 of 17 runs under
+  // ctest -j3 and once in CI, with the gimbal's rectangle in the layout the same throughout).
   await page.evaluate(() => {
     window.mouseAt = null;
     document.getElementById('canvas').addEventListener('pointermove', (e) => {
@@ -382,6 +389,7 @@ for (const [key, code] of Object.entries(keyCode)) {
   await page.waitForFunction((x, y) => window.mouseAt && Math.abs(window.mouseAt[0] - x) < 1 &&
                                        Math.abs(window.mouseAt[1] - y) < 1,
                              { timeout: 10000, polling: 50 }, cx + 320, cy + 180);
+  await noMessage();
   await drawn();
   await canvasPng(ref);
   const rects = [await gimbalRect()];

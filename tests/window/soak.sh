@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Soak: the real window driven for SECONDS with random keys from the whole key table (read from
 # the program, `gimbal-demo --key-table`, so keys added later are pressed too; all but Esc and
-# Shift+P, record), 20 a second, trails on at the start, lecture scenes started and left, screenshots taken, and
-# GIMBAL_GL_DEBUG=1, so any GL error stops the viewer inside the failing call. Checks: the
-# viewer runs throughout; its resident memory grows less than 5 MiB from 30 s (10 s in a short
+# Shift+P, record), 20 a second, after a tour of every mode, panel and scene (3a below), trails
+# on at the start, lecture scenes started and left, screenshots taken, and GIMBAL_GL_DEBUG=1, so
+# any GL error stops the viewer inside the failing call. Checks: the viewer runs throughout; its resident memory grows less than 5 MiB from 30 s (10 s in a short
 # soak) to the end; no GL error; the last screenshot, taken after keys that set a known state (HUD to its smallest,
 # then lecture scene N played to its end with Space, then P followed at once by more keys),
 # matches a headless render of that state. Prints the RSS at 30 s and at the end.
@@ -78,7 +78,24 @@ began=$(date +%s)
   done ) >rss.log &
 sampler=$!
 
-# 3. Random keys, twenty a batch (30 ms apart, so with xdotool's own start about 20 a second);
+# 3a. A tour first: every mode with each plot, the forms and vector panels, the help and the
+#    detail HUD, the HUD from its largest to its smallest, and every lecture scene started. What a
+#    state needs the first time it is drawn (llvmpipe's compiled shader variants for it, a text
+#    atlas, a panel's buffers) stays allocated; first seen after the memory baseline, it read as
+#    growth (seed 28742 in CI: +6.9 MiB in one step at 81 s, flat for the 100 s after it). A leak
+#    still grows from the baseline on.
+tour=()
+for _ in 1 2 3 4 5; do  # M cycles through the five modes
+  tour+=(k k k k i x k k k k i x h h v v m)
+done
+for _ in $(seq 8); do tour+=(equal); done
+for _ in $(seq 12); do tour+=(minus); done
+for n in 1 2 3 4 5 6 7 8 9; do tour+=("$n" space space); done
+tour+=(0)
+echo "0 tour: ${tour[*]}" >>keys.log
+press "${tour[@]}"
+
+# 3b. Random keys, twenty a batch (30 ms apart, so with xdotool's own start about 20 a second);
 #    a scene key one time in twelve, so that what a scene sets up lasts long enough to be played
 #    with.
 sent=0 shots_before=0
@@ -89,6 +106,8 @@ while [ $(( $(date +%s) - began )) -lt "$seconds" ]; do
     else batch+=("${plain[RANDOM % ${#plain[@]}]}"); fi
   done
   alive || fail "the viewer ended during the soak, after $sent keys"
+  # keys.log: each batch with the second it was sent in, beside rss.log's samples.
+  echo "$(( $(date +%s) - began )) ${batch[*]}" >>keys.log
   xdotool key --window "$wid" --delay 30 "${batch[@]}" 2>/dev/null ||
     fail "xdotool could not send keys"
   sent=$((sent + 20))
