@@ -356,9 +356,9 @@ for (const [key, code] of Object.entries(keyCode)) {
   else ok(`two fingers pinch: ${(c.share * 100).toFixed(1)}% of pixels changed, state the same`);
   // The wheel zooms: three notches out (deltaY > 0; the pinch left the camera near its closest),
   // then as many in give the picture back. The pointer rests first: a ring under it is lit.
-  // The same for the wheel: a listener added after the page's own sums the deltas it is given,
-  // and each turn waits until it has them all (Chromium may merge notches into one event), so the
-  // page has zoomed by all of them.
+  // As for the pinch, a listener added after the page's own sums the deltas it is given, and each
+  // turn waits until it has them all (Chromium may merge notches into one event), so the page has
+  // zoomed by all of them.
   await page.evaluate(() => {
     window.wheelSeen = 0;
     document.getElementById('canvas').addEventListener('wheel', (e) => {

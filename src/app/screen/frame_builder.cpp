@@ -447,9 +447,6 @@ FrameData single_view(Window& w) {
     return 0.0f;
   };
   const std::optional<Rect> first = panel(w.over, "plot");
-  const auto replot = [&](float left, float right, const PlotShares& shares = kPlotStrip) {
-    return w.replot(left, right, shares);
-  };
   if (const std::optional<Rect> hud = panel(f, "hud"); hud && first) {
     // Under the HUD, in its column, where it fits there at its text size: the stage then keeps
     // the view's whole height beside the HUD, and the chart is as tall as beside the stage where
@@ -457,8 +454,8 @@ FrameData single_view(Window& w) {
     // compact) HUD and meet the plot, the plot goes back across.
     const float em = plot_em();
     const FrameData across = w.over;  // the window's panels with the plot across the window
-    std::optional<Rect> under = replot(0.0f, hud->r, kPlotBeside);
-    if (!under || under->t < hud->b + w.margin || plot_em() != em) under = replot(0.0f, hud->r);
+    std::optional<Rect> under = w.replot(0.0f, hud->r, kPlotBeside);
+    if (!under || under->t < hud->b + w.margin || plot_em() != em) under = w.replot(0.0f, hud->r);
     bool placed = false;
     if (under && under->t >= hud->b + w.margin && plot_em() == em) {
       FrameData g = view();
@@ -476,7 +473,7 @@ FrameData single_view(Window& w) {
       for (int pass = 0; pass < 2; ++pass) {
         const std::optional<Rect> h = panel(f, "hud"), plot = panel(w.over, "plot");
         if (!h || !plot || !h->meets(*plot)) break;
-        replot(h->r, -1.0f);
+        w.replot(h->r, -1.0f);
         f = view();
       }
     }
@@ -491,7 +488,7 @@ FrameData single_view(Window& w) {
          {std::pair{hud->r + (1.0f - kPlotCornerShare) * right_of_hud, -1.0f},
           std::pair{0.0f, kPlotCornerShare * static_cast<float>(w.width)}}) {
       w.over = strip;
-      const std::optional<Rect> corner = replot(left, right, kPlotBeside);
+      const std::optional<Rect> corner = w.replot(left, right, kPlotBeside);
       if (!corner || plot_em() != em_now || !plot_readable(w.over, *corner, w.font)) continue;
       FrameData g = view();
       // The same HUD (full or compact) as with the plot under it: only the plot moves.
@@ -545,7 +542,7 @@ FrameData single_view(Window& w) {
 // Split: a dark background shows as a two-pixel divider between the halves; the plot, the status
 // and the side panels go at the bottom of the right half, above the caption (the top belongs to
 // the halves' HUDs). The right half draws the aircraft alone, which needs the least room; the
-// gimbal keeps its half's height down to the caption (a plot across both halves left it 17-32%
+// gimbal keeps its half's height down to the caption (a plot across both halves left it 17-38%
 // of the height).
 std::vector<FrameData> split_views(Window& w) {
   const float half = 0.5f * static_cast<float>(w.width);
