@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "app/screen/frame_builder.h"
 #include "app/session/session.h"
 #include "app/verbs/keymap.h"
 
@@ -86,6 +87,39 @@ TEST(Session, AKeyMidSceneTakesItToItsNextStepFirst) {
   EXPECT_TRUE(r.message.empty()) << r.message;
   EXPECT_NEAR(session.state().quat.q().x, std::sin(glm::radians(5.0f)), 1e-6f);
   EXPECT_EQ(session.status(), "script s.txt | end");
+}
+
+TEST(Session, AKeysModeChangeLeavesTheCaptionWithItsMode) {
+  // Scene 1's lock caption speaks of the gimbal's axles: M to the quaternion hides it, and it is
+  // back with the gimbal. A script's own mode line carries its caption along.
+  Session session;
+  session.play(
+      script("euler 0 90 0\ncaption LOCKED: the axles are parallel\nstep\n"
+             "mode quaternion\n"));
+  session.advance(0, nullptr);
+  ASSERT_TRUE(caption_shown(session.state()));
+  session.handle(key(Key::M));
+  EXPECT_EQ(session.state().mode, Mode::Quaternion);
+  EXPECT_FALSE(caption_shown(session.state()));
+  const auto has_caption = [](const DemoState& s) {
+    const FrameData f = build_frame(s, *hud_font(), 1024, 768);
+    return std::any_of(f.panels.begin(), f.panels.end(),
+                       [](const NamedRect& p) { return p.name == "caption"; });
+  };
+  EXPECT_FALSE(has_caption(session.state()));
+  session.handle(key(Key::M, true));
+  EXPECT_EQ(session.state().mode, Mode::Euler);
+  EXPECT_TRUE(caption_shown(session.state()));
+  EXPECT_TRUE(has_caption(session.state()));
+  // Keys that do not change the mode leave it shown; the script's next step (its mode line)
+  // takes the caption into quaternion mode.
+  session.handle(key(Key::Plus));
+  EXPECT_TRUE(caption_shown(session.state()));
+  session.handle(key(Key::M));
+  session.handle(key(Key::PageDown));
+  session.advance(100, nullptr);
+  EXPECT_EQ(session.state().mode, Mode::Quaternion);
+  EXPECT_TRUE(caption_shown(session.state()));
 }
 
 TEST(Session, AHoverRedrawsOnlyWhenTheLitRingChanges) {

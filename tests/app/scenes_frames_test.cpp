@@ -397,6 +397,7 @@ TEST(Frames, SingleViewIsOneFrameAndSplitIsFour) {
   s.help = false;
   s.mode = Mode::Split;
   s.caption = "both";
+  s.caption_mode = Mode::Split;  // written for split view, as a script line sets it
   const auto f = build_frames(s, *hud_font(), 1280, 720);
   ASSERT_EQ(f.size(), 4u);
   EXPECT_TRUE(f[0].items.empty());

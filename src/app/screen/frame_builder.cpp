@@ -182,12 +182,17 @@ HudBlock status_block(const Overlay& overlay, const FontFace& font, const TextSi
   return b;
 }
 
-// The converter and the vector panels, right of `left`: stacked down from `edge` pixels below the
-// top, or (from_bottom) up from `edge` pixels above the bottom, no further than `end` pixels from
-// that side. One column at the largest common size that fits (down to the legible minimum);
-// where even that is too tall (a large HUD and caption on a short screen), one column each.
+// Where the converter and the vector panels stack: down the right edge from the top, up it from
+// the bottom, or down the left edge (under the HUD, in its column).
+enum class SideColumn { Top, Bottom, Left };
+
+// The converter and the vector panels, right of `left` (or, in the left column, from the left
+// edge): stacked down from `edge` pixels below the top, or (Bottom) up from `edge` pixels above
+// the bottom, no further than `end` pixels from that side. One column at the largest common size
+// that fits (down to the legible minimum); where even that is too tall (a large HUD and caption on
+// a short screen), one column each.
 std::vector<HudBlock> side_panels(const DemoState& s, const FontFace& font, const TextSizes& t,
-                                  int w, int h, float left, float edge, bool from_bottom,
+                                  int w, int h, float left, float edge, SideColumn column,
                                   float end) {
   const float margin = font.metrics(t.min).margin;
   // The vector panel at the HUD's own size (scene 9's caption points at its lines: no smaller
@@ -208,8 +213,12 @@ std::vector<HudBlock> side_panels(const DemoState& s, const FontFace& font, cons
     return m.make(s, std::max(t.min, size * m.share));
   };
   const auto place = [&](HudBlock b, float column_x, float at) {
-    b.anchor = from_bottom ? Anchor::BottomRight : Anchor::TopRight;
-    b.offset = {-column_x, from_bottom ? -(at - margin) : at};
+    const bool from_bottom = column == SideColumn::Bottom;
+    b.anchor = column == SideColumn::Left ? Anchor::TopLeft
+               : from_bottom              ? Anchor::BottomRight
+                                          : Anchor::TopRight;
+    b.offset = {column == SideColumn::Left ? column_x : -column_x,
+                from_bottom ? -(at - margin) : at};
     place_block(b, font, w, h);
     return b;
   };
@@ -362,9 +371,10 @@ struct Window {
     return std::nullopt;
   }
   // From the top down to the caption's band, or (split) from above it up to the top.
-  void add_side_panels(float left, float edge, bool from_bottom) {
-    const float end = static_cast<float>(height) - (from_bottom ? 0.0f : bottom_reserve);
-    for (const HudBlock& b : side_panels(s, font, t, width, height, left, edge, from_bottom, end))
+  void add_side_panels(float left, float edge, SideColumn column) {
+    const float end =
+        static_cast<float>(height) - (column == SideColumn::Bottom ? 0.0f : bottom_reserve);
+    for (const HudBlock& b : side_panels(s, font, t, width, height, left, edge, column, end))
       add_panel(over, b, b.lines.front().text.rfind("FOUR", 0) == 0 ? "forms" : "vector");
   }
 };
@@ -378,7 +388,7 @@ Window window_panels(const DemoState& s, const FontFace& font, const Overlay& ov
   w.over.clear_first = false;
   w.bottom_reserve = 2 * w.margin;
   // The help is modal: while it shows, it takes the caption's place too.
-  if (s.hud && !s.caption.empty() && !s.help) {
+  if (s.hud && caption_shown(s) && !s.help) {
     const HudBlock c = caption_block(s, font, w.t, width, height);
     w.bottom_reserve = static_cast<float>(height) - c.rect.y + w.margin;
     add_panel(w.over, c, "caption");
@@ -421,6 +431,57 @@ bool plot_readable(const FrameData& over, const Rect& plot, const FontFace& font
 float stage_scale(const FrameData& f) {
   if (f.placed.empty()) return 0.0f;
   return sphere_rect(f.view, f.proj, f.width, f.height, glm::vec3(0.0f), 1.0f).height();
+}
+
+// The text size a side panel of `over` was given (0: none).
+float panel_em(const FrameData& over, const std::string& name) {
+  for (const HudBlock& b : over.hud)
+    if (b.layout_name == name) return b.size_px;
+  return 0.0f;
+}
+
+// The converter panel under the HUD, in its column, instead of down the right edge, where the
+// view (placed again around it, with the same HUD and the panel at the same size) then draws its
+// stage larger: on a 5:4 or 4:3 screen the HUD and the panel side by side leave the stage only
+// the strip between or below them (the full HUD at 1280x1024: the gimbal 34% of the height). The
+// vector panel stays right, where scene 9's caption points ("panel, right").
+template <typename View>
+void under_hud(Window& w, FrameData& f, const FrameData& without, const View& view) {
+  if (w.s.help || w.s.vector || !w.s.forms) return;
+  const auto hud = std::find_if(f.panels.begin(), f.panels.end(),
+                                [](const NamedRect& p) { return p.name == "hud"; });
+  if (hud == f.panels.end()) return;
+  const glm::vec4 hud_rect = hud->rect;
+  const Rect h = Rect::of(hud_rect);
+  float below = h.b;  // and below a status line put under the HUD
+  for (const NamedRect& p : without.panels)
+    if (p.name == "status" && p.rect.x < h.r) below = std::max(below, p.rect.w);
+  const FrameData beside = w.over;
+  w.over = without;
+  w.add_side_panels(0.0f, below, SideColumn::Left);
+  const Rect window{0, 0, static_cast<float>(w.width), static_cast<float>(w.height)};
+  // As large as down the right edge, or at least as large as the HUD's own text.
+  const auto hud_em = std::find_if(f.hud.begin(), f.hud.end(),
+                                   [](const HudBlock& b) { return b.layout_name == "hud"; });
+  const float least =
+      std::min(panel_em(beside, "forms"), hud_em == f.hud.end() ? 0.0f : hud_em->size_px);
+  bool clear = w.over.panels.size() > without.panels.size() && panel_em(w.over, "forms") >= least;
+  for (size_t i = without.panels.size(); i < w.over.panels.size(); ++i) {
+    const Rect r = Rect::of(w.over.panels[i].rect);
+    clear &= r.inside(window.inset(w.margin - 1.0f)) && !r.meets(h);
+    for (size_t j = 0; j < i; ++j) clear &= !r.meets(Rect::of(w.over.panels[j].rect));
+  }
+  if (clear) {
+    FrameData g = view();
+    const auto same = std::find_if(g.panels.begin(), g.panels.end(), [&](const NamedRect& p) {
+      return p.name == "hud" && p.rect == hud_rect;
+    });
+    if (same != g.panels.end() && stage_scale(g) > stage_scale(f)) {
+      f = std::move(g);
+      return;
+    }
+  }
+  w.over = beside;
 }
 
 // One view: the status line and the side panels go right of the HUD (or the help), so the view
@@ -527,8 +588,10 @@ FrameData single_view(Window& w) {
         for (const NamedRect& p : f.placed) reframe |= status.meets(Rect::of(p.rect));
       }
     }
-    w.add_side_panels(left, top, false);
+    const FrameData without = w.over;  // the window's panels before the side panels
+    w.add_side_panels(left, top, SideColumn::Top);
     if (reframe) f = view();
+    under_hud(w, f, without, view);
   }
   for (const HudBlock& b : w.over.hud) f.hud.push_back(b);
   for (const NamedRect& p : w.over.panels) f.panels.push_back(p);
@@ -557,7 +620,7 @@ std::vector<FrameData> split_views(Window& w) {
     place_block(b, w.font, w.width, w.height);
     add_panel(w.over, b, "status");
   }
-  w.add_side_panels(half, w.bottom_reserve - w.margin, true);
+  w.add_side_panels(half, w.bottom_reserve - w.margin, SideColumn::Bottom);
   std::vector<FrameData> frames(1);
   frames[0].width = w.width;
   frames[0].height = w.height;

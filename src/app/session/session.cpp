@@ -158,7 +158,11 @@ Session::Result Session::handle(const Command& c) {
   // A key in the middle of a scene: the scene first goes to its next step.
   if (playing() && c.verb->moves) go_to_step(player_.steps_done() + 1);
   const std::optional<Gimbal> hovered = state_.hover;
+  // A key that changes the mode leaves the caption with the mode it was written for: it shows
+  // again when that mode is back, or at the next step.
+  const Mode caption_mode = state_.caption_mode;
   r.message = apply(state_, c);
+  state_.caption_mode = caption_mode;
   r.changed = r.message.empty();
   // The viewer sends a hover for every mouse move: the picture changes only with the ring lit.
   if (r.changed && c.verb == find_verb("hover") && state_.hover == hovered) r.changed = false;

@@ -50,6 +50,8 @@ EulerAngles DemoState::display_angles() const {
   return matrix_to_euler(order, orthonormalise(orientation()));
 }
 
+bool caption_shown(const DemoState& s) { return !s.caption.empty() && s.caption_mode == s.mode; }
+
 void start_over(DemoState& s) {
   DemoState fresh;
   fresh.hud = s.hud;

@@ -110,6 +110,10 @@ struct DemoState {
   bool hud = true;
   float hud_scale = 1.0f;  // HUD size relative to the projector default
   std::string caption;     // one line shown on screen (presets)
+  // The mode the caption was written for. Script lines carry it along with the mode, a key does
+  // not: the caption speaks of one mode's view (its axles, R <- dR R), so it shows only while
+  // that mode does (caption_shown).
+  Mode caption_mode = Mode::Euler;
   // Each of these shows on screen only when set.
   std::string note;          // a warning under the HUD, e.g. a nudge about an axis the order lacks
   bool help = false;         // the key overlay
@@ -145,6 +149,9 @@ struct DemoState {
   // `order`.
   EulerAngles display_angles() const;
 };
+
+// Whether the caption shows: there is one, and the mode it was written for is the one shown.
+bool caption_shown(const DemoState& s);
 
 // Everything back to the start state except the HUD's size and visibility (`defaults`, and every
 // lecture scene's start).

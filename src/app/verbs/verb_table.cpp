@@ -215,7 +215,8 @@ std::string apply(DemoState& s, const Command& c) {
     follow_quaternion(s);
     record_trail(s);
   }
-  note_jump(s);  // the plots break where a command set the state at once
+  note_jump(s);             // the plots break where a command set the state at once
+  s.caption_mode = s.mode;  // a script's caption goes with its mode (a key's: Session::handle)
   return {};
 }
 
