@@ -122,6 +122,44 @@ TEST(Session, AKeysModeChangeLeavesTheCaptionWithItsMode) {
   EXPECT_TRUE(caption_shown(session.state()));
 }
 
+TEST(Session, AKeyThatMovesTheStateMarksTheCaptionEarlier) {
+  // Scene 1's lock step: a pitch key leaves the gimbal near lock, no longer locked, so the caption
+  // reads "Earlier: LOCKED: ...". A grab without a move, the HUD size or a plot change nothing;
+  // the step itself, reached again, shows the caption as written.
+  Session session;
+  session.play(
+      script("euler 0 10 0\ncaption Pitch 10\nstep\neuler 0 90 0\n"
+             "caption LOCKED: the axles are parallel\nstep\nturn inner 5\n"));
+  session.advance(0, nullptr);
+  session.handle(key(Key::PageDown));
+  session.advance(100, nullptr);
+  ASSERT_EQ(session.status(), "script s.txt | step 2/2: Space for the next");
+  const auto caption = [](const DemoState& s) {
+    const FrameData f = build_frame(s, *hud_font(), 1024, 768);
+    std::string text;
+    for (const HudBlock& b : f.hud)
+      if (b.layout_name == "caption")
+        for (const HudLine& l : b.lines) text += (text.empty() ? "" : " ") + l.text;
+    return text;
+  };
+  EXPECT_EQ(caption(session.state()), "LOCKED: the axles are parallel");
+  session.handle(grab_command(GrabStep::Press, {0.5, 0.5}));
+  session.handle(grab_command(GrabStep::Release, {0.5, 0.5}));
+  session.handle(key(Key::Plus));
+  session.handle(key(Key::K));
+  EXPECT_FALSE(session.state().caption_earlier);
+  session.handle(key(Key::W));
+  EXPECT_TRUE(session.state().caption_earlier);
+  EXPECT_EQ(caption(session.state()), "Earlier: LOCKED: the axles are parallel");
+  session.handle(key(Key::W));  // once, however many keys
+  EXPECT_EQ(caption(session.state()), "Earlier: LOCKED: the axles are parallel");
+  session.handle(key(Key::PageUp));
+  EXPECT_EQ(caption(session.state()), "Pitch 10");
+  session.handle(key(Key::PageDown));
+  session.advance(100, nullptr);
+  EXPECT_EQ(caption(session.state()), "LOCKED: the axles are parallel");
+}
+
 TEST(Session, AHoverRedrawsOnlyWhenTheLitRingChanges) {
   // Every mouse move is a hover: the same ring (or none) again changes nothing to draw.
   Session session;

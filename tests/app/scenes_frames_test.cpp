@@ -83,8 +83,9 @@ TEST(Captions, GroupsKeepFormulasNumbersAndBracketsWhole) {
   EXPECT_EQ(caption_groups("a = 30, b = 40"), (std::vector<std::string>{"a = 30,", "b = 40"}));
 }
 
-// Every caption of every bundled scene, at window widths from 640 to 3840: lines break only
-// between groups (each group lies whole on one line), and the panel is opaque.
+// Every caption of every bundled scene, at window widths from 640 to 3840, as written and as
+// "Earlier: ..." (a key moved the state since): lines break only between groups (each group lies
+// whole on one line), and the panel is opaque.
 TEST(Captions, NeverBrokenInsideAGroupAtAnySize) {
   const struct {
     int w, h;
@@ -95,23 +96,27 @@ TEST(Captions, NeverBrokenInsideAGroupAtAnySize) {
       if (!l.command() || std::string_view(l.command()->name()) != "caption") continue;
       ++captions;
       for (float scale : {1.0f, 2.5f})
-        for (const auto& size : sizes) {
-          DemoState s;
-          s.caption = l.command()->text;
-          s.hud_scale = scale;
-          const FrameData fr = build_frame(s, *hud_font(), size.w, size.h);
-          const auto c = std::find_if(fr.hud.begin(), fr.hud.end(),
-                                      [](const HudBlock& b) { return b.layout_name == "caption"; });
-          ASSERT_NE(c, fr.hud.end());
-          EXPECT_EQ(c->panel.a, 1.0f);
-          std::string joined;
-          for (const HudLine& line : c->lines) joined += (joined.empty() ? "" : "\n") + line.text;
-          for (const std::string& g : caption_groups(s.caption))
-            EXPECT_NE(("\n" + joined + "\n").find(g), std::string::npos)
-                << f.path << ":" << l.line << " at " << size.w << "x" << size.h << " HUD " << scale
-                << ": '" << g << "' broken in\n"
-                << joined;
-        }
+        for (bool earlier : {false, true})
+          for (const auto& size : sizes) {
+            DemoState s;
+            s.caption = l.command()->text;
+            s.caption_earlier = earlier;
+            s.hud_scale = scale;
+            const FrameData fr = build_frame(s, *hud_font(), size.w, size.h);
+            const auto c = std::find_if(fr.hud.begin(), fr.hud.end(), [](const HudBlock& b) {
+              return b.layout_name == "caption";
+            });
+            ASSERT_NE(c, fr.hud.end());
+            EXPECT_EQ(c->panel.a, 1.0f);
+            std::string joined;
+            for (const HudLine& line : c->lines) joined += (joined.empty() ? "" : "\n") + line.text;
+            EXPECT_EQ(joined.rfind("Earlier: ", 0) == 0, earlier) << joined;
+            for (const std::string& g : caption_groups(s.caption))
+              EXPECT_NE(("\n" + joined + "\n").find(g), std::string::npos)
+                  << f.path << ":" << l.line << " at " << size.w << "x" << size.h << " HUD "
+                  << scale << ": '" << g << "' broken in\n"
+                  << joined;
+          }
     }
   EXPECT_GT(captions, 40);
 }

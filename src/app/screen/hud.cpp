@@ -145,7 +145,8 @@ HudBlock hud_caption(const DemoState& s, const TextMetrics& m, float max_width, 
   b.size_px = m.em;
   // Opaque: the grid and the split view's divider must not show through the words.
   b.panel = {0.03f, 0.035f, 0.045f, 1.0f};
-  for (std::string& line : balanced_lines(s.caption, m, max_width, keep_groups))
+  const std::string text = s.caption_earlier ? "Earlier: " + s.caption : s.caption;
+  for (std::string& line : balanced_lines(text, m, max_width, keep_groups))
     add_line(b, std::move(line));
   return b;
 }

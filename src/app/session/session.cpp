@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "app/scenes/animation.h"
+#include "app/state/drag.h"
 #include "app/state/plot_history.h"
 
 namespace gd {
@@ -164,6 +165,12 @@ Session::Result Session::handle(const Command& c) {
   r.message = apply(state_, c);
   state_.caption_mode = caption_mode;
   r.changed = r.message.empty();
+  // A key or drag that moves the state (a press or release alone does not) may leave the caption
+  // untrue ("LOCKED: ..." after a pitch key): it shows as "Earlier: ...", and the step as written
+  // again at PgUp, PgDn.
+  const bool grab = c.verb == find_verb("drag") && (c.step == static_cast<int>(GrabStep::Press) ||
+                                                    c.step == static_cast<int>(GrabStep::Release));
+  if (r.changed && c.verb->moves && !grab && !state_.caption.empty()) state_.caption_earlier = true;
   // The viewer sends a hover for every mouse move: the picture changes only with the ring lit.
   if (r.changed && c.verb == find_verb("hover") && state_.hover == hovered) r.changed = false;
   if (r.changed) r.note = feedback(state_, c);

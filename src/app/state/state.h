@@ -114,6 +114,9 @@ struct DemoState {
   // not: the caption speaks of one mode's view (its axles, R <- dR R), so it shows only while
   // that mode does (caption_shown).
   Mode caption_mode = Mode::Euler;
+  // A key or drag has moved the state since the caption was set: it may no longer hold, so it
+  // shows as "Earlier: ..." (hud_caption) until a new caption or the step itself.
+  bool caption_earlier = false;
   // Each of these shows on screen only when set.
   std::string note;          // a warning under the HUD, e.g. a nudge about an axis the order lacks
   bool help = false;         // the key overlay

@@ -63,7 +63,10 @@ std::string parse_caption(const Verb::Words&, std::string_view rest, Command& c)
   return drawable_text(c.text, "caption");
 }
 
-void apply_caption(DemoState& s, const Command& c) { s.caption = c.text; }
+void apply_caption(DemoState& s, const Command& c) {
+  s.caption = c.text;
+  s.caption_earlier = false;
+}
 
 std::string parse_help(const Verb::Words& a, std::string_view, Command& c) {
   if (auto e = expect_args("help", 1, a, "help on|off|toggle"); !e.empty()) return e;
