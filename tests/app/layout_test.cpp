@@ -193,7 +193,7 @@ void check(const Case& c, int w, int h, const Overlay& overlay, int& checked) {
           << where << ": " << label.name << " " << rect_text(label.rect) << " on the aircraft";
     }
   }
-  // No label on an arrow's shaft it does not name (the body axes, v and v').
+  // No label on an arrow's shaft it does not name (the body axes, v and v', the axles).
   for (const FrameData& f : frames) {
     const Mode shown = shown_in(c.state, f);
     if (f.placed.empty() || shown == Mode::Split) continue;
@@ -211,6 +211,22 @@ void check(const Case& c, int w, int h, const Overlay& overlay, int& checked) {
             << sh.owner;
       }
     }
+  }
+  // No label on a gimbal ring it does not name (its own letter, or that of the ring whose axle
+  // ends on it): the ring's circle as projected, grown by its tube (near lock the halo).
+  for (const FrameData& f : frames) {
+    const Mode shown = shown_in(c.state, f);
+    if (f.placed.empty() || shown != Mode::Euler) continue;
+    const float scale = px_per_unit(f);
+    for (const LabelRing& ring : label_rings(c.state, shown))
+      for (const auto& [a, b] : ring_segments(f, ring, 96))
+        for (const NamedRect& label : f.placed) {
+          const size_t at = label.name.find("label ");
+          if (at == std::string::npos || ring.names(label.name.substr(at + 6))) continue;
+          EXPECT_FALSE(segment_meets(Rect::of(label.rect).inset(0.5f - ring.tube * scale), a, b))
+              << where << ": " << label.name << " " << rect_text(label.rect) << " on the ring of "
+              << ring.owner;
+        }
   }
   // No two drawn lines of text on one another (a HUD's lines touch, edge to edge: not a meeting).
   for (size_t i = 0; i < l.texts.size(); ++i)

@@ -86,7 +86,7 @@ void add_rings(FrameData& f, const DemoState& s) {
       f.items.push_back({kHalo[k], frame * basis, palette::kHover});
     // Axle: from this ring out to the ring (or, for the outer, the stand) that holds it.
     const float inner_r = kRingRadius[k];
-    const float outer_r = k == 0 ? kRingRadius[0] + 0.28f : kRingRadius[k - 1];
+    const float outer_r = k == 0 ? kStandRadius : kRingRadius[k - 1];
     for (float side : {1.0f, -1.0f}) {
       f.items.push_back(rod(frame, side * axis, inner_r - 0.01f, outer_r + 0.01f, 0.014f, color));
       f.items.push_back(ball(frame, side * axis * inner_r, 0.035f, color));
@@ -97,7 +97,7 @@ void add_rings(FrameData& f, const DemoState& s) {
   // The stand the outer axle turns in.
   const glm::vec3 a0 = axis_vector(o.axes[0]);
   for (float side : {1.0f, -1.0f})
-    f.items.push_back(ball(glm::mat4(1.0f), side * a0 * (kRingRadius[0] + 0.28f), 0.05f,
+    f.items.push_back(ball(glm::mat4(1.0f), side * a0 * kStandRadius, 0.05f,
                            dim(palette::axis(o.axes[0]), 0.8f)));
   if (lock.near) {
     // The direction no gimbal can turn about: a yellow line through the centre, its one head

@@ -15,6 +15,8 @@ namespace gd {
 // Everything the rings, axles, stand, lock arrow and their letters take lies within this radius
 // of the origin, in any orientation: the stage the camera frames.
 constexpr float kStageRadius = 1.46f;
+// Where the stand holds the outer ring's axle, from the origin.
+constexpr float kStandRadius = kRingRadius[0] + 0.28f;
 // The sizes in world units of the aircraft and what is drawn about it. In the gimbal the aircraft
 // (the model's largest extent of 1, times `aircraft`) sits inside the inner ring, and every ghost
 // has that size. The quaternion and matrix views have no rings to clear: there the aircraft is

@@ -104,17 +104,9 @@ Rect circle_rect(const FrameData& f, float radius, const glm::vec3& e1, const gl
 
 // A ring's rectangle on screen: the bounds of its circle's projection, grown by the tube.
 Rect ring_rect(const FrameData& f, const DemoState& s, int k) {
-  const glm::mat3 frame = gimbal_frame(s.order, s.angles, static_cast<Gimbal>(k));
-  const glm::vec3 n = glm::normalize(frame * ring_normal(s.order, k));
-  const glm::vec3 e1 = glm::normalize(
-      glm::cross(n, std::fabs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
-  const glm::vec3 e2 = glm::cross(n, e1);
-  const Rect r = circle_rect(f, kRingRadius[k], e1, e2);
-  // The tube's half width on screen, from the stage sphere's scale: a pixel or two.
-  const Rect whole =
-      sphere_rect(f.view, f.proj, f.width, f.height, glm::vec3(0.0f), kRingRadius[k]);
-  const float tube = kRingTube * whole.width() / (2.0f * kRingRadius[k]);
-  return r.inset(-tube);
+  const LabelRing ring = label_rings(s, Mode::Euler)[static_cast<size_t>(k)];
+  // Grown by the tube's half width on screen: a pixel or two.
+  return circle_rect(f, ring.radius, ring.e1, ring.e2).inset(-kRingTube * px_per_unit(f));
 }
 
 // A disc on screen that labels keep off: the aircraft's, a ghost's.
@@ -138,6 +130,8 @@ struct KeepOff {
   struct Shaft {
     glm::vec2 a, b;
     std::string owner;
+    float half = 0.0f;   // half its width on screen: a ring's tube
+    std::string held{};  // a ring's: the letter of the ring whose axle ends on it
   };
   std::vector<Shaft> shafts;
   struct Ghost {
@@ -151,7 +145,7 @@ struct KeepOff {
                     [&](const Ghost& g) { return g.owner != text && g.disc.meets(r); }))
       return true;
     return std::any_of(shafts.begin(), shafts.end(), [&](const Shaft& s) {
-      return s.owner != text && segment_meets(r, s.a, s.b);
+      return s.owner != text && s.held != text && segment_meets(r.inset(-s.half), s.a, s.b);
     });
   }
 };
@@ -214,7 +208,8 @@ class Placer {
   Placer(FrameData& f, const BodySizes& body, const std::string& prefix)
       : f_(f), body_(body), prefix_(prefix) {}
   void labels(const FontFace& font, const Rect& free, float min_em, bool complex_plane,
-              const std::vector<LabelShaft>& shafts, const std::vector<Ghost>& ghosts) {
+              const std::vector<LabelShaft>& shafts, const std::vector<LabelRing>& rings,
+              const std::vector<Ghost>& ghosts) {
     const glm::mat4 vp = f_.proj * f_.view;
     glm::vec2 centre(0.5f * static_cast<float>(f_.width), 0.5f * static_cast<float>(f_.height));
     to_pixels(vp, f_.width, f_.height, glm::vec3(0.0f), centre);
@@ -230,6 +225,10 @@ class Placer {
           to_pixels(vp, f_.width, f_.height, sh.to, b))
         keep.shafts.push_back({a, b, sh.owner});
     }
+    const float scale = px_per_unit(f_);
+    for (const LabelRing& ring : rings)
+      for (const auto& [a, b] : ring_segments(f_, ring))
+        keep.shafts.push_back({a, b, ring.owner, ring.tube * scale, ring.held});
     const KeepOff* craft = complex_plane ? nullptr : &keep;
     // The last added first: a scene's own labels (v, a ghost's, an angle, the lost direction, a
     // ring's letter) keep their places; the world axes' letters, added first, give way.
@@ -277,7 +276,8 @@ void place_items(FrameData& f, const DemoState& s, Mode shown, const FontFace& f
                  const Rect& free, float min_em, const std::string& prefix, float model_reach) {
   const BodySizes body = body_sizes(s, shown);
   Placer p(f, body, prefix);
-  p.labels(font, free, min_em, shown == Mode::Complex, label_shafts(s, shown), s.ghosts);
+  p.labels(font, free, min_em, shown == Mode::Complex, label_shafts(s, shown),
+           label_rings(s, shown), s.ghosts);
   if (shown == Mode::Complex) {
     // The plane faces the camera: its disc, not the sphere about it.
     p.add("complex plane",
@@ -353,6 +353,16 @@ void add_3d_content(FrameData& f, const DemoState& s, Mode shown) {
 std::vector<LabelShaft> label_shafts(const DemoState& s, Mode shown) {
   std::vector<LabelShaft> out;
   if (shown == Mode::Complex) return out;
+  if (shown == Mode::Euler)
+    // Each ring's axle, from the ring out to the one (or the stand) that holds it, both ways.
+    for (int k = 0; k < 3; ++k) {
+      const glm::mat3 frame = gimbal_frame(s.order, s.angles, static_cast<Gimbal>(k));
+      const glm::vec3 axis = frame * axis_vector(s.order.axes[static_cast<size_t>(k)]);
+      const float outer = k == 0 ? kStandRadius : kRingRadius[k - 1];
+      const std::string letter(1, axis_letter(s.order.axes[static_cast<size_t>(k)]));
+      for (float side : {1.0f, -1.0f})
+        out.push_back({side * kRingRadius[k] * axis, side * outer * axis, letter});
+    }
   if (shown == Mode::Quaternion || shown == Mode::Matrix)
     for (Axis a : {Axis::X, Axis::Y, Axis::Z})
       out.push_back({glm::vec3(0.0f), body_axis_tip(s, shown, a), body_axis_letter(a)});
@@ -362,6 +372,50 @@ std::vector<LabelShaft> label_shafts(const DemoState& s, Mode shown) {
     out.push_back({glm::vec3(0.0f), s.orientation_quat_in(shown) * v, "v'"});
   }
   return out;
+}
+
+std::vector<LabelRing> label_rings(const DemoState& s, Mode shown) {
+  std::vector<LabelRing> out;
+  if (shown != Mode::Euler) return out;
+  const bool near = lock_info(s.order, s.angles).near;
+  for (int k = 0; k < 3; ++k) {
+    const glm::mat3 frame = gimbal_frame(s.order, s.angles, static_cast<Gimbal>(k));
+    const glm::vec3 n = glm::normalize(frame * ring_normal(s.order, k));
+    const glm::vec3 e1 = glm::normalize(
+        glm::cross(n, std::fabs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
+    // The locked pair's halos near lock, as add_rings draws them (not the lit ring's: a label
+    // must not move as the cursor passes).
+    const bool halo = near && k != 1;
+    const auto letter = [&](int g) {
+      return g > 2 ? std::string()
+                   : std::string(1, axis_letter(s.order.axes[static_cast<size_t>(g)]));
+    };
+    out.push_back({e1, glm::cross(n, e1), kRingRadius[k], halo ? kHaloTube : kRingTube, letter(k),
+                   letter(k + 1)});
+  }
+  return out;
+}
+
+std::vector<std::pair<glm::vec2, glm::vec2>> ring_segments(const FrameData& f, const LabelRing& r,
+                                                           int n) {
+  const glm::mat4 vp = f.proj * f.view;
+  std::vector<std::pair<glm::vec2, glm::vec2>> out;
+  glm::vec2 last(0.0f);
+  bool had = false;
+  for (int i = 0; i <= n; ++i) {
+    const float a = 6.2831853f * static_cast<float>(i) / static_cast<float>(n);
+    glm::vec2 at;
+    const bool shown =
+        to_pixels(vp, f.width, f.height, r.radius * (std::cos(a) * r.e1 + std::sin(a) * r.e2), at);
+    if (shown && had) out.push_back({last, at});
+    last = at;
+    had = shown;
+  }
+  return out;
+}
+
+float px_per_unit(const FrameData& f) {
+  return 0.5f * sphere_rect(f.view, f.proj, f.width, f.height, glm::vec3(0.0f), 1.0f).width();
 }
 
 glm::mat4 camera_view(const Camera& c, double distance) {
