@@ -80,6 +80,10 @@ struct Label {
   float size_px = 20.0f;
   glm::vec2 at{0.0f};
   bool shown = false;  // false: behind the camera
+  // What it names where its text is not unique (a proper Euler order's two rings share a letter):
+  // "gimbal 0" .. "gimbal 2" for a ring's letter; empty: its text.
+  std::string names{};
+  const std::string& key() const { return names.empty() ? text : names; }
 };
 
 // A polyline in pixels (origin top left of the viewport), drawn over the scene with the HUD: plot

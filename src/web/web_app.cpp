@@ -19,12 +19,13 @@ namespace {
 constexpr double kMessageSeconds = 4.0;  // how long a passing message stays (as the desktop's)
 constexpr double kMaxFrameGap = 0.25;    // a longer stall (a hidden tab) does not jump ahead
 
-// Runs every line of `script` on the session as a key would (state commands and driver actions);
-// the first message ends it.
+// Runs every line of `script` on the session as script lines given on their own (state commands
+// and driver actions); the first message ends it.
 Session::Result run_lines(Session& session, const Script& script) {
   Session::Result all;
   for (const ScriptLine& l : script.lines) {
-    const Session::Result r = l.command() ? session.handle(*l.command()) : session.act(*l.action());
+    const Session::Result r =
+        l.command() ? session.run_line(*l.command()) : session.act(*l.action());
     all.changed = all.changed || r.changed;
     if (!r.screenshot.empty()) all.screenshot = r.screenshot;
     all.records.insert(all.records.end(), r.records.begin(), r.records.end());

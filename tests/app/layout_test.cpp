@@ -193,6 +193,13 @@ void check(const Case& c, int w, int h, const Overlay& overlay, int& checked) {
           << where << ": " << label.name << " " << rect_text(label.rect) << " on the aircraft";
     }
   }
+  // Each shown label's box and what it names (Label::key(): a ring's letter names its gimbal).
+  const auto labels_of = [](const FrameData& f) {
+    std::vector<std::pair<std::string, Rect>> out;
+    for (const Label& lab : f.labels)
+      if (lab.shown) out.push_back({lab.key(), box_at(lab.at, label_box(lab, *hud_font()))});
+    return out;
+  };
   // No label on an arrow's shaft it does not name (the body axes, v and v', the axles).
   for (const FrameData& f : frames) {
     const Mode shown = shown_in(c.state, f);
@@ -203,30 +210,62 @@ void check(const Case& c, int w, int h, const Overlay& overlay, int& checked) {
       if (!to_pixels(vp, f.width, f.height, sh.from, a) ||
           !to_pixels(vp, f.width, f.height, sh.to, b))
         continue;
-      for (const NamedRect& label : f.placed) {
-        const size_t at = label.name.find("label ");
-        if (at == std::string::npos || label.name.substr(at + 6) == sh.owner) continue;
-        EXPECT_FALSE(segment_meets(Rect::of(label.rect).inset(0.5f), a, b))
-            << where << ": " << label.name << " " << rect_text(label.rect) << " on the shaft of "
-            << sh.owner;
+      for (const auto& [key, r] : labels_of(f)) {
+        if (key == sh.owner) continue;
+        EXPECT_FALSE(segment_meets(r.inset(0.5f), a, b))
+            << where << ": label " << key << " " << rect_text({r.l, r.t, r.r, r.b})
+            << " on the shaft of " << sh.owner;
       }
     }
   }
   // No label on a gimbal ring it does not name (its own letter, or that of the ring whose axle
-  // ends on it): the ring's circle as projected, grown by its tube (near lock the halo).
+  // ends on it): ring k is the circle of kRingRadius[k] about the origin, normal to its gimbal's
+  // frame times its normal there, as thick as its tube (near lock the outer and inner rings'
+  // halos), sampled finely on the true circle.
   for (const FrameData& f : frames) {
     const Mode shown = shown_in(c.state, f);
     if (f.placed.empty() || shown != Mode::Euler) continue;
-    const float scale = px_per_unit(f);
-    for (const LabelRing& ring : label_rings(c.state, shown))
-      for (const auto& [a, b] : ring_segments(f, ring, 96))
-        for (const NamedRect& label : f.placed) {
-          const size_t at = label.name.find("label ");
-          if (at == std::string::npos || ring.names(label.name.substr(at + 6))) continue;
-          EXPECT_FALSE(segment_meets(Rect::of(label.rect).inset(0.5f - ring.tube * scale), a, b))
-              << where << ": " << label.name << " " << rect_text(label.rect) << " on the ring of "
-              << ring.owner;
-        }
+    const glm::mat4 vp = f.proj * f.view;
+    const float px =
+        0.5f * sphere_rect(f.view, f.proj, f.width, f.height, glm::vec3(0.0f), 1.0f).width();
+    const bool near = lock_info(c.state.order, c.state.angles).near;
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec3 n =
+          glm::normalize(gimbal_frame(c.state.order, c.state.angles, static_cast<Gimbal>(k)) *
+                         ring_normal(c.state.order, k));
+      const glm::vec3 u = glm::normalize(glm::cross(n, glm::vec3(0.36f, 0.48f, 0.8f)));
+      const glm::vec3 v = glm::cross(n, u);
+      const float tube = (near && k != 1 ? kHaloTube : kRingTube) * px;
+      std::vector<glm::vec2> circle;
+      for (int i = 0; i <= 256; ++i) {
+        const float t = 6.2831853f * static_cast<float>(i) / 256.0f;
+        glm::vec2 at;
+        if (to_pixels(vp, f.width, f.height, kRingRadius[k] * (std::cos(t) * u + std::sin(t) * v),
+                      at))
+          circle.push_back(at);
+      }
+      for (const auto& [key, r] : labels_of(f)) {
+        if (key == gimbal_key(k) || (k < 2 && key == gimbal_key(k + 1))) continue;
+        for (size_t i = 1; i < circle.size(); ++i)
+          if (segment_meets(r.inset(0.5f - tube), circle[i - 1], circle[i])) {
+            ADD_FAILURE() << where << ": label " << key << " " << rect_text({r.l, r.t, r.r, r.b})
+                          << " on ring " << k;
+            break;
+          }
+      }
+    }
+  }
+  // Labels in a view stand apart, a sixth of a line at least: side by side with no space
+  // between them two letters read as one word ("Xlost", "y+X").
+  for (const FrameData& f : frames) {
+    const auto boxes = labels_of(f);
+    for (size_t i = 0; i < boxes.size(); ++i)
+      for (size_t j = i + 1; j < boxes.size(); ++j) {
+        const Rect& a = boxes[i].second;
+        EXPECT_FALSE(a.inset(-a.height() / 6.0f).meets(boxes[j].second))
+            << where << ": label " << boxes[i].first << " " << rect_text({a.l, a.t, a.r, a.b})
+            << " against " << boxes[j].first;
+      }
   }
   // No two drawn lines of text on one another (a HUD's lines touch, edge to edge: not a meeting).
   for (size_t i = 0; i < l.texts.size(); ++i)

@@ -111,6 +111,7 @@ TEST(Session, AKeysModeChangeLeavesTheCaptionWithItsMode) {
   EXPECT_EQ(session.state().mode, Mode::Euler);
   EXPECT_TRUE(caption_shown(session.state()));
   EXPECT_TRUE(has_caption(session.state()));
+  EXPECT_FALSE(session.state().caption_earlier);  // back as written: M moved nothing
   // Keys that do not change the mode leave it shown; the script's next step (its mode line)
   // takes the caption into quaternion mode.
   session.handle(key(Key::Plus));
@@ -120,6 +121,17 @@ TEST(Session, AKeysModeChangeLeavesTheCaptionWithItsMode) {
   session.advance(100, nullptr);
   EXPECT_EQ(session.state().mode, Mode::Quaternion);
   EXPECT_TRUE(caption_shown(session.state()));
+  // Lines typed on their own (the web page's command box) are script lines: after M, a caption
+  // line shows in the mode it is typed in, and a mode line takes it along.
+  Session typed;
+  typed.handle(key(Key::M));
+  typed.run_line(*parse_script("caption typed in quaternion mode", "box", Mode::Quaternion)
+                      .lines.front()
+                      .command());
+  EXPECT_TRUE(caption_shown(typed.state()));
+  typed.run_line(*parse_script("mode matrix", "box", Mode::Quaternion).lines.front().command());
+  EXPECT_TRUE(caption_shown(typed.state()));
+  EXPECT_FALSE(typed.state().caption_earlier);
 }
 
 TEST(Session, AKeyThatMovesTheStateMarksTheCaptionEarlier) {

@@ -484,7 +484,8 @@ void under_hud(Window& w, FrameData& f, const FrameData& without, const View& vi
   w.over = beside;
 }
 
-// One view: the status line and the side panels go right of the HUD (or the help), so the view
+// One view: the status line and the side panels go right of the HUD (or the help; the forms
+// panel may go under the HUD: under_hud), so the view
 // (and its HUD) is placed first without them. A status line that meets nothing placed leaves the
 // stage where it was (a message appearing must not move the aircraft); otherwise, and for the
 // side panels, the view is placed again around them.

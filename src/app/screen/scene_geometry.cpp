@@ -64,6 +64,8 @@ void add_arrow(FrameData& f, const glm::mat4& frame, const glm::vec3& dir, float
                      color});
 }
 
+std::string gimbal_key(int k) { return "gimbal " + std::to_string(k); }
+
 void add_rings(FrameData& f, const DemoState& s) {
   const EulerOrder& o = s.order;
   const LockInfo lock = lock_info(o, s.angles);
@@ -91,8 +93,10 @@ void add_rings(FrameData& f, const DemoState& s) {
       f.items.push_back(rod(frame, side * axis, inner_r - 0.01f, outer_r + 0.01f, 0.014f, color));
       f.items.push_back(ball(frame, side * axis * inner_r, 0.035f, color));
     }
-    f.labels.push_back({glm::vec3(frame * glm::vec4(axis * (outer_r + 0.06f), 1.0f)),
-                        std::string(1, axis_letter(o.axes[k])), color, 0.0f});
+    Label letter{glm::vec3(frame * glm::vec4(axis * (outer_r + 0.06f), 1.0f)),
+                 std::string(1, axis_letter(o.axes[k])), color, 0.0f};
+    letter.names = gimbal_key(k);
+    f.labels.push_back(letter);
   }
   // The stand the outer axle turns in.
   const glm::vec3 a0 = axis_vector(o.axes[0]);

@@ -46,6 +46,8 @@ void add_world(FrameData& f, float length);
 // kRingRadius[k] about the origin in the plane normal to gimbal_frame * ring_normal. The drag
 // picks rings from this same geometry.
 glm::vec3 ring_normal(const EulerOrder& o, int k);
+// What ring k's letter names (Label::names), 0 the outer: "gimbal 0" .. "gimbal 2".
+std::string gimbal_key(int k);
 // The three rings in their gimbal frames, axles, the stand, and near lock the halos and the arrow
 // of the direction lost.
 void add_rings(FrameData& f, const DemoState& s);

@@ -102,6 +102,59 @@ Rect circle_rect(const FrameData& f, float radius, const glm::vec3& e1, const gl
   return r;
 }
 
+// A gimbal ring that labels keep off, but its own letter (`owner`, by gimbal_key) and that of the
+// ring inside it (`held`: its axle ends on this ring, and its letter there): the circle of `radius`
+// about the origin spanned by the unit vectors e1 and e2, in world space (the euler view's three),
+// as thick as drawn (`tube`, each side: near lock the locked pair's halo).
+struct LabelRing {
+  glm::vec3 e1, e2;
+  float radius, tube;
+  std::string owner, held;
+};
+
+// The rings labels keep off: the euler view's three; none in other views.
+std::vector<LabelRing> label_rings(const DemoState& s, Mode shown) {
+  std::vector<LabelRing> out;
+  if (shown != Mode::Euler) return out;
+  const bool near = lock_info(s.order, s.angles).near;
+  for (int k = 0; k < 3; ++k) {
+    const glm::mat3 frame = gimbal_frame(s.order, s.angles, static_cast<Gimbal>(k));
+    const glm::vec3 n = glm::normalize(frame * ring_normal(s.order, k));
+    const glm::vec3 e1 = glm::normalize(
+        glm::cross(n, std::fabs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
+    // The locked pair's halos near lock, as add_rings draws them (not the lit ring's: a label
+    // must not move as the cursor passes).
+    const bool halo = near && k != 1;
+    out.push_back({e1, glm::cross(n, e1), kRingRadius[k], halo ? kHaloTube : kRingTube,
+                   gimbal_key(k), k < 2 ? gimbal_key(k + 1) : std::string()});
+  }
+  return out;
+}
+
+// A ring's outline on screen as `n` segments (from, to), each point where the view projects it.
+std::vector<std::pair<glm::vec2, glm::vec2>> ring_segments(const FrameData& f, const LabelRing& r,
+                                                           int n = 128) {
+  const glm::mat4 vp = f.proj * f.view;
+  std::vector<std::pair<glm::vec2, glm::vec2>> out;
+  glm::vec2 last(0.0f);
+  bool had = false;
+  for (int i = 0; i <= n; ++i) {
+    const float a = 6.2831853f * static_cast<float>(i) / static_cast<float>(n);
+    glm::vec2 at;
+    const bool shown =
+        to_pixels(vp, f.width, f.height, r.radius * (std::cos(a) * r.e1 + std::sin(a) * r.e2), at);
+    if (shown && had) out.push_back({last, at});
+    last = at;
+    had = shown;
+  }
+  return out;
+}
+
+// Pixels on screen per world unit at the origin, at the scale the view draws the stage.
+float px_per_unit(const FrameData& f) {
+  return 0.5f * sphere_rect(f.view, f.proj, f.width, f.height, glm::vec3(0.0f), 1.0f).width();
+}
+
 // A ring's rectangle on screen: the bounds of its circle's projection, grown by the tube.
 Rect ring_rect(const FrameData& f, const DemoState& s, int k) {
   const LabelRing ring = label_rings(s, Mode::Euler)[static_cast<size_t>(k)];
@@ -123,15 +176,16 @@ struct Disc {
   }
 };
 
-// What labels keep off besides one another: the aircraft's disc, the ghosts' and the arrows'
-// shafts on screen (each but by the label that names it).
+// What labels keep off besides one another: the aircraft's disc, the ghosts', the arrows' shafts
+// and the gimbal's axles and rings on screen (each but by the label that names it: its
+// Label::key()).
 struct KeepOff {
   Disc aircraft;
   struct Shaft {
     glm::vec2 a, b;
     std::string owner;
     float half = 0.0f;   // half its width on screen: a ring's tube
-    std::string held{};  // a ring's: the letter of the ring whose axle ends on it
+    std::string held{};  // a ring's: the key of the ring's letter whose axle ends on it
   };
   std::vector<Shaft> shafts;
   struct Ghost {
@@ -139,13 +193,13 @@ struct KeepOff {
     std::string owner;
   };
   std::vector<Ghost> ghosts;
-  bool meets(const Rect& r, const std::string& text) const {
+  bool meets(const Rect& r, const std::string& key) const {
     if (aircraft.meets(r)) return true;
     if (std::any_of(ghosts.begin(), ghosts.end(),
-                    [&](const Ghost& g) { return g.owner != text && g.disc.meets(r); }))
+                    [&](const Ghost& g) { return g.owner != key && g.disc.meets(r); }))
       return true;
     return std::any_of(shafts.begin(), shafts.end(), [&](const Shaft& s) {
-      return s.owner != text && s.held != text && segment_meets(r.inset(-s.half), s.a, s.b);
+      return s.owner != key && s.held != key && segment_meets(r.inset(-s.half), s.a, s.b);
     });
   }
 };
@@ -158,10 +212,13 @@ struct KeepOff {
 // more from it. False where nothing clears.
 bool place_clear(Label& l, const glm::vec4& box, const glm::vec2& centre, const Rect& free,
                  const KeepOff* keep, std::vector<Rect>& taken, std::vector<Stroke>& leaders) {
+  // Two labels side by side with no space between them read as one word ("Xlost"): a fifth of a
+  // line apart at least.
+  const float gap = 0.2f * (box.y + box.w);
   const auto clear = [&](const Rect& r) {
-    if (keep && keep->meets(r, l.text)) return false;
+    if (keep && keep->meets(r, l.key())) return false;
     return std::none_of(taken.begin(), taken.end(),
-                        [&](const Rect& t) { return r.inset(0.5f).meets(t.inset(0.5f)); });
+                        [&](const Rect& t) { return r.inset(-gap).meets(t.inset(0.5f)); });
   };
   const glm::vec2 anchor = l.at;
   if (const Rect r = box_at(anchor, box); clear(r)) {
@@ -228,7 +285,9 @@ class Placer {
     const float scale = px_per_unit(f_);
     for (const LabelRing& ring : rings)
       for (const auto& [a, b] : ring_segments(f_, ring))
-        keep.shafts.push_back({a, b, ring.owner, ring.tube * scale, ring.held});
+        // The tube, and a quarter pixel for the chords inside the circle (128 of them: at
+        // 3840x2160 they fall short of it by 0.2 px at most).
+        keep.shafts.push_back({a, b, ring.owner, ring.tube * scale + 0.25f, ring.held});
     const KeepOff* craft = complex_plane ? nullptr : &keep;
     // The last added first: a scene's own labels (v, a ghost's, an angle, the lost direction, a
     // ring's letter) keep their places; the world axes' letters, added first, give way.
@@ -359,9 +418,8 @@ std::vector<LabelShaft> label_shafts(const DemoState& s, Mode shown) {
       const glm::mat3 frame = gimbal_frame(s.order, s.angles, static_cast<Gimbal>(k));
       const glm::vec3 axis = frame * axis_vector(s.order.axes[static_cast<size_t>(k)]);
       const float outer = k == 0 ? kStandRadius : kRingRadius[k - 1];
-      const std::string letter(1, axis_letter(s.order.axes[static_cast<size_t>(k)]));
       for (float side : {1.0f, -1.0f})
-        out.push_back({side * kRingRadius[k] * axis, side * outer * axis, letter});
+        out.push_back({side * kRingRadius[k] * axis, side * outer * axis, gimbal_key(k)});
     }
   if (shown == Mode::Quaternion || shown == Mode::Matrix)
     for (Axis a : {Axis::X, Axis::Y, Axis::Z})
@@ -372,50 +430,6 @@ std::vector<LabelShaft> label_shafts(const DemoState& s, Mode shown) {
     out.push_back({glm::vec3(0.0f), s.orientation_quat_in(shown) * v, "v'"});
   }
   return out;
-}
-
-std::vector<LabelRing> label_rings(const DemoState& s, Mode shown) {
-  std::vector<LabelRing> out;
-  if (shown != Mode::Euler) return out;
-  const bool near = lock_info(s.order, s.angles).near;
-  for (int k = 0; k < 3; ++k) {
-    const glm::mat3 frame = gimbal_frame(s.order, s.angles, static_cast<Gimbal>(k));
-    const glm::vec3 n = glm::normalize(frame * ring_normal(s.order, k));
-    const glm::vec3 e1 = glm::normalize(
-        glm::cross(n, std::fabs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
-    // The locked pair's halos near lock, as add_rings draws them (not the lit ring's: a label
-    // must not move as the cursor passes).
-    const bool halo = near && k != 1;
-    const auto letter = [&](int g) {
-      return g > 2 ? std::string()
-                   : std::string(1, axis_letter(s.order.axes[static_cast<size_t>(g)]));
-    };
-    out.push_back({e1, glm::cross(n, e1), kRingRadius[k], halo ? kHaloTube : kRingTube, letter(k),
-                   letter(k + 1)});
-  }
-  return out;
-}
-
-std::vector<std::pair<glm::vec2, glm::vec2>> ring_segments(const FrameData& f, const LabelRing& r,
-                                                           int n) {
-  const glm::mat4 vp = f.proj * f.view;
-  std::vector<std::pair<glm::vec2, glm::vec2>> out;
-  glm::vec2 last(0.0f);
-  bool had = false;
-  for (int i = 0; i <= n; ++i) {
-    const float a = 6.2831853f * static_cast<float>(i) / static_cast<float>(n);
-    glm::vec2 at;
-    const bool shown =
-        to_pixels(vp, f.width, f.height, r.radius * (std::cos(a) * r.e1 + std::sin(a) * r.e2), at);
-    if (shown && had) out.push_back({last, at});
-    last = at;
-    had = shown;
-  }
-  return out;
-}
-
-float px_per_unit(const FrameData& f) {
-  return 0.5f * sphere_rect(f.view, f.proj, f.width, f.height, glm::vec3(0.0f), 1.0f).width();
 }
 
 glm::mat4 camera_view(const Camera& c, double distance) {

@@ -99,6 +99,7 @@ Session::Result Session::choose_scene(const DriverAction& a) {
   scene_ = 0;
   finish_animation(state_);
   state_.caption.clear();
+  state_.caption_earlier = false;
   r.changed = true;
   return r;
 }
@@ -154,23 +155,30 @@ Session::Result Session::act(const DriverAction& a) {
   return r;
 }
 
-Session::Result Session::handle(const Command& c) {
+Session::Result Session::handle(const Command& c) { return run(c, false); }
+
+Session::Result Session::run_line(const Command& c) { return run(c, true); }
+
+Session::Result Session::run(const Command& c, bool script_line) {
   Result r;
   // A key in the middle of a scene: the scene first goes to its next step.
   if (playing() && c.verb->moves) go_to_step(player_.steps_done() + 1);
   const std::optional<Gimbal> hovered = state_.hover;
   // A key that changes the mode leaves the caption with the mode it was written for: it shows
-  // again when that mode is back, or at the next step.
+  // again when that mode is back, or at the next step. A key that moves the state otherwise (a
+  // turning key, G, O, R, U, a drag; not M, nor a grab without a move) may leave it untrue
+  // ("LOCKED: ..." after a pitch key): it shows as "Earlier: ...", and the step as written again
+  // at PgUp, PgDn. A script line (typed) takes the caption along, as a script does.
   const Mode caption_mode = state_.caption_mode;
-  r.message = apply(state_, c);
-  state_.caption_mode = caption_mode;
-  r.changed = r.message.empty();
-  // A key or drag that moves the state (a press or release alone does not) may leave the caption
-  // untrue ("LOCKED: ..." after a pitch key): it shows as "Earlier: ...", and the step as written
-  // again at PgUp, PgDn.
   const bool grab = c.verb == find_verb("drag") && (c.step == static_cast<int>(GrabStep::Press) ||
                                                     c.step == static_cast<int>(GrabStep::Release));
-  if (r.changed && c.verb->moves && !grab && !state_.caption.empty()) state_.caption_earlier = true;
+  const bool watch = !script_line && c.verb->moves && c.verb != find_verb("mode") && !grab &&
+                     !state_.caption.empty() && !state_.caption_earlier;
+  const std::string before = watch ? state_json(state_) : std::string();
+  r.message = apply(state_, c);
+  r.changed = r.message.empty();
+  if (!script_line) state_.caption_mode = caption_mode;
+  if (watch && r.changed && state_json(state_) != before) state_.caption_earlier = true;
   // The viewer sends a hover for every mouse move: the picture changes only with the ring lit.
   if (r.changed && c.verb == find_verb("hover") && state_.hover == hovered) r.changed = false;
   if (r.changed) r.note = feedback(state_, c);

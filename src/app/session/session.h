@@ -45,6 +45,9 @@ class Session {
   // One key or mouse input (app/verbs/keymap.h): a state command, or an action of the viewer's.
   Result handle(const Input& in);
   Result handle(const Command& c);
+  // A script line given on its own (the web page's command box, a deep link): as handle, but the
+  // caption goes with it as a script's does (a `caption` line shows, a `mode` line takes it along).
+  Result run_line(const Command& c);
   Result act(const DriverAction& a);
 
   // Lets `ticks` ticks of script time pass. Script screenshot lines call `shot`. A script error
@@ -71,6 +74,7 @@ class Session {
   std::string status() const;
 
  private:
+  Result run(const Command& c, bool script_line);
   Result start_scene(int number);
   Result choose_scene(const DriverAction& a);
   void start(Script script);

@@ -111,8 +111,8 @@ struct DemoState {
   float hud_scale = 1.0f;  // HUD size relative to the projector default
   std::string caption;     // one line shown on screen (presets)
   // The mode the caption was written for. Script lines carry it along with the mode, a key does
-  // not: the caption speaks of one mode's view (its axles, R <- dR R), so it shows only while
-  // that mode does (caption_shown).
+  // not (Session::handle): the caption speaks of one mode's view (its axles, R <- dR R), so it
+  // shows only while that mode does (caption_shown).
   Mode caption_mode = Mode::Euler;
   // A key or drag has moved the state since the caption was set: it may no longer hold, so it
   // shows as "Earlier: ..." (hud_caption) until a new caption or the step itself.
