@@ -433,7 +433,7 @@ float stage_scale(const FrameData& f) {
   return sphere_rect(f.view, f.proj, f.width, f.height, glm::vec3(0.0f), 1.0f).height();
 }
 
-// The text size a side panel of `over` was given (0: none).
+// The text size the panel `name` of `over` was given (0: none).
 float panel_em(const FrameData& over, const std::string& name) {
   for (const HudBlock& b : over.hud)
     if (b.layout_name == name) return b.size_px;
@@ -461,10 +461,7 @@ void under_hud(Window& w, FrameData& f, const FrameData& without, const View& vi
   w.add_side_panels(0.0f, below, SideColumn::Left);
   const Rect window{0, 0, static_cast<float>(w.width), static_cast<float>(w.height)};
   // As large as down the right edge, or at least as large as the HUD's own text.
-  const auto hud_em = std::find_if(f.hud.begin(), f.hud.end(),
-                                   [](const HudBlock& b) { return b.layout_name == "hud"; });
-  const float least =
-      std::min(panel_em(beside, "forms"), hud_em == f.hud.end() ? 0.0f : hud_em->size_px);
+  const float least = std::min(panel_em(beside, "forms"), panel_em(f, "hud"));
   bool clear = w.over.panels.size() > without.panels.size() && panel_em(w.over, "forms") >= least;
   for (size_t i = without.panels.size(); i < w.over.panels.size(); ++i) {
     const Rect r = Rect::of(w.over.panels[i].rect);

@@ -155,10 +155,9 @@ float px_per_unit(const FrameData& f) {
   return 0.5f * sphere_rect(f.view, f.proj, f.width, f.height, glm::vec3(0.0f), 1.0f).width();
 }
 
-// A ring's rectangle on screen: the bounds of its circle's projection, grown by the tube.
-Rect ring_rect(const FrameData& f, const DemoState& s, int k) {
-  const LabelRing ring = label_rings(s, Mode::Euler)[static_cast<size_t>(k)];
-  // Grown by the tube's half width on screen: a pixel or two.
+// A ring's rectangle on screen: the bounds of its circle's projection, grown by the tube's half
+// width on screen (a pixel or two).
+Rect ring_rect(const FrameData& f, const LabelRing& ring) {
   return circle_rect(f, ring.radius, ring.e1, ring.e2).inset(-kRingTube * px_per_unit(f));
 }
 
@@ -335,8 +334,8 @@ void place_items(FrameData& f, const DemoState& s, Mode shown, const FontFace& f
                  const Rect& free, float min_em, const std::string& prefix, float model_reach) {
   const BodySizes body = body_sizes(s, shown);
   Placer p(f, body, prefix);
-  p.labels(font, free, min_em, shown == Mode::Complex, label_shafts(s, shown),
-           label_rings(s, shown), s.ghosts);
+  const std::vector<LabelRing> rings = label_rings(s, shown);
+  p.labels(font, free, min_em, shown == Mode::Complex, label_shafts(s, shown), rings, s.ghosts);
   if (shown == Mode::Complex) {
     // The plane faces the camera: its disc, not the sphere about it.
     p.add("complex plane",
@@ -352,7 +351,8 @@ void place_items(FrameData& f, const DemoState& s, Mode shown, const FontFace& f
       shown == Mode::Euler ? model_reach * body.aircraft : aircraft_reach(s, shown, model_reach));
   if (shown == Mode::Euler) {
     p.sphere("gimbal", glm::vec3(0.0f), kStageRadius);
-    for (int k = 0; k < 3; ++k) p.add(ring_item_name(static_cast<Gimbal>(k)), ring_rect(f, s, k));
+    for (int k = 0; k < 3; ++k)
+      p.add(ring_item_name(static_cast<Gimbal>(k)), ring_rect(f, rings[static_cast<size_t>(k)]));
     const LockInfo lock = lock_info(s.order, s.angles);
     if (lock.near)
       p.add("lost arrow",

@@ -170,10 +170,12 @@ Session::Result Session::run(const Command& c, bool script_line) {
   // ("LOCKED: ..." after a pitch key): it shows as "Earlier: ...", and the step as written again
   // at PgUp, PgDn. A script line (typed) takes the caption along, as a script does.
   const Mode caption_mode = state_.caption_mode;
-  const bool grab = c.verb == find_verb("drag") && (c.step == static_cast<int>(GrabStep::Press) ||
-                                                    c.step == static_cast<int>(GrabStep::Release));
-  const bool watch = !script_line && c.verb->moves && c.verb != find_verb("mode") && !grab &&
-                     !state_.caption.empty() && !state_.caption_earlier;
+  const auto grab_only = [&] {
+    return c.verb == find_verb("drag") && (c.step == static_cast<int>(GrabStep::Press) ||
+                                           c.step == static_cast<int>(GrabStep::Release));
+  };
+  const bool watch = !script_line && c.verb->moves && !state_.caption.empty() &&
+                     !state_.caption_earlier && c.verb != find_verb("mode") && !grab_only();
   const std::string before = watch ? state_json(state_) : std::string();
   r.message = apply(state_, c);
   r.changed = r.message.empty();
