@@ -607,16 +607,14 @@ TEST(Layout, TheStageTakesFortyPercentOfItsViewAtEveryStep) {
     return {s.ghosts.empty() ? "aircraft" : "aircraft and ghosts",
             std::max(r.width(), r.height()) / side};
   };
-  // Where it does not hold yet (the window lacks the room beside a full HUD): a plot in a window
-  // narrower than 16:10 (the strip goes under the stage; 33-36%) or in split view (under the right
-  // half: the aircraft above it 31-40%, the gimbal 39% at 640x480), and on a 5:4 screen the
-  // complex plane with z far out (38%). There it must keep what it has; every such view is listed,
-  // with its figure.
+  // Where it does not hold yet (the window lacks the room): a plot in split view (under the right
+  // half: the aircraft above it 31-40% on a 4:3 or 5:4 screen, the gimbal 39% at 640x480), and on
+  // a 5:4 screen the complex plane with z far out (38%). There it must keep what it has; every
+  // such view is listed, with its figure.
   const auto short_of_room = [](const DemoState& s, int w, int h) -> float {
     const float aspect = static_cast<float>(w) / static_cast<float>(h);
     if (plot_shown(s) && s.mode == Mode::Split) return 0.3f;  // the aircraft above the plot
-    if (plot_shown(s) && aspect < 1.6f) return 0.3f;
-    if (aspect < 1.3f) return 0.37f;  // the complex plane, z = 2.12: 37.9%
+    if (aspect < 1.3f) return 0.37f;                          // the complex plane, z = 2.12: 37.9%
     return 0.0f;
   };
   int checked = 0, short_views = 0;

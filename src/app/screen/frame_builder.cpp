@@ -335,6 +335,13 @@ float add_plot(FrameData& over, const DemoState& s, const FontFace& font, const 
   return static_cast<float>(height) - p.rect.y + margin;
 }
 
+// The text size the panel `name` of `over` was given (0: none).
+float panel_em(const FrameData& over, const std::string& name) {
+  for (const HudBlock& b : over.hud)
+    if (b.layout_name == name) return b.size_px;
+  return 0.0f;
+}
+
 // What every frame shares: the text sizes, and the window-wide panels placed first (caption,
 // help), which the views are framed around.
 struct Window {
@@ -356,7 +363,9 @@ struct Window {
   // The plot taken out of the window's panels and laid out again from `left` to `right` (as
   // add_plot takes them), its bottom above the caption. Returns its panel, if it shows; the
   // bottom reserve stays the strip's.
-  std::optional<Rect> replot(float left, float right, const PlotShares& shares = kPlotStrip) {
+  // `reserve`: the band below it (< 0: the caption's).
+  std::optional<Rect> replot(float left, float right, const PlotShares& shares = kPlotStrip,
+                             float reserve = -1.0f) {
     const auto is_plot = [](const NamedRect& x) { return x.name == "plot"; };
     over.panels.erase(std::remove_if(over.panels.begin(), over.panels.end(), is_plot),
                       over.panels.end());
@@ -365,10 +374,32 @@ struct Window {
                    over.hud.end());
     over.fills.clear();  // the plot's own: no other window-wide panel has fills or strokes
     over.strokes.clear();
-    add_plot(over, s, font, t, width, height, caption_reserve, left, right, shares);
+    add_plot(over, s, font, t, width, height, reserve < 0.0f ? caption_reserve : reserve, left,
+             right, shares);
     for (const NamedRect& p : over.panels)
       if (is_plot(p)) return Rect::of(p.rect);
     return std::nullopt;
+  }
+  // The caption at the size it has, centred in the column from the left edge to `right`
+  // instead of across the window. Returns its panel; none (and the caption stays) where that
+  // would break a group, or make it taller than the window's caption may be.
+  std::optional<Rect> caption_in(int right) {
+    const float em = panel_em(over, "caption");
+    if (em <= 0.0f) return std::nullopt;
+    const TextMetrics m = font.metrics(em);
+    HudBlock c = hud_caption(s, m, caption_width(right, m));
+    place_block(c, font, right, height);
+    const Rect r = rect_of(c);
+    if (r.width() > caption_width(right, m) + 2 * m.pad || r.height() > 0.3f * height)
+      return std::nullopt;
+    over.panels.erase(std::remove_if(over.panels.begin(), over.panels.end(),
+                                     [](const NamedRect& p) { return p.name == "caption"; }),
+                      over.panels.end());
+    over.hud.erase(std::remove_if(over.hud.begin(), over.hud.end(),
+                                  [](const HudBlock& b) { return b.layout_name == "caption"; }),
+                   over.hud.end());
+    add_panel(over, c, "caption");
+    return r;
   }
   // From the top down to the caption's band, or (split) from above it up to the top.
   void add_side_panels(float left, float edge, SideColumn column) {
@@ -433,13 +464,6 @@ float stage_scale(const FrameData& f) {
   return sphere_rect(f.view, f.proj, f.width, f.height, glm::vec3(0.0f), 1.0f).height();
 }
 
-// The text size the panel `name` of `over` was given (0: none).
-float panel_em(const FrameData& over, const std::string& name) {
-  for (const HudBlock& b : over.hud)
-    if (b.layout_name == name) return b.size_px;
-  return 0.0f;
-}
-
 // The converter panel under the HUD, in its column, instead of down the right edge, where the
 // view (placed again around it, with the same HUD and the panel at the same size) then draws its
 // stage larger: on a 5:4 or 4:3 screen the HUD and the panel side by side leave the stage only
@@ -479,6 +503,42 @@ void under_hud(Window& w, FrameData& f, const FrameData& without, const View& vi
     }
   }
   w.over = beside;
+}
+
+// The caption under the HUD, in its column (at its size, centred there), and the plot in the
+// corner right of the HUD down to the window's bottom, where the view (placed again, with the
+// same HUD) then draws its stage larger: on a 4:3 or 5:4 screen the full HUD, the plot and the
+// caption's band across the window left the stage only the strip above the plot (the gimbal
+// 34-36% of the height). Not with the side panels, which go down the right edge.
+template <typename View>
+void caption_under_hud(Window& w, FrameData& f, const View& view) {
+  if (w.s.help || w.s.forms || w.s.vector || !w.overlay.status.empty()) return;
+  const auto find = [](const FrameData& in, const std::string& name) {
+    const auto it = std::find_if(in.panels.begin(), in.panels.end(),
+                                 [&](const NamedRect& p) { return p.name == name; });
+    return it == in.panels.end() ? std::optional<Rect>() : Rect::of(it->rect);
+  };
+  const std::optional<Rect> hud = find(f, "hud"), plot = find(w.over, "plot");
+  if (!hud || !plot) return;
+  const FrameData before = w.over;
+  const std::optional<Rect> r = w.caption_in(static_cast<int>(hud->r + w.margin));
+  if (!r || r->t < hud->b + w.margin) {
+    w.over = before;
+    return;
+  }
+  const float plot_em = panel_em(before, "plot");
+  const std::optional<Rect> corner = w.replot(hud->r, -1.0f, kPlotStrip, 2 * w.margin);
+  if (corner && panel_em(w.over, "plot") == plot_em && !corner->meets(*r) &&
+      plot_readable(w.over, *corner, w.font)) {
+    FrameData g = view();
+    const std::optional<Rect> h = find(g, "hud");
+    if (h && h->width() == hud->width() && h->height() == hud->height() &&
+        stage_scale(g) > stage_scale(f)) {
+      f = std::move(g);
+      return;
+    }
+  }
+  w.over = before;
 }
 
 // One view: the status line and the side panels go right of the HUD (or the help; the forms
@@ -559,6 +619,7 @@ FrameData single_view(Window& w) {
       }
     }
     w.over = best;
+    caption_under_hud(w, f, view);
   }
   if (!w.overlay.status.empty() || w.s.forms || w.s.vector) {
     float left = 0.0f;
@@ -605,11 +666,15 @@ FrameData single_view(Window& w) {
 // the halves' HUDs). The right half draws the aircraft alone, which needs the least room; the
 // gimbal keeps its half's height down to the caption (a plot across both halves left it 17-38%
 // of the height).
-std::vector<FrameData> split_views(Window& w) {
+// `caption_left`: the caption under the left half alone, and the plot down to the window's bottom
+// (none where the caption does not fit there at its size).
+std::vector<FrameData> split_layout(Window& w, bool caption_left) {
   const float half = 0.5f * static_cast<float>(w.width);
   const int left_w = std::max(1, w.width / 2 - 1);
   const int right_x = std::min(w.width - 1, w.width / 2 + 1);
-  if (const std::optional<Rect> plot = w.replot(static_cast<float>(right_x), -1.0f, kPlotHalf))
+  if (caption_left && !w.caption_in(left_w)) return {};
+  if (const std::optional<Rect> plot = w.replot(static_cast<float>(right_x), -1.0f, kPlotHalf,
+                                                caption_left ? 2 * w.margin : w.caption_reserve))
     w.bottom_reserve = static_cast<float>(w.height) - plot->t + w.margin;
   if (!w.overlay.status.empty()) {
     HudBlock b = status_block(w.overlay, w.font, w.t, w.width, w.height, half);
@@ -644,6 +709,26 @@ std::vector<FrameData> split_views(Window& w) {
   }
   add_text_items(w.over, w.font, "view");  // panels only: the window-wide ones draw no labels
   frames.push_back(std::move(w.over));
+  return frames;
+}
+
+// The caption goes under the left half where that leaves the gimbal 40% of the height and the
+// aircraft more room: under the right half the aircraft has the height its HUD, the plot and the
+// caption leave (at 1024x768, 31-38% of the half's width for its drawn extent); the gimbal, 40% of
+// the whole height, has more to spare.
+std::vector<FrameData> split_views(Window& w) {
+  Window left = w;
+  std::vector<FrameData> frames = split_layout(w, false);
+  if (!plot_shown(w.s) || !caption_shown(w.s) || frames.size() < 4) return frames;
+  std::vector<FrameData> g = split_layout(left, true);
+  if (g.size() < 4) return frames;
+  const FrameData& gimbal = g[1];
+  const float ring = sphere_rect(gimbal.view, gimbal.proj, gimbal.width, gimbal.height,
+                                 glm::vec3(0.0f), kRingRadius[0])
+                         .height();
+  if (ring >= 0.4f * static_cast<float>(w.height) &&
+      stage_scale(g[2]) > 1.05f * stage_scale(frames[2]))
+    return g;
   return frames;
 }
 
