@@ -413,6 +413,50 @@ TEST(Layout, LargestFreeRectangleAvoidsEveryPanel) {
   EXPECT_TRUE(largest_free(area, {{0, 0, 100, 100}}).empty());
 }
 
+// Framed around a panel rather than into the largest rectangle free of it: a disc (one box, a
+// group) with an arm reaching far to the left, as the complex plane's z arrow does, and a panel in
+// the top left corner. Right of the panel the arm makes it small; around it the arm runs under the
+// panel's bottom edge, the disc beside the panel, and nothing meets it.
+TEST(Layout, FramedAroundAPanelTheArmRunsUnderItsEdge) {
+  const int w = 1000, h = 800;
+  const glm::mat4 view = glm::lookAt(glm::vec3(0, 0, 4.2f), glm::vec3(0.0f), glm::vec3(0, 1, 0));
+  std::vector<Keep> keep;
+  for (const glm::vec3& p :
+       {glm::vec3(1, 0, 0), glm::vec3(-1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, -1, 0)})
+    keep.push_back({p, 0.0f, glm::vec4(2.0f), 1});
+  for (int i = 0; i <= 8; ++i)
+    keep.push_back({glm::vec3(-2.5f * static_cast<float>(i) / 8.0f, 0, 0), 0.0f, glm::vec4(2.0f)});
+  const StageRoom room{{10, 10, 990, 790}, {{0, 0, 400, 300}}};
+  const Rect free = largest_free(room.area, room.panels);
+  bool fits = false;
+  const glm::mat4 in_free = framed_projection(view, 38.0f, w, h, free, keep, &fits);
+  ASSERT_TRUE(fits);
+  const float least = framing_scale(in_free, w);
+  const std::optional<glm::mat4> around =
+      framed_around(view, 38.0f, w, h, room, keep, least, kLayoutGain);
+  ASSERT_TRUE(around.has_value());
+  const float scale = framing_scale(*around, w);
+  EXPECT_GT(scale, 1.3f * least);  // 600 px for the arm and disc's 3.5 units, or 980 less the disc
+  std::printf(
+      "[ figures  ] %.0f px per tangent unit around the panel, %.0f in the free rectangle\n", scale,
+      least);
+  Rect disc{1e9f, 1e9f, -1e9f, -1e9f};
+  for (size_t i = 0; i < keep.size(); ++i) {
+    glm::vec2 at;
+    ASSERT_TRUE(to_pixels(*around * view, w, h, keep[i].centre, at));
+    const Rect r = box_at(at, keep[i].margin);
+    EXPECT_TRUE(room.holds(r)) << "keep " << i << " " << rect_text({r.l, r.t, r.r, r.b});
+    if (keep[i].group == 1) disc = disc.united(r);
+  }
+  EXPECT_TRUE(room.holds(disc)) << rect_text({disc.l, disc.t, disc.r, disc.b});
+  // The arm's end is under the panel's edge: left of its right side, below it.
+  glm::vec2 end;
+  ASSERT_TRUE(to_pixels(*around * view, w, h, keep.back().centre, end));
+  EXPECT_LT(end.x, 400.0f);
+  // No gain that large: none.
+  EXPECT_FALSE(framed_around(view, 38.0f, w, h, room, keep, least, 3.0f).has_value());
+}
+
 }  // namespace
 }  // namespace gd
 
@@ -608,14 +652,10 @@ TEST(Layout, TheStageTakesFortyPercentOfItsViewAtEveryStep) {
             std::max(r.width(), r.height()) / side};
   };
   // Where it does not hold yet (the window lacks the room): a plot in split view (under the right
-  // half: the aircraft above it 31-40% on a 4:3 or 5:4 screen, the gimbal 39% at 640x480), and on
-  // a 5:4 screen the complex plane with z far out (38%). There it must keep what it has; every
-  // such view is listed, with its figure.
-  const auto short_of_room = [](const DemoState& s, int w, int h) -> float {
-    const float aspect = static_cast<float>(w) / static_cast<float>(h);
-    if (plot_shown(s) && s.mode == Mode::Split) return 0.3f;  // the aircraft above the plot
-    if (aspect < 1.3f) return 0.37f;                          // the complex plane, z = 2.12: 37.9%
-    return 0.0f;
+  // half: the aircraft above it 31-40% on a 4:3 or 5:4 screen, the gimbal 39% at 640x480). There
+  // it must keep what it has; every such view is listed, with its figure.
+  const auto short_of_room = [](const DemoState& s) -> float {
+    return plot_shown(s) && s.mode == Mode::Split ? 0.3f : 0.0f;  // the aircraft above the plot
   };
   int checked = 0, short_views = 0;
   float least = 1.0f;
@@ -630,7 +670,7 @@ TEST(Layout, TheStageTakesFortyPercentOfItsViewAtEveryStep) {
                             std::to_string(size.h) + ": " + what + " " +
                             std::to_string(100.0f * got) + "%";
         std::replace(where.begin(), where.end(), '\n', ' ');  // a script given inline
-        const float floor = short_of_room(c.state, size.w, size.h);
+        const float floor = short_of_room(c.state);
         if (floor > 0.0f && got < 0.4f) {
           ++short_views;
           std::printf("[ short    ] %s\n", where.c_str());

@@ -124,6 +124,14 @@ Rect free_rect(int vw, int vh, const std::vector<Rect>& panels, float margin) {
   return largest_free(area, grown);
 }
 
+// The room the stage may take in a view, around the panels (kept a margin away from them and
+// from the edges).
+StageRoom stage_room(int vw, int vh, const std::vector<Rect>& panels, float margin) {
+  StageRoom room{Rect{0, 0, static_cast<float>(vw), static_cast<float>(vh)}.inset(margin), {}};
+  for (const Rect& p : panels) room.panels.push_back(p.inset(-margin));
+  return room;
+}
+
 // The caption at its size, smaller (down to the legible minimum) while it is taller than 30% of
 // the window or a group that must not break is wider than the window; only at the minimum is
 // such a group broken between its words.
@@ -298,8 +306,12 @@ FrameData build_view(const DemoState& s, float model_reach, Mode shown, const Fo
   // Where the panels leave the stage next to no room (the help overlay on a narrow screen, at a
   // large HUD size), the view shows no stage rather than one under a panel.
   const float room = std::min(free.width(), free.height());
-  if (room >= kLeastStage * static_cast<float>(std::min(width, height)))
-    add_stage(f, s, shown, font, t.label, t.min, free, prefix, model_reach);
+  if (room >= kLeastStage * static_cast<float>(std::min(width, height))) {
+    std::vector<Rect> panels = shared;
+    for (const NamedRect& p : f.panels) panels.push_back(Rect::of(p.rect));
+    add_stage(f, s, shown, font, t.label, t.min, free, stage_room(width, height, panels, margin),
+              prefix, model_reach);
+  }
   return f;
 }
 
@@ -497,7 +509,7 @@ void under_hud(Window& w, FrameData& f, const FrameData& without, const View& vi
     const auto same = std::find_if(g.panels.begin(), g.panels.end(), [&](const NamedRect& p) {
       return p.name == "hud" && p.rect == hud_rect;
     });
-    if (same != g.panels.end() && stage_scale(g) > stage_scale(f)) {
+    if (same != g.panels.end() && stage_scale(g) > kLayoutGain * stage_scale(f)) {
       f = std::move(g);
       return;
     }
@@ -533,7 +545,7 @@ void caption_under_hud(Window& w, FrameData& f, const View& view) {
     FrameData g = view();
     const std::optional<Rect> h = find(g, "hud");
     if (h && h->width() == hud->width() && h->height() == hud->height() &&
-        stage_scale(g) > stage_scale(f)) {
+        stage_scale(g) > kLayoutGain * stage_scale(f)) {
       f = std::move(g);
       return;
     }
@@ -613,7 +625,7 @@ FrameData single_view(Window& w) {
       // The same HUD (full or compact) as with the plot under it: only the plot moves.
       const std::optional<Rect> h = panel(g, "hud"), before = panel(f, "hud");
       if (h && before && h->height() == before->height() && !h->meets(*corner) &&
-          stage_scale(g) > stage_scale(f)) {
+          stage_scale(g) > kLayoutGain * stage_scale(f)) {
         f = std::move(g);
         best = w.over;
       }
@@ -727,7 +739,7 @@ std::vector<FrameData> split_views(Window& w) {
                                  glm::vec3(0.0f), kRingRadius[0])
                          .height();
   if (ring >= 0.4f * static_cast<float>(w.height) &&
-      stage_scale(g[2]) > 1.05f * stage_scale(frames[2]))
+      stage_scale(g[2]) > kLayoutGain * stage_scale(frames[2]))
     return g;
   return frames;
 }

@@ -94,12 +94,136 @@ Room room(const std::vector<Extent>& ext, const Rect& free, float k) {
   return r;
 }
 
+// The picture at `k` pixels per tangent unit with the origin's direction at pixel (cx, cy).
+glm::mat4 projection_at(float fov_deg, int width, int height, float k, float cx, float cy) {
+  const float w = static_cast<float>(width), h = static_cast<float>(height);
+  glm::mat4 proj = glm::perspective(glm::radians(fov_deg), w / h, 0.05f, 50.0f);
+  // pixel x = cx + k * tx, pixel y = cy - k * ty, where (tx, ty) = (x, y) / depth.
+  proj[0][0] = 2.0f * k / w;
+  proj[1][1] = 2.0f * k / h;
+  proj[2][0] = 1.0f - 2.0f * cx / w;
+  proj[2][1] = 2.0f * cy / h - 1.0f;
+  return proj;
+}
+
+// The keeps' extents, a group's as its members' common box.
+std::vector<Extent> grouped_extents(const glm::mat4& view, const std::vector<Keep>& keep) {
+  std::vector<Extent> ext;
+  std::vector<int> group_at;  // ext's index of each group seen, by group
+  for (const Keep& k : keep) {
+    const Extent e = extent_of(view, k);
+    if (k.group <= 0) {
+      ext.push_back(e);
+      continue;
+    }
+    if (group_at.size() <= static_cast<size_t>(k.group))
+      group_at.resize(static_cast<size_t>(k.group) + 1, -1);
+    int& at = group_at[static_cast<size_t>(k.group)];
+    if (at < 0) {
+      at = static_cast<int>(ext.size());
+      ext.push_back(e);
+      continue;
+    }
+    Extent& g = ext[static_cast<size_t>(at)];
+    g.x0 = std::min(g.x0, e.x0);
+    g.x1 = std::max(g.x1, e.x1);
+    g.y0 = std::min(g.y0, e.y0);
+    g.y1 = std::max(g.y1, e.y1);
+    g.margin = glm::max(g.margin, e.margin);
+  }
+  return ext;
+}
+
+// The centres at which an extent meets a panel: an open box, for each extent and panel that can
+// meet within `r` (the area's own range of centres).
+struct Open {
+  float x0, x1, y0, y1;
+};
+std::vector<Open> forbidden(const std::vector<Extent>& ext, const StageRoom& room, float k,
+                            const Room& r) {
+  std::vector<Open> no;
+  for (const Extent& e : ext)
+    for (const Rect& p : room.panels) {
+      const Open o{p.l - k * e.x1 - e.margin.z, p.r - k * e.x0 + e.margin.x,
+                   p.t + k * e.y0 - e.margin.w, p.b + k * e.y1 + e.margin.y};
+      if (o.x1 > r.x_lo && o.x0 < r.x_hi && o.y1 > r.y_lo && o.y0 < r.y_hi) no.push_back(o);
+    }
+  return no;
+}
+
+// The row in [lo, hi] nearest `want` outside every open range of `rows` (sorted), if any.
+std::optional<float> free_row(const std::vector<std::pair<float, float>>& rows, float lo, float hi,
+                              float want) {
+  std::optional<float> best;
+  const auto consider = [&](float a, float b) {
+    if (a > b) return;
+    const float y = std::clamp(want, a, b);
+    if (!best || std::abs(y - want) < std::abs(*best - want)) best = y;
+  };
+  float y = lo;  // the first row no range before covers
+  for (const auto& [y0, y1] : rows) {
+    if (y0 >= y) consider(y, std::min(y0, hi));
+    y = std::max(y, y1);
+    if (y > hi) return best;
+  }
+  consider(y, hi);
+  return best;
+}
+
+// Where the origin's pixel may be at scale `k` with every extent inside the room's area and off
+// its panels: the point nearest the middle of the area's own range, if any. A free point lies on
+// the area's range's edges or a forbidden box's (slide one left until an edge stops it), so
+// those are the columns tried; in each, the free rows between the forbidden boxes it crosses.
+std::optional<glm::vec2> place_around(const std::vector<Extent>& ext, const StageRoom& room,
+                                      float k) {
+  const Room r = ::gd::room(ext, room.area, k);
+  if (!r.fits()) return std::nullopt;
+  const std::vector<Open> no = forbidden(ext, room, k, r);
+  std::vector<float> xs = {r.x_lo, r.x_hi};
+  for (const Open& o : no)
+    for (float x : {o.x0, o.x1})
+      if (x > r.x_lo && x < r.x_hi) xs.push_back(x);
+  const glm::vec2 mid(0.5f * (r.x_lo + r.x_hi), 0.5f * (r.y_lo + r.y_hi));
+  std::optional<glm::vec2> best;
+  std::vector<std::pair<float, float>> rows;
+  for (float x : xs) {
+    rows.clear();
+    for (const Open& o : no)
+      if (o.x0 < x && x < o.x1) rows.push_back({o.y0, o.y1});
+    std::sort(rows.begin(), rows.end());
+    const std::optional<float> y = free_row(rows, r.y_lo, r.y_hi, mid.y);
+    if (y && (!best || glm::length(glm::vec2(x, *y) - mid) < glm::length(*best - mid)))
+      best = glm::vec2(x, *y);
+  }
+  return best;
+}
+
 }  // namespace
+
+float framing_scale(const glm::mat4& proj, int width) {
+  return 0.5f * proj[0][0] * static_cast<float>(width);
+}
+
+std::optional<glm::mat4> framed_around(const glm::mat4& view, float fov_deg, int width, int height,
+                                       const StageRoom& room, const std::vector<Keep>& keep,
+                                       float least, float gain) {
+  const std::vector<Extent> ext = grouped_extents(view, keep);
+  float lo = gain * least;
+  if (!place_around(ext, room, lo)) return std::nullopt;
+  // The largest scale the area alone allows bounds it.
+  float hi = lo;
+  while (hi < 1e5f && ::gd::room(ext, room.area, 2.0f * hi).fits()) hi *= 2.0f;
+  hi *= 2.0f;
+  for (int i = 0; i < 20; ++i) {
+    const float mid = 0.5f * (lo + hi);
+    (place_around(ext, room, mid) ? lo : hi) = mid;
+  }
+  const glm::vec2 at = *place_around(ext, room, lo);
+  return projection_at(fov_deg, width, height, lo, at.x, at.y);
+}
 
 glm::mat4 framed_projection(const glm::mat4& view, float fov_deg, int width, int height,
                             const Rect& free, const std::vector<Keep>& keep, bool* fits) {
-  const float w = static_cast<float>(width), h = static_cast<float>(height);
-  glm::mat4 proj = glm::perspective(glm::radians(fov_deg), w / h, 0.05f, 50.0f);
   std::vector<Extent> ext;
   for (const Keep& k : keep) ext.push_back(extent_of(view, k));
   // The largest scale that fits (feasibility only shrinks as the scale grows).
@@ -113,12 +237,7 @@ glm::mat4 framed_projection(const glm::mat4& view, float fov_deg, int width, int
   if (fits) *fits = r.fits();
   const float cx = r.fits() ? 0.5f * (r.x_lo + r.x_hi) : 0.5f * (free.l + free.r);
   const float cy = r.fits() ? 0.5f * (r.y_lo + r.y_hi) : 0.5f * (free.t + free.b);
-  // pixel x = cx + k * tx, pixel y = cy - k * ty, where (tx, ty) = (x, y) / depth.
-  proj[0][0] = 2.0f * k / w;
-  proj[1][1] = 2.0f * k / h;
-  proj[2][0] = 1.0f - 2.0f * cx / w;
-  proj[2][1] = 2.0f * cy / h - 1.0f;
-  return proj;
+  return projection_at(fov_deg, width, height, k, cx, cy);
 }
 
 Rect sphere_rect(const glm::mat4& view, const glm::mat4& proj, int width, int height,

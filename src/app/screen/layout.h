@@ -1,9 +1,12 @@
 // Where things go on screen, computed before anything is drawn: the panels (HUD, caption, help,
 // status, the halves of a split view) take their rectangles, the 3D view is framed into the
-// largest free rectangle left, and every item that teaches (gimbal, aircraft, axis letters,
+// largest free rectangle left (the complex plane, where that draws it larger, around the panels),
+// and every item that teaches (gimbal, aircraft, axis letters,
 // ghosts, the lost-direction arrow) gets the rectangle it is drawn in. `--print-layout` prints it.
 #pragma once
 
+#include <algorithm>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +42,26 @@ struct Keep {
   float radius = 0.0f;
   // Pixels beyond the sphere's (or the point's) projection: left, top, right, bottom.
   glm::vec4 margin{0.0f};
+  // Keeps of one group > 0 are one thing drawn across them (the body axes from the origin to
+  // their tips, the plane's disc): framed around the panels (framed_around), their common box
+  // keeps off every panel, not each one alone.
+  int group = 0;
+};
+
+// A panel goes elsewhere than its first place, or the stage out of the middle of its free
+// rectangle, only where that draws the stage this much larger: a smaller gain is not worth the
+// move.
+constexpr float kLayoutGain = 1.05f;
+
+// The room a stage may take: inside `area` (the view less its margins), meeting none of
+// `panels` (each grown by the margin).
+struct StageRoom {
+  Rect area;
+  std::vector<Rect> panels;
+  bool holds(const Rect& r) const {
+    return r.inside(area) &&
+           std::none_of(panels.begin(), panels.end(), [&](const Rect& p) { return r.meets(p); });
+  }
 };
 
 // The projection of a perspective camera (vertical field of view `fov_deg`) whose picture is
@@ -48,6 +71,17 @@ struct Keep {
 // at the smallest scale.
 glm::mat4 framed_projection(const glm::mat4& view, float fov_deg, int width, int height,
                             const Rect& free, const std::vector<Keep>& keep, bool* fits = nullptr);
+
+// As framed_projection, but everything in `keep` (a group by its common box) anywhere in `room`,
+// around its panels rather than in one rectangle free of them: the stage may reach past a
+// panel's corner or under its edge (the z arrow under the HUD of the complex plane). Only where
+// that is at least `gain` times as large as `least` (a framed_projection's scale, pixels per
+// tangent unit); none otherwise.
+std::optional<glm::mat4> framed_around(const glm::mat4& view, float fov_deg, int width, int height,
+                                       const StageRoom& room, const std::vector<Keep>& keep,
+                                       float least, float gain);
+// The scale, in pixels per tangent unit, of a projection made by framed_projection.
+float framing_scale(const glm::mat4& proj, int width);
 
 // On-screen rectangles under a camera: a sphere's bounds (exact for a perspective camera), and a
 // label's text box as the renderer draws it (centred on its anchor, baseline 0.35 em below it).

@@ -53,18 +53,29 @@ std::vector<glm::vec3> free_points(const DemoState& s, Mode shown) {
 // What the camera must keep in the free rectangle: the stage (rings, stand, arrows and their
 // letters in any orientation: `radius` from the origin), the letters farther out (the world
 // axes'), the aircraft and the ghosts (as far as the model reaches: Overlay::model_reach).
+// `around`: the complex plane framed around the panels (framed_around), where each thing keeps off
+// them on its own: the z arrow, which runs on past the disc, point by point, and the axes' ends
+// that run on to it.
 std::vector<Keep> keep_list(const FrameData& f, const DemoState& s, Mode shown,
-                            const FontFace& font, float radius, float model_reach) {
+                            const FontFace& font, float radius, float model_reach,
+                            bool around = false) {
   std::vector<Keep> keep;
   // The sphere or disc itself, and each label with its own box where it could stand out of
   // that (a label near the origin stays well inside it).
   const glm::vec4 box(2.0f);
   if (s.mode == Mode::Complex) {
     // The plane faces the camera: its disc of `radius` spans exactly its four points on Re and
-    // Im, where a sphere of that radius would project a fifth larger.
+    // Im, where a sphere of that radius would project a fifth larger. One box (a group).
     for (const glm::vec3& p : {glm::vec3(radius, 0, 0), glm::vec3(-radius, 0, 0),
                                glm::vec3(0, radius, 0), glm::vec3(0, -radius, 0)})
-      keep.push_back({p, 0.0f, box});
+      keep.push_back({p, 0.0f, box, 1});
+    if (around) {
+      const float re = static_cast<float>(s.z.real()), im = static_cast<float>(s.z.imag());
+      for (int i = 0; i <= 8; ++i)
+        keep.push_back({glm::vec3(re, im, 0.0f) * (static_cast<float>(i) / 8.0f), 0.0f, box});
+      keep.push_back({glm::vec3(re, 0, 0), 0.0f, box});
+      keep.push_back({glm::vec3(0, im, 0), 0.0f, box});
+    }
   } else if (shown == Mode::Euler) {
     keep.push_back({glm::vec3(0.0f), radius, box});
   } else {
@@ -209,7 +220,7 @@ struct KeepOff {
 // edge) by the least distance, in quarter lines, that clears them and stays in the free
 // rectangle, with a thin line leading back to its point when its box ends a line's height or
 // more from it. False where nothing clears.
-bool place_clear(Label& l, const glm::vec4& box, const glm::vec2& centre, const Rect& free,
+bool place_clear(Label& l, const glm::vec4& box, const glm::vec2& centre, const StageRoom& free,
                  const KeepOff* keep, std::vector<Rect>& taken, std::vector<Stroke>& leaders) {
   // Two labels side by side with no space between them read as one word ("Xlost"): a fifth of a
   // line apart at least.
@@ -239,7 +250,7 @@ bool place_clear(Label& l, const glm::vec4& box, const glm::vec2& centre, const 
     for (float deg : {0.0f, 30.0f, -30.0f, 60.0f, -60.0f, 90.0f, -90.0f, 135.0f, -135.0f, 180.0f}) {
       const glm::vec2 at = anchor + d * turned(deg);
       const Rect r = box_at(at, box);
-      if (!r.inside(free) || !clear(r)) continue;
+      if (!free.holds(r) || !clear(r)) continue;
       l.at = at;
       taken.push_back(r);
       // From the point to the box's nearest edge, a little short of both. A line shorter than
@@ -263,7 +274,7 @@ class Placer {
  public:
   Placer(FrameData& f, const BodySizes& body, const std::string& prefix)
       : f_(f), body_(body), prefix_(prefix) {}
-  void labels(const FontFace& font, const Rect& free, float min_em, bool complex_plane,
+  void labels(const FontFace& font, const StageRoom& free, float min_em, bool complex_plane,
               const std::vector<LabelShaft>& shafts, const std::vector<LabelRing>& rings,
               const std::vector<Ghost>& ghosts) {
     const glm::mat4 vp = f_.proj * f_.view;
@@ -331,7 +342,8 @@ class Placer {
 };
 
 void place_items(FrameData& f, const DemoState& s, Mode shown, const FontFace& font,
-                 const Rect& free, float min_em, const std::string& prefix, float model_reach) {
+                 const StageRoom& free, float min_em, const std::string& prefix,
+                 float model_reach) {
   const BodySizes body = body_sizes(s, shown);
   Placer p(f, body, prefix);
   const std::vector<LabelRing> rings = label_rings(s, shown);
@@ -441,7 +453,8 @@ glm::mat4 camera_view(const Camera& c, double distance) {
 }
 
 void add_stage(FrameData& f, const DemoState& s, Mode shown, const FontFace& font, float label_em,
-               float min_em, const Rect& free, const std::string& prefix, float model_reach) {
+               float min_em, const Rect& free, const StageRoom& room, const std::string& prefix,
+               float model_reach) {
   // The complex plane is seen from the front, whatever the orbit camera does.
   const bool plane = shown == Mode::Complex;
   const Camera camera = plane ? Camera{0.0, 0.0, kStageFramingDistance} : s.camera;
@@ -465,8 +478,21 @@ void add_stage(FrameData& f, const DemoState& s, Mode shown, const FontFace& fon
                                keep_list(f, s, shown, font, radius, model_reach), &fits);
     if (fits) break;
   }
+  // The complex plane around the panels where that draws it larger (by kLayoutGain): with z far
+  // out, its arrow may run on under a panel's edge (the HUD on a 5:4 screen). Not the 3D views:
+  // what they keep turns with the orientation, and the stage would jump from one side of a panel
+  // to the other as a key turns it.
+  StageRoom labels{free, {}};
+  if (fits && plane)
+    if (const std::optional<glm::mat4> p =
+            framed_around(framing, kStageFovDeg, f.width, f.height, room,
+                          keep_list(f, s, shown, font, radius, model_reach, true),
+                          framing_scale(f.proj, f.width), kLayoutGain)) {
+      f.proj = *p;
+      labels = room;
+    }
   f.view = camera_view(camera, camera.distance);
-  place_items(f, s, shown, font, free, min_em, prefix, model_reach);
+  place_items(f, s, shown, font, labels, min_em, prefix, model_reach);
 }
 
 }  // namespace gd
