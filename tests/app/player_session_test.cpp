@@ -172,6 +172,42 @@ TEST(Session, AKeyThatMovesTheStateMarksTheCaptionEarlier) {
   EXPECT_EQ(caption(session.state()), "LOCKED: the axles are parallel");
 }
 
+TEST(Session, AnOrbitFromTheViewACaptionWasWrittenForMarksItEarlier) {
+  // Scene 10's step 2 says "from the front" and sets the front view (after its first caption,
+  // before its second): turned round more than 10 degrees by the mouse, it reads "Earlier: ...".
+  // Steps 1 and 3 set no view: their captions hold from any side. The step reached again shows
+  // its caption as written.
+  Session session;
+  session.play(
+      script("caption Pitch 20\neuler 0 20 0\nstep\ncaption Locked, from the front\n"
+             "view front\neuler 0 90 0\ncaption About the line of sight\nstep\n"
+             "caption Quaternion\nmode quaternion\nstep\n"));
+  session.advance(0, nullptr);
+  session.handle(drag_command(-200.0, 0.0));  // far round
+  EXPECT_FALSE(session.state().caption_earlier);
+  session.handle(key(Key::PageDown));
+  session.advance(100, nullptr);
+  ASSERT_EQ(session.state().caption, "About the line of sight");
+  ASSERT_TRUE(session.state().caption_view);
+  // A few degrees (a nudge of the mouse) still reads as from the front.
+  const double per_pixel = std::abs(drag_command(1.0, 0.0).vec.x);
+  session.handle(drag_command(5.0 / per_pixel, 0.0));
+  EXPECT_FALSE(session.state().caption_earlier);
+  session.handle(drag_command(10.0 / per_pixel, 0.0));  // 15 degrees round in all
+  EXPECT_TRUE(session.state().caption_earlier);
+  EXPECT_NEAR(view_angle_deg(session.state().camera, *session.state().caption_view), 15.0, 1e-9);
+  session.handle(key(Key::PageUp));
+  session.handle(key(Key::PageDown));
+  session.advance(100, nullptr);
+  EXPECT_FALSE(session.state().caption_earlier);
+  session.handle(key(Key::PageDown));
+  session.advance(100, nullptr);
+  ASSERT_EQ(session.state().caption, "Quaternion");
+  EXPECT_FALSE(session.state().caption_view);
+  session.handle(drag_command(-200.0, 0.0));
+  EXPECT_FALSE(session.state().caption_earlier);
+}
+
 TEST(Session, AHoverRedrawsOnlyWhenTheLitRingChanges) {
   // Every mouse move is a hover: the same ring (or none) again changes nothing to draw.
   Session session;

@@ -116,6 +116,7 @@ void Player::seek_step(int n) {
 void Player::skip(DemoState& s) {
   if (at_step_) {
     at_step_ = false;
+    s.caption_view.reset();  // a step's view ties its own captions only
     return;
   }
   wait_left_ = 0;

@@ -100,6 +100,7 @@ Session::Result Session::choose_scene(const DriverAction& a) {
   finish_animation(state_);
   state_.caption.clear();
   state_.caption_earlier = false;
+  state_.caption_view.reset();
   r.changed = true;
   return r;
 }
@@ -168,7 +169,8 @@ Session::Result Session::run(const Command& c, bool script_line) {
   // again when that mode is back, or at the next step. A key that moves the state otherwise (a
   // turning key, G, O, R, U, a drag; not M, nor a grab without a move) may leave it untrue
   // ("LOCKED: ..." after a pitch key): it shows as "Earlier: ...", and the step as written again
-  // at PgUp, PgDn. A script line (typed) takes the caption along, as a script does.
+  // at PgUp, PgDn. So does an orbit away from the view a caption was written for
+  // (DemoState::caption_view). A script line (typed) takes the caption along, as a script does.
   const Mode caption_mode = state_.caption_mode;
   const auto grab_only = [&] {
     return c.verb == find_verb("drag") && (c.step == static_cast<int>(GrabStep::Press) ||
@@ -181,6 +183,10 @@ Session::Result Session::run(const Command& c, bool script_line) {
   r.changed = r.message.empty();
   if (!script_line) state_.caption_mode = caption_mode;
   if (watch && r.changed && state_json(state_) != before) state_.caption_earlier = true;
+  // A caption written for its view ("from the front") after the camera has turned away from it.
+  if (!script_line && r.changed && state_.caption_view &&
+      view_angle_deg(state_.camera, *state_.caption_view) > kCaptionViewDeg)
+    state_.caption_earlier = true;
   // The viewer sends a hover for every mouse move: the picture changes only with the ring lit.
   if (r.changed && c.verb == find_verb("hover") && state_.hover == hovered) r.changed = false;
   if (r.changed) r.note = feedback(state_, c);

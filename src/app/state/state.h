@@ -80,6 +80,11 @@ struct Camera {
   double pitch_deg = 20.0;
   double distance = 4.2;
 };
+// The angle in degrees between the directions two cameras look from (their distances aside).
+double view_angle_deg(const Camera& a, const Camera& b);
+// How far the camera may turn from a caption's own view before the caption is marked Earlier: a
+// view 10 degrees round still reads as "from the front".
+constexpr double kCaptionViewDeg = 10.0;
 
 // A drag on the 3D view by the mouse or a script's `drag` (app/state/drag.h): a ring grabbed
 // turns that gimbal alone; anywhere else the arcball turns the body.
@@ -117,6 +122,12 @@ struct DemoState {
   // A key or drag has moved the state since the caption was set: it may no longer hold, so it
   // shows as "Earlier: ..." (hud_caption) until a new caption or the step itself.
   bool caption_earlier = false;
+  // The camera a `view` line of the step set: the step's captions were written for that view and
+  // may speak of it ("from the front", "about the line of sight"). A key or drag that turns the
+  // camera more than kCaptionViewDeg from it marks the caption Earlier (Session::run). None where
+  // the step set no view (the Player clears it as it leaves a step): its captions hold from any
+  // side.
+  std::optional<Camera> caption_view;
   // Each of these shows on screen only when set.
   std::string note;          // a warning under the HUD, e.g. a nudge about an axis the order lacks
   bool help = false;         // the key overlay

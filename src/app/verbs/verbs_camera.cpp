@@ -37,7 +37,11 @@ std::string parse_view(const Verb::Words& a, std::string_view, Command& c) {
   return {};
 }
 
-void apply_view(DemoState& s, const Command& c) { s.camera = {c.vec.x, c.vec.y, c.vec.z}; }
+void apply_view(DemoState& s, const Command& c) {
+  s.camera = {c.vec.x, c.vec.y, c.vec.z};
+  // The view the step's captions are written for (DemoState::caption_view).
+  s.caption_view = s.camera;
+}
 
 std::string parse_orbit(const Verb::Words& a, std::string_view, Command& c) {
   if (auto e = expect_args("orbit", 2, a, "orbit DYAW DPITCH in degrees"); !e.empty()) return e;
