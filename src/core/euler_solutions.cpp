@@ -46,9 +46,13 @@ EulerSolutions euler_solutions(const EulerOrder& order, const glm::dquat& q) {
 
 std::string describe_lock(const EulerOrder& order, const LockedCombination& lock) {
   char buf[128];
-  std::snprintf(buf, sizeof buf, "outer %c %c inner %c = %.1f deg: at lock only the %s is defined",
-                axis_letter(order.axes[0]), lock.sum ? '+' : '-', axis_letter(order.axes[2]),
+  // The angles by the HUD's names, the gimbals after: a line broken before "inner Z = 10.0"
+  // would say the inner angle is 10.
+  const char sign = lock.sum ? '+' : '-';
+  std::snprintf(buf, sizeof buf,
+                "a %c c = %.1f deg (outer %c %c inner %c): at lock only the %s is defined", sign,
                 std::fabs(lock.degrees) < 0.05 ? 0.0 : lock.degrees,  // no "-0.0"
+                axis_letter(order.axes[0]), sign, axis_letter(order.axes[2]),
                 lock.sum ? "sum" : "difference");
   return buf;
 }

@@ -14,6 +14,8 @@
 #include "app/screen/palette.h"
 #include "app/state/plot_history.h"
 #include "app/verbs/keymap.h"
+#include "core/euler.h"
+#include "core/interpolation.h"
 #include "core/matrix_model.h"
 #include "core/rate_map.h"
 
@@ -69,11 +71,15 @@ TEST(Scenes, CaptionsFitOneLineAt1280x720) {
 }
 
 TEST(Captions, GroupsKeepFormulasNumbersAndBracketsWhole) {
+  // An equation's chain is whole: a line starting "Ry' = [...]" would say Ry' is that matrix.
   EXPECT_EQ(caption_groups("Local: R = Ry Rx Ry' = [0 -1 0; 1 0 0; 0 0 1], z by +90"),
-            (std::vector<std::string>{"Local:", "R = Ry", "Rx", "Ry' = [0 -1 0; 1 0 0; 0 0 1],",
-                                      "z", "by", "+90"}));
-  EXPECT_EQ(caption_groups("After: ||R^T R - I|| = 0.61, det"),
-            (std::vector<std::string>{"After:", "||R^T R - I|| = 0.61,", "det"}));
+            (std::vector<std::string>{"Local:", "R = Ry Rx Ry' = [0 -1 0; 1 0 0; 0 0 1],", "z",
+                                      "by", "+90"}));
+  // The word before an equation's left side keeps with it, where no clause ends between them: a
+  // line starting "R = 0.97" would say R is 0.97.
+  EXPECT_EQ(caption_groups("After: ||R^T R - I|| = 0.61, det R = 0.97, body y"),
+            (std::vector<std::string>{"After:", "||R^T R - I|| = 0.61,", "det R = 0.97,", "body",
+                                      "y"}));
   EXPECT_EQ(caption_groups("Slerp to (160, 50, 160): 127.9\u00b0 in 4 s"),
             (std::vector<std::string>{"Slerp", "to", "(160, 50, 160):", "127.9\u00b0 in", "4 s"}));
   EXPECT_EQ(
@@ -371,16 +377,27 @@ TEST(Scenes, QAndMinusQAsTheCaptionsSay) {
   EXPECT_EQ(*at[3].last_interpolation->way, Way::Long);  // "360 - 127.9 = 232.1°, a flat 58°/s"
   EXPECT_NEAR(at[3].last_interpolation->angle_deg, 232.1, 0.05);
   EXPECT_NEAR(at[3].last_interpolation->angle_deg / 4, 58.0, 0.05);
-  // "Nlerp the long way: not flat, 3.5 times as fast mid-way as at the ends"
+  // "The long way ends at q, not -q": the end is q itself; the start is nearer -q (the short way
+  // would end there).
+  EXPECT_EQ(at[3].quat.q(), q);
+  EXPECT_LT(glm::dot(at[2].quat.q(), q), 0.0f);
+  // "Nlerp the long way: not flat, 3.6 times as fast mid-way as at the ends": at its ends and
+  // half-way exactly (2 / (1 + cos 116.05°) = 3.57), and as plotted (the samples nearest the ends
+  // fall a little inside them).
   const DemoState& end = at[4];
   EXPECT_EQ(end.last_interpolation->method, InterpMethod::Nlerp);
+  const std::optional<QuatPath> path =
+      quat_path(glm::dquat(at[3].quat.q()),
+                euler_quat<double>(end.order, EulerAngles(160.0, 50.0, 160.0)), Way::Long);
+  ASSERT_TRUE(path);
+  EXPECT_NEAR(nlerp_speed_deg(*path, 0.5) / nlerp_speed_deg(*path, 0.0), 3.6, 0.05);
   double lo = 1e9, hi = 0.0;
   for (const PlotSample& x : end.history.samples)
     if (x.tick > end.history.now - 5 * kTicksPerSecond && x.speed_body > 1.0) {
       lo = std::min(lo, x.speed_body);
       hi = std::max(hi, x.speed_body);
     }
-  EXPECT_NEAR(hi / lo, 3.5, 0.06);
+  EXPECT_NEAR(hi / lo, 3.6, 0.1);
   EXPECT_EQ(end.plot, PlotKind::Speed);
 }
 

@@ -219,13 +219,13 @@ TEST(EulerSolutions, LockIsDescribedInWords) {
   EXPECT_FALSE(up.lock->sum);
   EXPECT_NEAR(up.lock->degrees, 10.0, 1e-9);
   EXPECT_EQ(describe_lock(o, *up.lock),
-            "outer Y - inner Z = 10.0 deg: at lock only the difference is defined");
+            "a - c = 10.0 deg (outer Y - inner Z): at lock only the difference is defined");
   const EulerSolutions down = euler_solutions(o, euler_matrix<double>(o, {30.0, -90.0, 20.0}));
   ASSERT_TRUE(down.lock);
   EXPECT_TRUE(down.lock->sum);
   EXPECT_NEAR(down.lock->degrees, 50.0, 1e-9);
   EXPECT_EQ(describe_lock(o, *down.lock),
-            "outer Y + inner Z = 50.0 deg: at lock only the sum is defined");
+            "a + c = 50.0 deg (outer Y + inner Z): at lock only the sum is defined");
 }
 
 }  // namespace

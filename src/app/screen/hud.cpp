@@ -71,9 +71,10 @@ bool number_like(const std::string& token) {
   return false;
 }
 
-// Symbols that bind the words on both sides: "R = Ry", "R <- dR".
+// Symbols that bind the words on both sides: "R = Ry", "R <- dR", "a - c".
 bool binds_both_sides(const std::string& token) {
-  for (const char* op : {"=", "<-", "->", "\u2248", "\u2192", "\u00d7", "\u00b7", "!=", "\u2260"})
+  for (const char* op :
+       {"=", "<-", "->", "+", "-", "\u2248", "\u2192", "\u00d7", "\u00b7", "!=", "\u2260"})
     if (token == op) return true;
   return false;
 }
@@ -92,10 +93,33 @@ std::vector<std::string> caption_groups(const std::string& text) {
   int depth = 0;      // open ( and [ not yet closed
   bool norm = false;  // inside ||...||
   bool glue = false;  // the next token joins the last group
+  // The group holding this clause's last "=" (none: -1). A line must not start inside an
+  // equation's chain: "R = Ry' Rx / Ry = [0 1 0; ...]" reads as Ry = that matrix, and
+  // "det / R = 0.97" as R = 0.97.
+  int equals = -1;
+  const auto ends_clause = [](const std::string& t) {
+    const char c = t.back();
+    return c == ',' || c == ';' || c == ':' || c == '.';
+  };
+  const auto merge_from = [&](size_t first) {
+    while (groups.size() > first + 1) {
+      groups[groups.size() - 2] += " " + groups.back();
+      groups.pop_back();
+    }
+  };
   for (const std::string& t : tokens) {
     const bool op = binds_both_sides(t);
+    if (t == "=" && !groups.empty() && depth == 0 && !norm) {
+      // The operands between two "=" of one chain are one group; and the word before the left
+      // operand, where no clause ends there ("det R = 1").
+      if (equals >= 0) merge_from(static_cast<size_t>(equals));
+      else if (groups.size() >= 2 && !ends_clause(groups[groups.size() - 2]))
+        merge_from(groups.size() - 2);
+    }
     if (!groups.empty() && (glue || depth > 0 || norm || op)) groups.back() += " " + t;
     else groups.push_back(t);
+    if (t == "=" && depth == 0 && !norm) equals = static_cast<int>(groups.size()) - 1;
+    if (depth == 0 && !norm && ends_clause(t)) equals = -1;
     for (size_t k = 0; k < t.size(); ++k) {
       if (t[k] == '(' || t[k] == '[') ++depth;
       if ((t[k] == ')' || t[k] == ']') && depth > 0) --depth;
