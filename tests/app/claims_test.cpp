@@ -15,6 +15,7 @@
 #include "app/screen/claims.h"
 #include "app/screen/hud.h"
 #include "core/axis.h"
+#include "core/axis_angle.h"
 #include "core/euler.h"
 #include "core/quaternion_math.h"
 #include "core/rate_map.h"
@@ -277,6 +278,30 @@ TEST(Claims, AxisAngleNamesAnAxisOnlyForARotation) {
             std::string::npos);
   EXPECT_NE(hud_text("mode quaternion\nrotate y 40\n").find("axis (0.00, 1.00, 0.00) 40.0"),
             std::string::npos);
+}
+
+// A half turn whose w prints as 0.000 (scene 1's step 5: w = -3e-8): the axis is q's own x, y, z
+// as printed beside it, not their negative, whichever side of 0 w lies; over random axes.
+TEST(Claims, AHalfTurnsAxisHasTheSignOfTheQuaternionPrinted) {
+  std::mt19937 g(11);
+  std::uniform_real_distribution<double> tiny(-3.9e-4, 3.9e-4);
+  for (int i = 0; i < 500; ++i) {
+    const glm::dvec3 v = random_unit(g);
+    const double w = i == 0 ? -3e-8 : tiny(g);
+    const glm::dquat q = glm::normalize(glm::dquat(w, v.x, v.y, v.z));
+    const AxisAngle aa = axis_angle(as_printed(q));
+    EXPECT_GT(glm::dot(aa.axis, v), 0.999) << w;
+    EXPECT_NEAR(aa.degrees, 180.0, 0.05) << w;  // prints as 180.0
+    // The same rotation as q, to the printed precision (0.000 and 180.0).
+    EXPECT_NEAR(std::fabs(glm::dot(as_printed(q), q)), 1.0, 1e-6);
+    EXPECT_LT(std::fabs(as_printed(q).w), 5e-4);
+  }
+  // Exactly a half turn, and away from one: q's own x, y, z; q as it is.
+  EXPECT_GT(glm::dot(axis_angle(as_printed(glm::dquat(0.0, -0.6, 0.8, 0.0))).axis,
+                     glm::dvec3(-0.6, 0.8, 0.0)),
+            0.999);
+  const glm::dquat q = glm::normalize(glm::dquat(-0.2, 0.3, 0.5, 0.7));
+  EXPECT_EQ(as_printed(q), q);
 }
 
 }  // namespace

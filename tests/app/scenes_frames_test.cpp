@@ -77,9 +77,9 @@ TEST(Captions, GroupsKeepFormulasNumbersAndBracketsWhole) {
                                       "by", "+90"}));
   // The word before an equation's left side keeps with it, where no clause ends between them: a
   // line starting "R = 0.97" would say R is 0.97.
-  EXPECT_EQ(caption_groups("After: ||R^T R - I|| = 0.61, det R = 0.97, body y"),
-            (std::vector<std::string>{"After:", "||R^T R - I|| = 0.61,", "det R = 0.97,", "body",
-                                      "y"}));
+  EXPECT_EQ(
+      caption_groups("After: ||R^T R - I|| = 0.61, det R = 0.97, body y"),
+      (std::vector<std::string>{"After:", "||R^T R - I|| = 0.61,", "det R = 0.97,", "body", "y"}));
   EXPECT_EQ(caption_groups("Slerp to (160, 50, 160): 127.9\u00b0 in 4 s"),
             (std::vector<std::string>{"Slerp", "to", "(160, 50, 160):", "127.9\u00b0 in", "4 s"}));
   EXPECT_EQ(

@@ -34,6 +34,10 @@ HudBlock hud_forms(const DemoState& s, float size_px);
 // The rotation whose axis and angle the HUD prints and the view draws: the orientation, or for a
 // matrix that is no rotation (core/matrix_model.h: is_rotation) the rotation nearest it.
 glm::quat axis_angle_rotation(const DemoState& s, Mode shown);
+// q for its axis and angle as the HUD prints them beside q: where q's w prints as 0.000 the turn
+// is a half turn to that precision, about q's own x, y, z (w = -3e-8 would give the negative
+// axis: the same rotation, the opposite sign to what a student reads off q); else q.
+glm::dquat as_printed(const glm::dquat& q);
 
 // The caption (bottom centre, opaque): its words in balanced lines no wider than max_width
 // pixels, broken only between groups (caption_groups) unless keep_groups is false.

@@ -105,6 +105,17 @@ void add_lock(HudBlock& b, const DemoState& s, bool compact) {
   if (const auto claim = lock_claim(o, s.angles, compact)) add_wrapped(b, *claim, palette::kLock);
 }
 
+}  // namespace
+
+glm::dquat as_printed(const glm::dquat& q) {
+  // Below 4e-4 both q and this print as w = 0.000 and a turn of 180.0 degrees; w > 0 keeps
+  // axis_angle's axis along q's x, y, z (at w = 0 it would take a canonical sign instead).
+  if (std::fabs(q.w) >= 4e-4) return q;
+  return glm::normalize(glm::dquat(std::max(std::fabs(q.w), 1e-9), q.x, q.y, q.z));
+}
+
+namespace {
+
 void add_axis_angle(HudBlock& b, const DemoState& s, Mode shown) {
   const AxisAngle aa = axis_angle(glm::dquat(axis_angle_rotation(s, shown)));
   const std::string text = axis_angle_claim(aa.axis, aa.degrees);
@@ -257,7 +268,7 @@ void add_complex(HudBlock& b, const DemoState& s, bool compact) {
 glm::quat axis_angle_rotation(const DemoState& s, Mode shown) {
   if (shown == Mode::Matrix && !is_rotation(s.matrix.r()))
     return glm::quat(glm::quat_cast(nearest_rotation(glm::dmat3(s.matrix.r()))));
-  return s.orientation_quat_in(shown);
+  return glm::quat(as_printed(glm::dquat(s.orientation_quat_in(shown))));
 }
 
 HudBlock hud_vector(const DemoState& s, float size_px) {
@@ -298,7 +309,7 @@ HudBlock hud_forms(const DemoState& s, float size_px) {
     add_line(b, std::string(i ? "or " : "   ") + "a " + fmt("%.1f", e.angles[i][0]) + " b " +
                     fmt("%.1f", e.angles[i][1]) + " c " + fmt("%.1f", e.angles[i][2]));
   if (e.lock) add_wrapped(b, describe_lock(s.order, *e.lock), palette::kLock);
-  const AxisAngle aa = axis_angle(q);
+  const AxisAngle aa = axis_angle(as_printed(q));
   add_line(b, "axis " + vec(glm::vec3(aa.axis)));
   add_line(b, "angle " + fmt("%.1f", aa.degrees) + "\xc2\xb0");
   add_orientation(b, s, s.mode == Mode::Split ? Mode::Quaternion : s.mode);
