@@ -225,8 +225,15 @@ bool place_clear(Label& l, const glm::vec4& box, const glm::vec2& centre, const 
   // Two labels side by side with no space between them read as one word ("Xlost"): a fifth of a
   // line apart at least.
   const float gap = 0.2f * (box.y + box.w);
+  // Clear of the labels placed before and of the lines leading to them: a line through a word
+  // strikes it out, and reads as the word's own ("lost" through "+Z X" in a front view). (A
+  // line placed later may still cross a label placed before it.)
   const auto clear = [&](const Rect& r) {
     if (keep && keep->meets(r, l.key())) return false;
+    if (std::any_of(leaders.begin(), leaders.end(), [&](const Stroke& k) {
+          return k.points.size() == 2 && segment_meets(r, k.points[0], k.points[1]);
+        }))
+      return false;
     return std::none_of(taken.begin(), taken.end(),
                         [&](const Rect& t) { return r.inset(-gap).meets(t.inset(0.5f)); });
   };
@@ -251,18 +258,20 @@ bool place_clear(Label& l, const glm::vec4& box, const glm::vec2& centre, const 
       const glm::vec2 at = anchor + d * turned(deg);
       const Rect r = box_at(at, box);
       if (!free.holds(r) || !clear(r)) continue;
-      l.at = at;
-      taken.push_back(r);
       // From the point to the box's nearest edge, a little short of both. A line shorter than
       // a line of text is high would read as a mark beside the letters ("_y", "-+Y"): a label
       // that close still reads as its point's.
       const glm::vec2 edge = glm::clamp(anchor, glm::vec2(r.l, r.t), glm::vec2(r.r, r.b));
+      std::optional<Stroke> leader;
       if (glm::length(edge - anchor) >= line) {
         const glm::vec2 dir = glm::normalize(edge - anchor);
-        leaders.push_back({{anchor + 2.0f * dir, edge - 2.0f * dir},
-                           glm::vec4(glm::vec3(l.color), 0.8f),
-                           std::max(1.5f, 0.06f * line)});
+        leader = Stroke{{anchor + 2.0f * dir, edge - 2.0f * dir},
+                        glm::vec4(glm::vec3(l.color), 0.8f),
+                        std::max(1.5f, 0.06f * line)};
       }
+      l.at = at;
+      taken.push_back(r);
+      if (leader) leaders.push_back(*leader);
       return true;
     }
   }
@@ -433,9 +442,14 @@ std::vector<LabelShaft> label_shafts(const DemoState& s, Mode shown) {
       for (float side : {1.0f, -1.0f})
         out.push_back({side * kRingRadius[k] * axis, side * outer * axis, gimbal_key(k)});
     }
-  if (shown == Mode::Quaternion || shown == Mode::Matrix)
+  if (shown == Mode::Quaternion || shown == Mode::Matrix) {
     for (Axis a : {Axis::X, Axis::Y, Axis::Z})
       out.push_back({glm::vec3(0.0f), body_axis_tip(s, shown, a), body_axis_letter(a)});
+    // The rotation's axis, each way (yellow, its arrowhead at the positive end): no label names it.
+    const BodySizes body = body_sizes(s, shown);
+    if (const std::optional<AngleArc> a = angle_arc(axis_angle_rotation(s, shown), body))
+      out.push_back({-a->axis * body.rotation_axis, a->axis * body.rotation_axis, ""});
+  }
   if (s.vector) {
     const glm::vec3 v = vector_drawn(*s.vector);
     out.push_back({glm::vec3(0.0f), v, "v"});
