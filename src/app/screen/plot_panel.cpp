@@ -62,7 +62,12 @@ std::string title_of(const DemoState& s) {
     case PlotKind::Angles:
       return s.mode == Mode::Quaternion || s.mode == Mode::Matrix ? "Euler angles read back, " + deg
                                                                   : "Euler angles, " + deg;
-    case PlotKind::Rates: return "Euler angle rates, " + deg + "/s";
+    case PlotKind::Rates:
+      // There, the rates of the angles read back from q or R: at lock they jump (scene 10's
+      // quaternion drag), where q itself just turns.
+      return s.mode == Mode::Quaternion || s.mode == Mode::Matrix
+                 ? "Euler rates read back, " + deg + "/s"
+                 : "Euler angle rates, " + deg + "/s";
     case PlotKind::Speed: return "angular speed, " + deg + "/s";
     case PlotKind::Off: break;
   }
