@@ -278,7 +278,10 @@ TEST(Scenes, DriftSkewsThenSnapsBack) {
     std::string hud;
     const FrameData frame = build_frame(*d, *hud_font(), 1920, 1080);
     for (const HudLine& l : frame.hud[0].lines) hud += l.text + "\n";
-    EXPECT_NE(hud.find("not a rotation; nearest rotation:\n  axis "), std::string::npos) << hud;
+    EXPECT_NE(hud.find("not a rotation; nearest rotation:\n  q  w="), std::string::npos) << hud;
+    EXPECT_NE(hud.find("\n  axis "), std::string::npos) << hud;
+    // No q of the drifted matrix itself (no unit quaternion, its angle not the axis line's).
+    EXPECT_EQ(hud.find("\nq  w="), std::string::npos) << hud;
     EXPECT_NE(hud.find(std::string(lengths) + "\n"), std::string::npos) << hud;
     EXPECT_NE(hud.find(std::string("\n") + angles), std::string::npos) << hud;
     EXPECT_NE(hud.find("white rings: where length 1 ends"), std::string::npos) << hud;

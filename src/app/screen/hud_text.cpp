@@ -120,8 +120,12 @@ void add_axis_angle(HudBlock& b, const DemoState& s, Mode shown) {
   const AxisAngle aa = axis_angle(glm::dquat(axis_angle_rotation(s, shown)));
   const std::string text = axis_angle_claim(aa.axis, aa.degrees);
   // A drifted matrix is no rotation and has no axis and angle of its own: say whose they are.
+  // Its q too: the quaternion of a drifted matrix is no unit one, and its angle is not this one.
   if (shown == Mode::Matrix && !is_rotation(s.matrix.r())) {
     add_line(b, "not a rotation; nearest rotation:", palette::kLock);
+    const glm::quat q = axis_angle_rotation(s, shown);
+    add_line(b, "  q  w=" + fmt("%.3f", q.w) + " x=" + fmt("%.3f", q.x), palette::kDim);
+    add_line(b, "     y=" + fmt("%.3f", q.y) + " z=" + fmt("%.3f", q.z), palette::kDim);
     add_line(b, "  " + text, palette::kDim);
     return;
   }
@@ -153,7 +157,7 @@ void add_euler(HudBlock& b, const DemoState& s, bool compact) {
     add_wrapped(b, "follows the quaternion: the angles it needs", palette::kDim);
   if (s.animation && s.animation->kind == Animation::Kind::Interpolate)
     add_line(b, interpolation_line(*s.animation, true), palette::kTrailStack);
-  if (s.trail) add_line(b, "trail: path of the nose", palette::kTrailStack);
+  if (s.trail) add_line(b, "trail: the stack's nose", palette::kTrailStack);
 }
 
 const char* frame_rule(const DemoState& s, const char* global, const char* local) {
@@ -179,7 +183,7 @@ void add_quaternion(HudBlock& b, const DemoState& s, bool compact) {
            s.quat.renormalise_enabled() ? palette::kText : palette::kLock);
   if (s.animation && s.animation->kind == Animation::Kind::Interpolate)
     add_line(b, interpolation_line(*s.animation, false), palette::kTrailModel);
-  if (s.trail) add_line(b, "trail: path of the nose", palette::kTrailModel);
+  if (s.trail) add_line(b, "trail: the quaternion's nose", palette::kTrailModel);
 }
 
 // What drift did to the columns (the body axes): their lengths (1 in a rotation) and the angles
@@ -210,7 +214,8 @@ void add_matrix(HudBlock& b, const DemoState& s, bool compact) {
              std::string("float 3x3, ") + frame_name(s.frame) + "  " +
                  frame_rule(s, "R <- dR R", "R <- R dR"),
              palette::kDim);
-    add_quaternion_lines(b, s.orientation_quat_in(Mode::Matrix), "q  ");
+    // A drifted matrix's q goes with its nearest rotation (add_axis_angle).
+    if (is_rotation(r)) add_quaternion_lines(b, s.orientation_quat_in(Mode::Matrix), "q  ");
   }
   for (int row = 0; row < 3; ++row) add_line(b, (row ? "   " : "R  ") + matrix_row(r, row));
   if (!compact) add_axis_angle(b, s, Mode::Matrix);
@@ -229,7 +234,7 @@ void add_matrix(HudBlock& b, const DemoState& s, bool compact) {
   if (compact) return;
   add_line(b,
            std::string("re-orthonormalise ") + (s.matrix.orthonormalise_enabled() ? "on" : "off"));
-  if (s.trail) add_line(b, "trail: path of the nose", palette::kTrailModel);
+  if (s.trail) add_line(b, "trail: the matrix's nose", palette::kTrailModel);
 }
 
 // "0.707 + 0.707i", "2.000 - 1.000i"
