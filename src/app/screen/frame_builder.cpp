@@ -267,10 +267,14 @@ FrameData build_frame(const DemoState& s, const FontFace& font, int width, int h
 namespace {
 
 // One view: its own HUD, the window-wide panels it shares (in its own coordinates), the stage.
+// `plot`: where the plot lies among `shared`, if it does. The choice of the full or compact HUD
+// leaves it out where the full HUD does not reach it: the plot goes where the HUD leaves room
+// (single_view), and must not make the HUD compact on a large screen (scene 10's `hud full` step
+// at 1920x1080).
 FrameData build_view(const DemoState& s, float model_reach, Mode shown, const FontFace& font,
                      const TextSizes& t, int x, int width, int height,
-                     const std::vector<Rect>& shared, float bottom_reserve,
-                     const std::string& prefix) {
+                     const std::vector<Rect>& shared, const std::optional<Rect>& plot,
+                     float bottom_reserve, const std::string& prefix) {
   FrameData f;
   f.x = x;
   f.width = width;
@@ -293,12 +297,21 @@ FrameData build_view(const DemoState& s, float model_reach, Mode shown, const Fo
     const float least = aircraft_alone(s, shown)
                             ? 0.62f * static_cast<float>(std::min(width, height))
                             : 0.5f * static_cast<float>(height);
-    if (!s.hud_compact && side(free) < least) {
+    std::vector<Rect> weighed = shared;  // the panels the choice weighs
+    if (plot && !rect_of(b).meets(*plot))
+      weighed.erase(
+          std::remove_if(weighed.begin(), weighed.end(), [&](const Rect& r) { return r == *plot; }),
+          weighed.end());
+    const auto room_weighed = [&](const HudBlock& h) {
+      std::vector<Rect> panels = weighed;
+      panels.push_back(rect_of(h));
+      return free_rect(width, height, panels, margin);
+    };
+    if (!s.hud_compact && side(room_weighed(b)) < least) {
       const HudBlock c = main_block(s, shown, true, font, t, width, height, bottom_reserve);
-      const Rect compact_free = room_with(c);
-      if (side(compact_free) > side(free)) {
+      if (side(room_weighed(c)) > side(room_weighed(b))) {
         b = c;
-        free = compact_free;
+        free = room_with(c);
       }
     }
     add_panel(f, b, prefix.empty() ? "hud" : "hud " + std::string(mode_name(shown)));
@@ -561,8 +574,11 @@ void caption_under_hud(Window& w, FrameData& f, const View& view) {
 FrameData single_view(Window& w) {
   // The view around the window's panels as they are at the call.
   const auto view = [&] {
+    std::optional<Rect> plot;
+    for (const NamedRect& p : w.over.panels)
+      if (p.name == "plot") plot = Rect::of(p.rect);
     return build_view(w.s, w.overlay.model_reach, w.s.mode, w.font, w.t, 0, w.width, w.height,
-                      w.shared(0), w.caption_reserve, "");
+                      w.shared(0), plot, w.caption_reserve, "");
   };
   // The HUD keeps its size when a plot appears (one text size through a scene): it is fitted
   // above the caption alone, and the plot goes where it leaves room (below).
@@ -713,7 +729,8 @@ std::vector<FrameData> split_layout(Window& w, bool caption_left) {
           p.rect.z > static_cast<float>(h.x))
         reserve = std::max(reserve, static_cast<float>(w.height) - p.rect.y + w.margin);
     frames.push_back(build_view(w.s, w.overlay.model_reach, h.mode, w.font, w.t, h.x, h.w, w.height,
-                                w.shared(static_cast<float>(h.x)), reserve, name + ": "));
+                                w.shared(static_cast<float>(h.x)), std::nullopt, reserve,
+                                name + ": "));
     frames.back().panels.insert(
         frames.back().panels.begin(),
         {"view " + name, {0, 0, static_cast<float>(h.w), static_cast<float>(w.height)}});

@@ -25,6 +25,7 @@ struct Rect {
   bool empty() const { return r <= l || b <= t; }
   bool meets(const Rect& o) const { return l < o.r && o.l < r && t < o.b && o.t < b; }
   bool inside(const Rect& o) const { return l >= o.l && r <= o.r && t >= o.t && b <= o.b; }
+  bool operator==(const Rect& o) const { return l == o.l && t == o.t && r == o.r && b == o.b; }
   Rect inset(float d) const { return {l + d, t + d, r - d, b - d}; }
   Rect moved(float dx, float dy) const { return {l + dx, t + dy, r + dx, b + dy}; }
   Rect united(const Rect& o) const;
