@@ -124,7 +124,7 @@ void MeshPass::draw_item(const DrawItem& item, bool translucent) {
   // A mirroring matrix (det < 0) turns counter-clockwise front faces clockwise on screen.
   const GLenum front = glm::determinant(linear) < 0.0f ? GL_CW : GL_CCW;
   const auto draw_range = [&](std::size_t buffer, std::size_t range, const glm::vec4& color,
-                              bool cull) {
+                              bool cull, GLenum front) {
     const MeshBuffer& b = buffers_[buffer];
     const MeshProgram& p = use(b.layout());
     glUniformMatrix4fv(p.model, 1, GL_FALSE, glm::value_ptr(item.model));
@@ -138,13 +138,20 @@ void MeshPass::draw_item(const DrawItem& item, bool translucent) {
     b.draw(range);
   };
   if (item.mesh != MeshId::Model) {
-    draw_range(0, static_cast<std::size_t>(item.mesh) - 1, item.color, !translucent);
+    // A halo shows only its far half: the glow around its ring's tube, not a tint over the
+    // ring, whose own colour names its gimbal (the inner ring read as green under the yellow).
+    const bool halo = item.mesh == MeshId::HaloOuter || item.mesh == MeshId::HaloMiddle ||
+                      item.mesh == MeshId::HaloInner;
+    if (translucent && halo)
+      draw_range(0, static_cast<std::size_t>(item.mesh) - 1, item.color, true,
+                 front == GL_CCW ? GL_CW : GL_CCW);  // the front faces culled
+    else draw_range(0, static_cast<std::size_t>(item.mesh) - 1, item.color, !translucent, front);
     return;
   }
   for (const Part& part : model_parts_) {
     if (part.texture != 0) glBindTexture(GL_TEXTURE_2D, part.texture);
     draw_range(part.buffer, part.range, part.base_color * item.color,
-               !translucent && !part.double_sided);
+               !translucent && !part.double_sided, front);
   }
 }
 

@@ -82,7 +82,7 @@ void add_rings(FrameData& f, const DemoState& s) {
     f.items.push_back({kRing[k], frame * basis, color});
     // The locked pair (outer and inner: their axes line up) gets a yellow halo near lock.
     if (lock.near && k != 1)
-      f.items.push_back({kHalo[k], frame * basis, glm::vec4(glm::vec3(palette::kLock), 0.45f)});
+      f.items.push_back({kHalo[k], frame * basis, glm::vec4(glm::vec3(palette::kLock), 0.8f)});
     // The ring the cursor is over, or that is being dragged.
     if (s.hover == static_cast<Gimbal>(k))
       f.items.push_back({kHalo[k], frame * basis, palette::kHover});
