@@ -124,13 +124,13 @@ void MeshPass::draw_item(const DrawItem& item, bool translucent) {
   // A mirroring matrix (det < 0) turns counter-clockwise front faces clockwise on screen.
   const GLenum front = glm::determinant(linear) < 0.0f ? GL_CW : GL_CCW;
   const auto draw_range = [&](std::size_t buffer, std::size_t range, const glm::vec4& color,
-                              bool cull, GLenum front) {
+                              bool cull, GLenum face) {
     const MeshBuffer& b = buffers_[buffer];
     const MeshProgram& p = use(b.layout());
     glUniformMatrix4fv(p.model, 1, GL_FALSE, glm::value_ptr(item.model));
     if (p.normal_matrix >= 0) glUniformMatrix3fv(p.normal_matrix, 1, GL_FALSE, glm::value_ptr(nm));
     glUniform4fv(p.color, 1, glm::value_ptr(color));
-    set_culling(cull, front);
+    set_culling(cull, face);
     if (&b != bound_) {
       b.bind();
       bound_ = &b;

@@ -115,17 +115,8 @@ void add_panel(FrameData& f, HudBlock b, const std::string& name) {
   f.hud.push_back(b);
 }
 
-// The room the stage may take in a view: the largest rectangle that meets no panel, kept a
-// margin away from them and from the edges.
-Rect free_rect(int vw, int vh, const std::vector<Rect>& panels, float margin) {
-  std::vector<Rect> grown;
-  for (const Rect& p : panels) grown.push_back(p.inset(-margin));
-  const Rect area = Rect{0, 0, static_cast<float>(vw), static_cast<float>(vh)}.inset(margin);
-  return largest_free(area, grown);
-}
-
 // The room the stage may take in a view, around the panels (kept a margin away from them and
-// from the edges).
+// from the edges); its largest free rectangle is StageRoom::largest.
 StageRoom stage_room(int vw, int vh, const std::vector<Rect>& panels, float margin) {
   StageRoom room{Rect{0, 0, static_cast<float>(vw), static_cast<float>(vh)}.inset(margin), {}};
   for (const Rect& p : panels) room.panels.push_back(p.inset(-margin));
@@ -280,20 +271,23 @@ FrameData build_view(const DemoState& s, float model_reach, Mode shown, const Fo
   f.width = width;
   f.height = height;
   const float margin = font.metrics(t.min).margin;
-  Rect free = free_rect(width, height, shared, margin);
+  // The room among `panels` and the HUD `h` (none: no HUD).
+  const auto room_among = [&](std::vector<Rect> panels, const HudBlock* h) {
+    if (h) panels.push_back(rect_of(*h));
+    return stage_room(width, height, panels, margin);
+  };
+  StageRoom room = room_among(shared, nullptr);
   if (s.hud && !s.help) {
     // The full panel, unless it leaves the stage too little room and the compact one leaves more
     // (small screens, split halves): half the view's height for the gimbal, and for the aircraft
     // alone (drawn larger, framed with its axes) 0.62 of the view's shorter side, where it spans
     // about 40% of that side.
-    const auto room_with = [&](const HudBlock& b) {
-      std::vector<Rect> panels = shared;
-      panels.push_back(rect_of(b));
-      return free_rect(width, height, panels, margin);
+    const auto side = [](const StageRoom& r) {
+      const Rect free = r.largest();
+      return std::min(free.width(), free.height());
     };
-    const auto side = [](const Rect& r) { return std::min(r.width(), r.height()); };
     HudBlock b = main_block(s, shown, s.hud_compact, font, t, width, height, bottom_reserve);
-    free = room_with(b);
+    room = room_among(shared, &b);
     const float least = aircraft_alone(s, shown)
                             ? 0.62f * static_cast<float>(std::min(width, height))
                             : 0.5f * static_cast<float>(height);
@@ -302,29 +296,21 @@ FrameData build_view(const DemoState& s, float model_reach, Mode shown, const Fo
       weighed.erase(
           std::remove_if(weighed.begin(), weighed.end(), [&](const Rect& r) { return r == *plot; }),
           weighed.end());
-    const auto room_weighed = [&](const HudBlock& h) {
-      std::vector<Rect> panels = weighed;
-      panels.push_back(rect_of(h));
-      return free_rect(width, height, panels, margin);
-    };
-    if (!s.hud_compact && side(room_weighed(b)) < least) {
+    if (!s.hud_compact && side(room_among(weighed, &b)) < least) {
       const HudBlock c = main_block(s, shown, true, font, t, width, height, bottom_reserve);
-      if (side(room_weighed(c)) > side(room_weighed(b))) {
+      if (side(room_among(weighed, &c)) > side(room_among(weighed, &b))) {
         b = c;
-        free = room_with(c);
+        room = room_among(shared, &c);
       }
     }
     add_panel(f, b, prefix.empty() ? "hud" : "hud " + std::string(mode_name(shown)));
   }
   // Where the panels leave the stage next to no room (the help overlay on a narrow screen, at a
   // large HUD size), the view shows no stage rather than one under a panel.
-  const float room = std::min(free.width(), free.height());
-  if (room >= kLeastStage * static_cast<float>(std::min(width, height))) {
-    std::vector<Rect> panels = shared;
-    for (const NamedRect& p : f.panels) panels.push_back(Rect::of(p.rect));
-    add_stage(f, s, shown, font, t.label, t.min, free, stage_room(width, height, panels, margin),
-              prefix, model_reach);
-  }
+  const Rect free = room.largest();
+  if (std::min(free.width(), free.height()) >=
+      kLeastStage * static_cast<float>(std::min(width, height)))
+    add_stage(f, s, shown, font, t.label, t.min, room, prefix, model_reach);
   return f;
 }
 
@@ -360,6 +346,13 @@ float add_plot(FrameData& over, const DemoState& s, const FontFace& font, const 
   return static_cast<float>(height) - p.rect.y + margin;
 }
 
+// The panel `name` of `in`, if it has one.
+std::optional<Rect> panel_rect(const FrameData& in, const std::string& name) {
+  for (const NamedRect& p : in.panels)
+    if (p.name == name) return Rect::of(p.rect);
+  return std::nullopt;
+}
+
 // The text size the panel `name` of `over` was given (0: none).
 float panel_em(const FrameData& over, const std::string& name) {
   for (const HudBlock& b : over.hud)
@@ -391,19 +384,21 @@ struct Window {
   // `reserve`: the band below it (< 0: the caption's).
   std::optional<Rect> replot(float left, float right, const PlotShares& shares = kPlotStrip,
                              float reserve = -1.0f) {
-    const auto is_plot = [](const NamedRect& x) { return x.name == "plot"; };
-    over.panels.erase(std::remove_if(over.panels.begin(), over.panels.end(), is_plot),
-                      over.panels.end());
-    over.hud.erase(std::remove_if(over.hud.begin(), over.hud.end(),
-                                  [](const HudBlock& b) { return b.layout_name == "plot"; }),
-                   over.hud.end());
+    take_out("plot");
     over.fills.clear();  // the plot's own: no other window-wide panel has fills or strokes
     over.strokes.clear();
     add_plot(over, s, font, t, width, height, reserve < 0.0f ? caption_reserve : reserve, left,
              right, shares);
-    for (const NamedRect& p : over.panels)
-      if (is_plot(p)) return Rect::of(p.rect);
-    return std::nullopt;
+    return panel_rect(over, "plot");
+  }
+  // The window-wide panel `name` and its text taken out.
+  void take_out(const std::string& name) {
+    over.panels.erase(std::remove_if(over.panels.begin(), over.panels.end(),
+                                     [&](const NamedRect& p) { return p.name == name; }),
+                      over.panels.end());
+    over.hud.erase(std::remove_if(over.hud.begin(), over.hud.end(),
+                                  [&](const HudBlock& b) { return b.layout_name == name; }),
+                   over.hud.end());
   }
   // The caption at the size it has, centred in the column from the left edge to `right`
   // instead of across the window. Returns its panel; none (and the caption stays) where that
@@ -417,12 +412,7 @@ struct Window {
     const Rect r = rect_of(c);
     if (r.width() > caption_width(right, m) + 2 * m.pad || r.height() > 0.3f * height)
       return std::nullopt;
-    over.panels.erase(std::remove_if(over.panels.begin(), over.panels.end(),
-                                     [](const NamedRect& p) { return p.name == "caption"; }),
-                      over.panels.end());
-    over.hud.erase(std::remove_if(over.hud.begin(), over.hud.end(),
-                                  [](const HudBlock& b) { return b.layout_name == "caption"; }),
-                   over.hud.end());
+    take_out("caption");
     add_panel(over, c, "caption");
     return r;
   }
@@ -497,11 +487,9 @@ float stage_scale(const FrameData& f) {
 template <typename View>
 void under_hud(Window& w, FrameData& f, const FrameData& without, const View& view) {
   if (w.s.help || w.s.vector || !w.s.forms) return;
-  const auto hud = std::find_if(f.panels.begin(), f.panels.end(),
-                                [](const NamedRect& p) { return p.name == "hud"; });
-  if (hud == f.panels.end()) return;
-  const glm::vec4 hud_rect = hud->rect;
-  const Rect h = Rect::of(hud_rect);
+  const std::optional<Rect> hud = panel_rect(f, "hud");
+  if (!hud) return;
+  const Rect h = *hud;
   float below = h.b;  // and below a status line put under the HUD
   for (const NamedRect& p : without.panels)
     if (p.name == "status" && p.rect.x < h.r) below = std::max(below, p.rect.w);
@@ -519,10 +507,7 @@ void under_hud(Window& w, FrameData& f, const FrameData& without, const View& vi
   }
   if (clear) {
     FrameData g = view();
-    const auto same = std::find_if(g.panels.begin(), g.panels.end(), [&](const NamedRect& p) {
-      return p.name == "hud" && p.rect == hud_rect;
-    });
-    if (same != g.panels.end() && stage_scale(g) > kLayoutGain * stage_scale(f)) {
+    if (panel_rect(g, "hud") == hud && stage_scale(g) > kLayoutGain * stage_scale(f)) {
       f = std::move(g);
       return;
     }
@@ -538,12 +523,7 @@ void under_hud(Window& w, FrameData& f, const FrameData& without, const View& vi
 template <typename View>
 void caption_under_hud(Window& w, FrameData& f, const View& view) {
   if (w.s.help || w.s.forms || w.s.vector || !w.overlay.status.empty()) return;
-  const auto find = [](const FrameData& in, const std::string& name) {
-    const auto it = std::find_if(in.panels.begin(), in.panels.end(),
-                                 [&](const NamedRect& p) { return p.name == name; });
-    return it == in.panels.end() ? std::optional<Rect>() : Rect::of(it->rect);
-  };
-  const std::optional<Rect> hud = find(f, "hud"), plot = find(w.over, "plot");
+  const std::optional<Rect> hud = panel_rect(f, "hud"), plot = panel_rect(w.over, "plot");
   if (!hud || !plot) return;
   const FrameData before = w.over;
   const std::optional<Rect> r = w.caption_in(static_cast<int>(hud->r + w.margin));
@@ -556,7 +536,7 @@ void caption_under_hud(Window& w, FrameData& f, const View& view) {
   if (corner && panel_em(w.over, "plot") == plot_em && !corner->meets(*r) &&
       plot_readable(w.over, *corner, w.font)) {
     FrameData g = view();
-    const std::optional<Rect> h = find(g, "hud");
+    const std::optional<Rect> h = panel_rect(g, "hud");
     if (h && h->width() == hud->width() && h->height() == hud->height() &&
         stage_scale(g) > kLayoutGain * stage_scale(f)) {
       f = std::move(g);
@@ -574,27 +554,19 @@ void caption_under_hud(Window& w, FrameData& f, const View& view) {
 FrameData single_view(Window& w) {
   // The view around the window's panels as they are at the call.
   const auto view = [&] {
-    std::optional<Rect> plot;
-    for (const NamedRect& p : w.over.panels)
-      if (p.name == "plot") plot = Rect::of(p.rect);
     return build_view(w.s, w.overlay.model_reach, w.s.mode, w.font, w.t, 0, w.width, w.height,
-                      w.shared(0), plot, w.caption_reserve, "");
+                      w.shared(0), panel_rect(w.over, "plot"), w.caption_reserve, "");
   };
   // The HUD keeps its size when a plot appears (one text size through a scene): it is fitted
   // above the caption alone, and the plot goes where it leaves room (below).
   FrameData f = view();
-  const auto panel = [](const FrameData& in, const std::string& name) {
-    const auto it = std::find_if(in.panels.begin(), in.panels.end(),
-                                 [&](const NamedRect& p) { return p.name == name; });
-    return it == in.panels.end() ? std::optional<Rect>() : Rect::of(it->rect);
-  };
   const auto plot_em = [&] {
     for (const HudBlock& b : w.over.hud)
       if (b.layout_name == "plot") return b.size_px;
     return 0.0f;
   };
-  const std::optional<Rect> first = panel(w.over, "plot");
-  if (const std::optional<Rect> hud = panel(f, "hud"); hud && first) {
+  const std::optional<Rect> first = panel_rect(w.over, "plot");
+  if (const std::optional<Rect> hud = panel_rect(f, "hud"); hud && first) {
     // Under the HUD, in its column, where it fits there at its text size: the stage then keeps
     // the view's whole height beside the HUD, and the chart is as tall as beside the stage where
     // that fits too. The view is placed again around it; should that pick the other (full or
@@ -606,7 +578,7 @@ FrameData single_view(Window& w) {
     bool placed = false;
     if (under && under->t >= hud->b + w.margin && plot_em() == em) {
       FrameData g = view();
-      const std::optional<Rect> h = panel(g, "hud");
+      const std::optional<Rect> h = panel_rect(g, "hud");
       if (h && !h->meets(*under)) {
         f = std::move(g);
         placed = true;
@@ -618,7 +590,7 @@ FrameData single_view(Window& w) {
       // of the HUD. Twice at most: the view placed again may choose the other HUD, which can
       // reach the moved plot too.
       for (int pass = 0; pass < 2; ++pass) {
-        const std::optional<Rect> h = panel(f, "hud"), plot = panel(w.over, "plot");
+        const std::optional<Rect> h = panel_rect(f, "hud"), plot = panel_rect(w.over, "plot");
         if (!h || !plot || !h->meets(*plot)) break;
         w.replot(h->r, -1.0f);
         f = view();
@@ -639,7 +611,7 @@ FrameData single_view(Window& w) {
       if (!corner || plot_em() != em_now || !plot_readable(w.over, *corner, w.font)) continue;
       FrameData g = view();
       // The same HUD (full or compact) as with the plot under it: only the plot moves.
-      const std::optional<Rect> h = panel(g, "hud"), before = panel(f, "hud");
+      const std::optional<Rect> h = panel_rect(g, "hud"), before = panel_rect(f, "hud");
       if (h && before && h->height() == before->height() && !h->meets(*corner) &&
           stage_scale(g) > kLayoutGain * stage_scale(f)) {
         f = std::move(g);
@@ -746,9 +718,10 @@ std::vector<FrameData> split_layout(Window& w, bool caption_left) {
 // caption leave (at 1024x768, 31-38% of the half's width for its drawn extent); the gimbal, 40% of
 // the whole height, has more to spare.
 std::vector<FrameData> split_views(Window& w) {
+  if (!plot_shown(w.s) || !caption_shown(w.s)) return split_layout(w, false);
   Window left = w;
   std::vector<FrameData> frames = split_layout(w, false);
-  if (!plot_shown(w.s) || !caption_shown(w.s) || frames.size() < 4) return frames;
+  if (frames.size() < 4) return frames;
   std::vector<FrameData> g = split_layout(left, true);
   if (g.size() < 4) return frames;
   const FrameData& gimbal = g[1];

@@ -45,10 +45,12 @@ std::string lock_bar(double measure) {
 
 std::string vec(const glm::vec3& v) { return direction_text(v); }
 
-void add_quaternion_lines(HudBlock& b, const glm::quat& q, const char* indent) {
-  add_line(b, std::string(indent) + "w=" + fmt("%.3f", q.w) + " x=" + fmt("%.3f", q.x));
-  add_line(
-      b, std::string(indent[0] ? "   " : "") + "y=" + fmt("%.3f", q.y) + " z=" + fmt("%.3f", q.z));
+// q on two lines, the second under the first's "w=" (`head`: "q  ", "dq ", or none).
+void add_quaternion_lines(HudBlock& b, const glm::quat& q, const std::string& head,
+                          const glm::vec4& color = palette::kText) {
+  add_line(b, head + "w=" + fmt("%.3f", q.w) + " x=" + fmt("%.3f", q.x), color);
+  add_line(b, std::string(head.size(), ' ') + "y=" + fmt("%.3f", q.y) + " z=" + fmt("%.3f", q.z),
+           color);
 }
 
 void add_orientation(HudBlock& b, const DemoState& s, Mode shown) {
@@ -123,9 +125,7 @@ void add_axis_angle(HudBlock& b, const DemoState& s, Mode shown) {
   // Its q too: the quaternion of a drifted matrix is no unit one, and its angle is not this one.
   if (shown == Mode::Matrix && !is_rotation(s.matrix.r())) {
     add_line(b, "not a rotation; nearest rotation:", palette::kLock);
-    const glm::quat q = axis_angle_rotation(s, shown);
-    add_line(b, "  q  w=" + fmt("%.3f", q.w) + " x=" + fmt("%.3f", q.x), palette::kDim);
-    add_line(b, "     y=" + fmt("%.3f", q.y) + " z=" + fmt("%.3f", q.z), palette::kDim);
+    add_quaternion_lines(b, axis_angle_rotation(s, shown), "  q  ", palette::kDim);
     add_line(b, "  " + text, palette::kDim);
     return;
   }

@@ -46,6 +46,8 @@ Rect largest_free(const Rect& area, const std::vector<Rect>& panels) {
   return best;
 }
 
+Rect StageRoom::largest() const { return largest_free(area, panels); }
+
 namespace {
 
 // A sphere's extent in tangent space (x / depth, y / depth of the view space, camera looking

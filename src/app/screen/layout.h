@@ -1,8 +1,8 @@
 // Where things go on screen, computed before anything is drawn: the panels (HUD, caption, help,
 // status, the halves of a split view) take their rectangles, the 3D view is framed into the
 // largest free rectangle left (the complex plane, where that draws it larger, around the panels),
-// and every item that teaches (gimbal, aircraft, axis letters,
-// ghosts, the lost-direction arrow) gets the rectangle it is drawn in. `--print-layout` prints it.
+// and every item that teaches (gimbal, aircraft, axis letters, ghosts, the lost-direction arrow)
+// gets the rectangle it is drawn in. `--print-layout` prints it.
 #pragma once
 
 #include <algorithm>
@@ -43,9 +43,9 @@ struct Keep {
   float radius = 0.0f;
   // Pixels beyond the sphere's (or the point's) projection: left, top, right, bottom.
   glm::vec4 margin{0.0f};
-  // Keeps of one group > 0 are one thing drawn across them (the body axes from the origin to
-  // their tips, the plane's disc): framed around the panels (framed_around), their common box
-  // keeps off every panel, not each one alone.
+  // Keeps of one group > 0 are one thing drawn across them (the complex plane's disc): framed
+  // around the panels (framed_around), their common box keeps off every panel, not each one
+  // alone.
   int group = 0;
 };
 
@@ -63,6 +63,8 @@ struct StageRoom {
     return r.inside(area) &&
            std::none_of(panels.begin(), panels.end(), [&](const Rect& p) { return r.meets(p); });
   }
+  // The largest rectangle it holds (largest_free): where a round stage fits best.
+  Rect largest() const;
 };
 
 // The projection of a perspective camera (vertical field of view `fov_deg`) whose picture is

@@ -9,7 +9,6 @@
 #include "app/screen/palette.h"
 #include "app/screen/scene_geometry.h"
 #include "app/state/drag.h"
-#include "core/angles.h"
 #include "core/matrix_model.h"
 
 namespace gd {
@@ -459,16 +458,13 @@ std::vector<LabelShaft> label_shafts(const DemoState& s, Mode shown) {
 }
 
 glm::mat4 camera_view(const Camera& c, double distance) {
-  const double yaw = deg_to_rad(c.yaw_deg), pitch = deg_to_rad(c.pitch_deg);
-  const glm::vec3 eye(static_cast<float>(distance * std::sin(yaw) * std::cos(pitch)),
-                      static_cast<float>(distance * std::sin(pitch)),
-                      static_cast<float>(distance * std::cos(yaw) * std::cos(pitch)));
+  const glm::vec3 eye(distance * eye_direction(c));
   return glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0, 1, 0));
 }
 
 void add_stage(FrameData& f, const DemoState& s, Mode shown, const FontFace& font, float label_em,
-               float min_em, const Rect& free, const StageRoom& room, const std::string& prefix,
-               float model_reach) {
+               float min_em, const StageRoom& room, const std::string& prefix, float model_reach) {
+  const Rect free = room.largest();
   // The complex plane is seen from the front, whatever the orbit camera does.
   const bool plane = shown == Mode::Complex;
   const Camera camera = plane ? Camera{0.0, 0.0, kStageFramingDistance} : s.camera;

@@ -37,12 +37,12 @@ struct LabelShaft {
 };
 std::vector<LabelShaft> label_shafts(const DemoState& s, Mode shown);
 
-// Adds the stage of model `shown` to `f` (its width and height set), framed into `free` (the
-// largest rectangle `room` holds), or around the panels anywhere in `room` where that draws it
-// larger; labels at `label_em`, or at `min_em` where that does not fit. Item names start with
-// `prefix`. The aircraft reaches `model_reach` times its largest extent from the origin (Overlay).
+// Adds the stage of model `shown` to `f` (its width and height set), framed into the largest
+// rectangle `room` holds, or (the complex plane) around the panels anywhere in `room` where that
+// draws it larger; labels at `label_em`, or at `min_em` where that does not fit. Item names start
+// with `prefix`. The aircraft reaches `model_reach` times its largest extent from the origin
+// (Overlay).
 void add_stage(FrameData& f, const DemoState& s, Mode shown, const FontFace& font, float label_em,
-               float min_em, const Rect& free, const StageRoom& room, const std::string& prefix,
-               float model_reach);
+               float min_em, const StageRoom& room, const std::string& prefix, float model_reach);
 
 }  // namespace gd

@@ -54,14 +54,14 @@ EulerAngles DemoState::display_angles() const {
 
 bool caption_shown(const DemoState& s) { return !s.caption.empty() && s.caption_mode == s.mode; }
 
+glm::dvec3 eye_direction(const Camera& c) {
+  const double yaw = deg_to_rad(c.yaw_deg), pitch = deg_to_rad(c.pitch_deg);
+  return {std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch)};
+}
+
 double view_angle_deg(const Camera& a, const Camera& b) {
-  // The unit direction from the origin to each eye (camera_view's), and the angle between them.
-  const auto from = [](const Camera& c) {
-    const double yaw = deg_to_rad(c.yaw_deg), pitch = deg_to_rad(c.pitch_deg);
-    return glm::dvec3(std::sin(yaw) * std::cos(pitch), std::sin(pitch),
-                      std::cos(yaw) * std::cos(pitch));
-  };
-  return rad_to_deg(std::acos(std::clamp(glm::dot(from(a), from(b)), -1.0, 1.0)));
+  const double c = glm::dot(eye_direction(a), eye_direction(b));
+  return rad_to_deg(std::acos(std::clamp(c, -1.0, 1.0)));
 }
 
 void start_over(DemoState& s) {

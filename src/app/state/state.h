@@ -80,6 +80,8 @@ struct Camera {
   double pitch_deg = 20.0;
   double distance = 4.2;
 };
+// The unit direction from the origin to the camera's eye (+Y up; yaw 0, pitch 0: +Z).
+glm::dvec3 eye_direction(const Camera& c);
 // The angle in degrees between the directions two cameras look from (their distances aside).
 double view_angle_deg(const Camera& a, const Camera& b);
 // How far the camera may turn from a caption's own view before the caption is marked Earlier: a
@@ -116,7 +118,7 @@ struct DemoState {
   float hud_scale = 1.0f;  // HUD size relative to the projector default
   std::string caption;     // one line shown on screen (presets)
   // The mode the caption was written for. Script lines carry it along with the mode, a key does
-  // not (Session::handle): the caption speaks of one mode's view (its axles, R <- dR R), so it
+  // not (Session::run): the caption speaks of one mode's view (its axles, R <- dR R), so it
   // shows only while that mode does (caption_shown).
   Mode caption_mode = Mode::Euler;
   // A key or drag has moved the state since the caption was set: it may no longer hold, so it
